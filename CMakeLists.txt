@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(noisegen VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(NOISEGEN_WERROR "Treat compiler warnings as errors" ON)
+option(NOISEGEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(NOISEGEN_BUILD_TESTS "Build the test suite" ON)
+
+# Threads must be found before glslang: its exported targets name Threads::Threads.
+find_package(Threads REQUIRED)
+find_package(Vulkan REQUIRED)
+find_package(glslang CONFIG REQUIRED)
+find_package(SPIRV-Tools-opt CONFIG REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(PNG REQUIRED)
+
+add_library(noisegen_warnings INTERFACE)
+target_compile_options(noisegen_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                  -Wno-sign-conversion)
+# GCC 12 reports a false -Wrestrict inside std::string's operator+ at -O3
+# (GCC bug 105329); it says nothing about our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(noisegen_warnings INTERFACE -Wno-restrict)
+endif()
+if(NOISEGEN_WERROR)
+  target_compile_options(noisegen_warnings INTERFACE -Werror)
+endif()
+if(NOISEGEN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(templates)
+add_subdirectory(src)
+add_subdirectory(cli)
+
+if(NOISEGEN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,4 @@
+target_sources(noisegen_core PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/atomic_file.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/image_writer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/points.cpp)

@@ -1,0 +1,58 @@
+// Result<T>: a value or an Error, in the manner of vk-bootstrap's Result and
+// Abseil's StatusOr. The library never prints or exits; callers decide.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <variant>
+
+namespace noisegen {
+
+// Usage errors are the caller's bad input (CLI exit 2); runtime errors are
+// failures of Vulkan, files or the compiler (CLI exit 1).
+enum class ErrorKind { usage, runtime };
+
+struct Error {
+  ErrorKind kind = ErrorKind::runtime;
+  std::string message;
+};
+
+inline Error usageError(std::string message) { return {ErrorKind::usage, std::move(message)}; }
+inline Error runtimeError(std::string message) { return {ErrorKind::runtime, std::move(message)}; }
+
+template <typename T>
+class [[nodiscard]] Result {
+ public:
+  Result(T value) : state_(std::move(value)) {}        // NOLINT: implicit by design
+  Result(Error error) : state_(std::move(error)) {}    // NOLINT: implicit by design
+
+  bool ok() const { return state_.index() == 0; }
+  explicit operator bool() const { return ok(); }
+
+  T& value() & { return std::get<0>(state_); }
+  const T& value() const& { return std::get<0>(state_); }
+  T&& value() && { return std::get<0>(std::move(state_)); }
+  T& operator*() & { return value(); }
+  const T& operator*() const& { return value(); }
+  T* operator->() { return &value(); }
+  const T* operator->() const { return &value(); }
+
+  const Error& error() const { return std::get<1>(state_); }
+
+ private:
+  std::variant<T, Error> state_;
+};
+
+// Result<void> equivalent.
+struct Ok {};
+using Status = Result<Ok>;
+inline Status okStatus() { return Ok{}; }
+
+}  // namespace noisegen
+
+// Propagate an error from an expression returning Result<...>.
+#define NG_TRY(expr)                          \
+  do {                                        \
+    auto ng_try_result_ = (expr);             \
+    if (!ng_try_result_) return ng_try_result_.error(); \
+  } while (0)

@@ -1,0 +1,23 @@
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
+
+# One helper registers every unit test executable (shaderc_add_tests' habit).
+# GPU tests get a private Mesa shader cache so runs do not write to ~/.cache.
+function(noisegen_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE noisegen::core noisegen_warnings GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  gtest_discover_tests(${name}
+    PROPERTIES LABELS "${ARG_LABELS}"
+               ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache;NOISEGEN_TEMPLATE_DIR=${PROJECT_SOURCE_DIR}/templates"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# Each module's tests are listed in their own file.
+include(unit/spec.cmake)
+include(unit/ref.cmake)
+include(unit/io.cmake)
+include(unit/pipeline.cmake)
+include(gpu/gpu.cmake)
+include(cli/cli.cmake)

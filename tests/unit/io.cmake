@@ -1,0 +1,1 @@
+# I/O tests (tests/unit/io_test.cpp).

@@ -1,0 +1,1 @@
+# CPU reference tests (tests/unit/ref_test.cpp).

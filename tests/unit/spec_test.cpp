@@ -1,0 +1,111 @@
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "spec/registry.h"
+#include "spec/sphere_table.h"
+#include "spec/spec.h"
+
+namespace noisegen {
+namespace {
+
+TEST(Spec, DefaultIsModified3D) {
+  const Spec spec;
+  EXPECT_EQ(canonicalName(spec), "d3-corner-mod61-quintic-compute");
+  const Preset* modified = findPreset("modified");
+  ASSERT_NE(modified, nullptr);
+  EXPECT_EQ(specFromPreset(*modified, 3), spec);
+}
+
+TEST(Spec, EveryVariantNameParsesBackExactly) {
+  const auto variants = allVariants();
+  ASSERT_FALSE(variants.empty());
+  std::set<std::string> names;
+  for (Spec spec : variants) {
+    for (std::uint32_t seed : {0u, 1u, 4294967295u}) {
+      spec.seed = seed;
+      const std::string name = canonicalName(spec);
+      EXPECT_TRUE(names.insert(name).second) << name;
+      const auto parsed = parseSpec(name);
+      ASSERT_TRUE(parsed.ok()) << name << ": " << parsed.error().message;
+      EXPECT_EQ(*parsed, spec) << name;
+      EXPECT_EQ(canonicalName(*parsed), name);
+    }
+  }
+}
+
+TEST(Spec, RejectsMalformedNamesWithAReason) {
+  for (const char* bad :
+       {"", "d3", "d5-corner-mod61-quintic-compute", "d0-corner-mod61-quintic-compute",
+        "d03-corner-mod61-quintic-compute", "d3-cube-mod61-quintic-compute",
+        "d3-corner-mod62-quintic-compute", "d3-corner-mod61-linear-compute",
+        "d3-corner-mod61-quintic-gpu", "d3-corner-mod61-quintic-compute-s0",
+        "d3-corner-mod61-quintic-compute-s01", "d3-corner-mod61-quintic-compute-s4294967296",
+        "d3-corner-mod61-quintic-compute-x", "d3-corner-mod61-quintic-compute-s1-s2",
+        "d3-corner-mod61-quintic-compute-s-1"}) {
+    const auto parsed = parseSpec(bad);
+    ASSERT_FALSE(parsed.ok()) << bad;
+    EXPECT_EQ(parsed.error().kind, ErrorKind::usage);
+    EXPECT_NE(parsed.error().message.find("--spec"), std::string::npos) << parsed.error().message;
+  }
+}
+
+TEST(Spec, UnsupportedSplitsSayWhy) {
+  Spec spec;
+  spec.split = Split::factorized;
+  spec.hash = Hash::pcg;
+  const auto status = validate(spec);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.error().message.find("nested"), std::string::npos);
+  spec.hash = Hash::perm;
+  spec.split = Split::texture;
+  EXPECT_NE(validate(spec).error().message.find("dim 1 or 2"), std::string::npos);
+}
+
+TEST(Registry, EnumeratesEveryComputeCombination) {
+  std::size_t compute = 0;
+  for (const Spec& spec : allVariants()) compute += spec.split == Split::compute;
+  EXPECT_EQ(compute, 4u * gradients().size() * hashes().size() * fades().size());
+}
+
+TEST(Registry, PresetsMatchThePaperFigure) {
+  ASSERT_EQ(presets().size(), 4u);
+  EXPECT_EQ(findPreset("original")->gradient, Gradient::sphere);
+  EXPECT_EQ(findPreset("original")->fade, Fade::cubic);
+  EXPECT_EQ(findPreset("improved")->gradient, Gradient::edge);
+  EXPECT_EQ(findPreset("corner")->hash, Hash::perm);
+  EXPECT_EQ(findPreset("modified")->hash, Hash::mod61);
+  EXPECT_EQ(findPreset("nope"), nullptr);
+}
+
+// Pins the generated sphere table: a change to the procedure changes these.
+TEST(SphereTable, IsPinnedAndWellFormed) {
+  for (int dim = 1; dim <= 4; ++dim) {
+    const auto& table = sphereGradients(dim);
+    double checksum = 0;
+    for (std::size_t i = 0; i < table.size(); ++i) {
+      const glm::vec4 g = table[i];
+      double lengthSquared = 0;
+      for (int c = 0; c < 4; ++c) {
+        if (c >= dim) {
+          EXPECT_EQ(g[c], 0.0f);
+        }
+        lengthSquared += double(g[c]) * g[c];
+        checksum += double(g[c]) * double(i + 1) * (c + 1);
+      }
+      if (dim == 1) {
+        EXPECT_GE(g.x, -1.0f);
+        EXPECT_LT(g.x, 1.0f);
+      } else {
+        EXPECT_NEAR(lengthSquared, 1.0, 1e-6);
+      }
+    }
+    RecordProperty("checksum" + std::to_string(dim), std::to_string(checksum));
+    static const double kPinned[4] = {855.19753868388943, 597.804428268224,
+                                         -12134.686524571851, 5034.5390849513933};
+    EXPECT_DOUBLE_EQ(checksum, kPinned[dim - 1]) << "dim " << dim;
+  }
+}
+
+}  // namespace
+}  // namespace noisegen
