@@ -26,7 +26,10 @@ find_package(PNG REQUIRED)
 
 add_library(noisegen_warnings INTERFACE)
 target_compile_options(noisegen_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                                                  -Wno-sign-conversion)
+                                                  -Wno-sign-conversion
+                                                  # `VkFooInfo info{VK_STRUCTURE_TYPE_FOO}` value-initializes
+                                                  # the rest on purpose: the Vulkan idiom.
+                                                  -Wno-missing-field-initializers)
 # GCC 12 reports a false -Wrestrict inside std::string's operator+ at -O3
 # (GCC bug 105329); it says nothing about our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

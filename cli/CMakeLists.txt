@@ -1,4 +1,8 @@
 add_executable(noisegen
-  main.cpp)
-target_link_libraries(noisegen PRIVATE noisegen::core noisegen_warnings CLI11::CLI11
-                                       nlohmann_json::nlohmann_json)
+  main.cpp
+  common.cpp
+  eval_command.cpp
+  list_command.cpp
+  render_command.cpp)
+target_include_directories(noisegen PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(noisegen PRIVATE noisegen::core noisegen_warnings CLI11::CLI11)

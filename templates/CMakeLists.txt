@@ -1,6 +1,7 @@
 # GLSL templates, embedded into the library at build time.
 set(NOISEGEN_TEMPLATE_FILES
   fade.glsl
+  tables.glsl
   hash/perm.glsl
   hash/mod61.glsl
   hash/mod289.glsl
@@ -12,7 +13,9 @@ set(NOISEGEN_TEMPLATE_FILES
   noise/noise2.glsl
   noise/noise3.glsl
   noise/noise4.glsl
-  main/render.comp)
+  main/render.comp
+  main/eval.comp
+  main/hash_probe.comp)
 list(TRANSFORM NOISEGEN_TEMPLATE_FILES PREPEND "templates/" OUTPUT_VARIABLE template_names)
 list(TRANSFORM NOISEGEN_TEMPLATE_FILES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/" OUTPUT_VARIABLE template_paths)
 set(embedded "${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp")

@@ -1,1 +1,2 @@
-# sources of src/compile
+target_sources(noisegen_core PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/compile.cpp)

@@ -1,1 +1,3 @@
-# sources of src/gen
+target_sources(noisegen_core PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/template_source.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/generate.cpp)

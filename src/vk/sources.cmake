@@ -1,1 +1,5 @@
-# sources of src/vk
+target_sources(noisegen_core PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/check.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/context.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/buffer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/compute.cpp)

@@ -1,1 +1,1 @@
-# pipeline tests
+noisegen_add_test(pipeline_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/pipeline_test.cpp LABELS unit)

@@ -1,0 +1,80 @@
+#include "cli/eval_command.h"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "io/points.h"
+#include "ref/reference.h"
+#include "run/evaluator.h"
+#include "vk/context.h"
+
+namespace noisegen::cli {
+namespace {
+
+struct EvalOptions {
+  VariantOptions variant;
+  std::string input = "-";
+  std::string backend = "vulkan";
+  std::string device;
+};
+
+Result<std::vector<double>> evaluate(const EvalOptions& options, const Spec& spec,
+                                     const std::vector<glm::dvec4>& points) {
+  std::vector<ref::LatticePoint> split;
+  split.reserve(points.size());
+  for (const glm::dvec4& p : points) split.push_back(ref::splitPoint(p));
+  std::vector<double> values;
+  values.reserve(points.size());
+  if (options.backend == "cpu") {
+    for (const auto& point : split) values.push_back(ref::noise(spec, point));
+    return values;
+  }
+  auto context = vk::Context::create({options.device, false});
+  if (!context) return context.error();
+  auto evaluator = Evaluator::create(**context, spec);
+  if (!evaluator) return evaluator.error();
+  auto gpu = evaluator->evaluate(split);
+  if (!gpu) return gpu.error();
+  for (float value : *gpu) values.push_back(value);
+  return values;
+}
+
+int runEval(const EvalOptions& options) {
+  auto spec = resolveSpec(options.variant);
+  if (!spec) return reportError(spec.error());
+  Result<std::vector<glm::dvec4>> points = std::vector<glm::dvec4>{};
+  if (options.input == "-") {
+    points = io::parsePoints(std::cin, spec->dim, "stdin");
+  } else {
+    std::ifstream in(options.input);
+    if (!in) return reportError(usageError("--input '" + options.input + "': cannot open file"));
+    points = io::parsePoints(in, spec->dim, options.input);
+  }
+  if (!points) return reportError(points.error());
+  // Everything is computed before anything is printed: a failure prints nothing.
+  auto values = evaluate(options, *spec, *points);
+  if (!values) return reportError(values.error());
+  for (double value : *values) std::printf("%.9g\n", value);
+  return 0;
+}
+
+}  // namespace
+
+void registerEval(CLI::App& app, Action& action) {
+  auto options = std::make_shared<EvalOptions>();
+  CLI::App* command = app.add_subcommand(
+      "eval", "Noise values at points (one per line, dim numbers separated by spaces or commas)");
+  addVariantOptions(*command, options->variant);
+  command->add_option("-i,--input", options->input, "Points file, or - for stdin")
+      ->capture_default_str();
+  command->add_option("--backend", options->backend, "cpu (double-precision reference) or vulkan")
+      ->check(CLI::IsMember({"cpu", "vulkan"}))
+      ->capture_default_str();
+  command->add_option("--device", options->device,
+                      "Vulkan device: index or name substring (default: lavapipe when present)");
+  command->callback([options, &action] { action = [options] { return runEval(*options); }; });
+}
+
+}  // namespace noisegen::cli

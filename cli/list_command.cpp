@@ -1,0 +1,94 @@
+#include "cli/list_command.h"
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "spec/registry.h"
+#include "vk/context.h"
+
+namespace noisegen::cli {
+namespace {
+
+struct ListOptions {
+  std::string what = "all";
+};
+
+void printPresets() {
+  std::printf("presets:\n");
+  for (const Preset& preset : presets()) {
+    std::printf("  %-10s gradient=%-7s hash=%-7s fade=%-8s %s\n", std::string(preset.name).c_str(),
+                std::string(info(preset.gradient).name).c_str(),
+                std::string(info(preset.hash).name).c_str(),
+                std::string(info(preset.fade).name).c_str(), std::string(preset.description).c_str());
+  }
+}
+
+std::string sliceText(const HashInfo& hash) {
+  if (hash.sliceMaxDim == 0) return "no";
+  if (hash.sliceMaxDim == 4) return "1D-4D";
+  return "1D-" + std::to_string(hash.sliceMaxDim) + "D";
+}
+
+void printAxes() {
+  std::printf("gradients:\n");
+  for (const GradientInfo& gradient : gradients()) {
+    std::printf("  %-10s %s\n", std::string(gradient.name).c_str(),
+                std::string(gradient.description).c_str());
+  }
+  std::printf("hashes:          slice property    factorization  period\n");
+  for (const HashInfo& hash : hashes()) {
+    const std::string period = hash.period > 0 ? std::to_string(hash.period) : "none";
+    std::printf("  %-10s     %-17s %-14s %-6s %s\n", std::string(hash.name).c_str(),
+                sliceText(hash).c_str(), hash.nested ? "yes (3D, 4D)" : "no", period.c_str(),
+                std::string(hash.description).c_str());
+  }
+  std::printf("fades:\n");
+  for (const FadeInfo& fade : fades()) {
+    std::printf("  %-10s %s\n", std::string(fade.name).c_str(), std::string(fade.description).c_str());
+  }
+  std::printf("splits:\n");
+  for (const SplitInfo& split : splits()) {
+    std::printf("  %-10s %s\n", std::string(split.name).c_str(), std::string(split.description).c_str());
+  }
+}
+
+void printVariants() {
+  const auto variants = allVariants();
+  std::printf("variants (%zu supported; a seed suffix -s<N> selects a seed):\n", variants.size());
+  for (const Spec& spec : variants) std::printf("  %s\n", canonicalName(spec).c_str());
+}
+
+int printDevices() {
+  auto devices = vk::listDevices();
+  if (!devices) return reportError(devices.error());
+  std::printf("devices:\n");
+  for (const vk::DeviceInfo& device : *devices) {
+    std::printf("  %d  %s (%s; %s, %s)%s\n", device.index, device.name.c_str(), device.type.c_str(),
+                device.driverName.c_str(), device.driverInfo.c_str(),
+                device.isLavapipe ? "  [default]" : "");
+  }
+  return 0;
+}
+
+int runList(const ListOptions& options) {
+  const std::string& what = options.what;
+  if (what == "presets" || what == "all") printPresets();
+  if (what == "axes" || what == "hashes" || what == "all") printAxes();
+  if (what == "variants") printVariants();
+  if (what == "devices" || what == "all") return printDevices();
+  return 0;
+}
+
+}  // namespace
+
+void registerList(CLI::App& app, Action& action) {
+  auto options = std::make_shared<ListOptions>();
+  CLI::App* command = app.add_subcommand("list", "List presets, axes, variants and Vulkan devices");
+  command->add_option("what", options->what, "all, presets, axes, variants or devices")
+      ->check(CLI::IsMember({"all", "presets", "axes", "hashes", "variants", "devices"}))
+      ->capture_default_str();
+  command->callback([options, &action] { action = [options] { return runList(*options); }; });
+}
+
+}  // namespace noisegen::cli

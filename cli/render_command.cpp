@@ -1,0 +1,125 @@
+#include "cli/render_command.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "io/image_writer.h"
+#include "run/renderer.h"
+#include "vk/context.h"
+
+namespace noisegen::cli {
+namespace {
+
+constexpr int kMaxSide = 65536;
+constexpr double kMaxCoordinate = 1e9;  // keeps every lattice cell inside int32
+
+struct RenderOptions {
+  VariantOptions variant;
+  std::string size = "512x512";
+  std::string origin = "0,0,0.5,0.5";
+  std::string scale = "0.015625";
+  std::vector<std::string> outputs;
+  std::string device;
+  bool optimize = false;
+  bool timings = false;
+};
+
+Result<Plane> resolvePlane(const RenderOptions& options) {
+  auto size = parseSize(options.size, "--size", kMaxSide);
+  if (!size) return size.error();
+  auto origin = parseVector(options.origin, "--origin");
+  if (!origin) return origin.error();
+  auto scale = parseFinite(options.scale, "--scale", true);
+  if (!scale) return scale.error();
+  Plane plane;
+  plane.width = size->x;
+  plane.height = size->y;
+  plane.origin = *origin;
+  plane.scale = *scale;
+  const double extent = *scale * double(std::max(plane.width, plane.height));
+  for (int axis = 0; axis < 4; ++axis) {
+    if (std::abs(plane.origin[axis]) + extent > kMaxCoordinate) {
+      return usageError("--origin/--scale: the plane must stay within +-1e9 lattice units");
+    }
+  }
+  return plane;
+}
+
+int runRender(const RenderOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto spec = resolveSpec(options.variant);
+  if (!spec) return reportError(spec.error());
+  auto plane = resolvePlane(options);
+  if (!plane) return reportError(plane.error());
+  for (const std::string& output : options.outputs) {
+    if (!io::formatFromPath(output)) {
+      return reportError(usageError("-o '" + output + "': unknown extension (allowed: .exr, .png, .npy)"));
+    }
+  }
+
+  auto context = vk::Context::create({options.device, false});
+  if (!context) return reportError(context.error());
+  auto renderer = Renderer::create(**context, *spec, {TargetEnv::vulkan1_0, options.optimize});
+  if (!renderer) return reportError(renderer.error());
+
+  // Every writer holds a temporary file until finish(); any failure before
+  // then destroys the writers, which removes the temporaries.
+  std::vector<std::unique_ptr<io::ImageWriter>> writers;
+  for (const std::string& output : options.outputs) {
+    auto writer = io::openImageWriter(output, {plane->width, plane->height, {"Y"}});
+    if (!writer) return reportError(writer.error());
+    writers.push_back(std::move(*writer));
+  }
+  const Status rendered = renderer->render(*plane, [&](int y, int rows, std::span<const float> values) -> Status {
+    for (auto& writer : writers) NG_TRY(writer->writeRows(y, rows, values.data()));
+    return okStatus();
+  });
+  if (!rendered) return reportError(rendered.error());
+  for (auto& writer : writers) {
+    const Status finished = writer->finish();
+    if (!finished) return reportError(finished.error());
+  }
+  const double wallMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+
+  for (const std::string& output : options.outputs) {
+    std::printf("noisegen: wrote %s (%dx%d, %s, %s)\n", output.c_str(), plane->width, plane->height,
+                canonicalName(*spec).c_str(), (*context)->info().name.c_str());
+  }
+  if (options.timings) {
+    const RenderTimings& t = renderer->timings();
+    std::printf("timings: generate %.3f ms, compile %.3f ms, pipeline %.3f ms, gpu %.3f ms, "
+                "wall %.3f ms\n",
+                t.generateMs, t.compileMs, t.pipelineMs, t.gpuMs, wallMs);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void registerRender(CLI::App& app, Action& action) {
+  auto options = std::make_shared<RenderOptions>();
+  CLI::App* command = app.add_subcommand("render", "Render a variant over a plane to EXR/PNG/NPY");
+  addVariantOptions(*command, options->variant);
+  command->add_option("--size", options->size, "Image size WxH, each side 1 to 65536")
+      ->capture_default_str();
+  command->add_option("--origin", options->origin,
+                      "Position of pixel (0,0): x,y[,z[,w]] in lattice units; components past "
+                      "the dimension are ignored")
+      ->capture_default_str();
+  command->add_option("--scale", options->scale, "Lattice units per pixel (> 0)")
+      ->capture_default_str();
+  command->add_option("-o,--output", options->outputs, "Output file: .exr (float32, channel Y), "
+                      ".png (8-bit, [-1,1] -> [0,255]) or .npy (float32); repeatable")
+      ->required();
+  command->add_option("--device", options->device,
+                      "Vulkan device: index or name substring (default: lavapipe when present)");
+  command->add_flag("-O,--optimize", options->optimize, "Run the SPIRV-Tools optimizer");
+  command->add_flag("--timings", options->timings,
+                    "Print generate/compile/pipeline times, GPU time (timestamps) and wall time");
+  command->callback([options, &action] { action = [options] { return runRender(*options); }; });
+}
+
+}  // namespace noisegen::cli

@@ -1,0 +1,43 @@
+# Shared by scripts/run and scripts/test: install what is missing, then
+# configure and build incrementally. Sourced, not run.
+
+NOISEGEN_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+
+# Debian 12 packages the build, the tests and the default render need.
+NOISEGEN_PACKAGES=(
+  cmake ninja-build g++ pkg-config
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
+  glslang-dev glslang-tools spirv-tools
+  libglm-dev libopenexr-dev libcli11-dev nlohmann-json3-dev libpng-dev libstb-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libnoise-dev
+)
+
+ng_install_missing() {
+  local missing=()
+  local package
+  for package in "${NOISEGEN_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
+      missing+=("$package")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "noisegen: installing missing Debian packages: ${missing[*]}" >&2
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "noisegen: error: need root or sudo to install ${missing[*]}" >&2; return 1; }
+    sudo=(sudo)
+  fi
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq &&
+    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+# ng_build BUILD_DIR [extra cmake arguments...]
+ng_build() {
+  local dir=$1
+  shift
+  if [ ! -f "$dir/build.ninja" ]; then
+    cmake -S "$NOISEGEN_ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null || return 1
+  fi
+  # --quiet: no progress lines, so a build with nothing to do prints nothing
+  # but compiler messages still show.
+  ninja -C "$dir" --quiet
+}

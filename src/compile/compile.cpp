@@ -1,0 +1,113 @@
+#include "compile/compile.h"
+
+#include <mutex>
+#include <string>
+
+#include <glslang/Public/ResourceLimits.h>
+#include <glslang/Public/ShaderLang.h>
+#include <glslang/SPIRV/GlslangToSpv.h>
+#include <spirv-tools/libspirv.hpp>
+#include <spirv-tools/optimizer.hpp>
+
+namespace noisegen {
+namespace {
+
+// glslang's built-in symbol tables are per process; parse() fails with an
+// empty log without this. Never finalized: tables live until exit.
+void initializeGlslangOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] { glslang::InitializeProcess(); });
+}
+
+struct EnvVersions {
+  glslang::EShTargetClientVersion client;
+  glslang::EShTargetLanguageVersion spirv;
+  spv_target_env tools;
+};
+
+EnvVersions versionsOf(TargetEnv target) {
+  switch (target) {
+    case TargetEnv::vulkan1_0:
+      return {glslang::EShTargetVulkan_1_0, glslang::EShTargetSpv_1_0, SPV_ENV_VULKAN_1_0};
+    case TargetEnv::vulkan1_1:
+      return {glslang::EShTargetVulkan_1_1, glslang::EShTargetSpv_1_3, SPV_ENV_VULKAN_1_1};
+    case TargetEnv::vulkan1_2:
+      return {glslang::EShTargetVulkan_1_2, glslang::EShTargetSpv_1_5, SPV_ENV_VULKAN_1_2};
+    case TargetEnv::vulkan1_3:
+      break;
+  }
+  return {glslang::EShTargetVulkan_1_3, glslang::EShTargetSpv_1_6, SPV_ENV_VULKAN_1_3};
+}
+
+std::string trimTrailingNewlines(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  return text;
+}
+
+}  // namespace
+
+Result<SpirvModule> compileCompute(std::string_view glsl, std::string_view sourceName,
+                                   const CompileOptions& options) {
+  initializeGlslangOnce();
+  const EnvVersions env = versionsOf(options.target);
+  const std::string source(glsl);
+  const std::string name(sourceName);
+  const char* strings[] = {source.c_str()};
+  const int lengths[] = {static_cast<int>(source.size())};
+  const char* names[] = {name.c_str()};
+
+  glslang::TShader shader(EShLangCompute);
+  shader.setStringsWithLengthsAndNames(strings, lengths, names, 1);
+  shader.setEnvInput(glslang::EShSourceGlsl, EShLangCompute, glslang::EShClientVulkan, 100);
+  shader.setEnvClient(glslang::EShClientVulkan, env.client);
+  shader.setEnvTarget(glslang::EShTargetSpv, env.spirv);
+  const auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
+  if (!shader.parse(GetDefaultResources(), 450, false, messages)) {
+    return runtimeError("GLSL compile failed:\n" + trimTrailingNewlines(shader.getInfoLog()));
+  }
+  glslang::TProgram program;
+  program.addShader(&shader);
+  if (!program.link(messages)) {
+    return runtimeError("GLSL link failed:\n" + trimTrailingNewlines(program.getInfoLog()));
+  }
+
+  SpirvModule module;
+  spv::SpvBuildLogger logger;
+  glslang::SpvOptions spvOptions;
+  spvOptions.disableOptimizer = true;  // SPIRV-Tools below, when asked
+  glslang::GlslangToSpv(*program.getIntermediate(EShLangCompute), module.words, &logger,
+                        &spvOptions);
+  if (!logger.getAllMessages().empty() && module.words.empty()) {
+    return runtimeError("SPIR-V generation failed: " + logger.getAllMessages());
+  }
+
+  if (options.optimize) {
+    spvtools::Optimizer optimizer(env.tools);
+    std::string optimizerLog;
+    optimizer.SetMessageConsumer(
+        [&](spv_message_level_t, const char*, const spv_position_t&, const char* message) {
+          optimizerLog += message;
+          optimizerLog += '\n';
+        });
+    optimizer.RegisterPerformancePasses();
+    std::vector<std::uint32_t> optimized;
+    if (!optimizer.Run(module.words.data(), module.words.size(), &optimized)) {
+      return runtimeError("SPIR-V optimization failed: " + trimTrailingNewlines(optimizerLog));
+    }
+    module.words = std::move(optimized);
+  }
+  return module;
+}
+
+Status validateSpirv(const SpirvModule& module, TargetEnv target) {
+  spvtools::SpirvTools tools(versionsOf(target).tools);
+  std::string log;
+  tools.SetMessageConsumer(
+      [&](spv_message_level_t, const char*, const spv_position_t&, const char* message) {
+        log += message;
+      });
+  if (!tools.Validate(module.words)) return runtimeError("SPIR-V validation failed: " + log);
+  return okStatus();
+}
+
+}  // namespace noisegen

@@ -1,0 +1,47 @@
+// Noise at arbitrary points on Vulkan (`noisegen eval --backend vulkan`, and
+// the GPU-versus-CPU tests). Points are split into cell and fraction on the
+// CPU, as in docs/variants.md.
+#pragma once
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "gen/generate.h"
+#include "ref/reference.h"
+#include "spec/spec.h"
+#include "util/result.h"
+#include "vk/compute.h"
+#include "vk/context.h"
+
+namespace noisegen {
+
+class Evaluator {
+ public:
+  // Points per dispatch; larger batches run in several.
+  static constexpr std::size_t kBatch = std::size_t{1} << 20;
+
+  // `form` is ShaderForm::evaluator (noise values) or ShaderForm::hashProbe
+  // (the lattice hash of each point's cell).
+  static Result<Evaluator> create(const vk::Context& context, const Spec& spec,
+                                  ShaderForm form = ShaderForm::evaluator);
+
+  // One float per point, in order. The fraction is rounded to float, as the
+  // shader sees it.
+  Result<std::vector<float>> evaluate(std::span<const ref::LatticePoint> points);
+
+  // The raw 32-bit output words (hashes, for a hashProbe evaluator).
+  Result<std::vector<std::uint32_t>> evaluateWords(std::span<const ref::LatticePoint> points);
+
+ private:
+  Evaluator() = default;
+
+  int dim_ = 3;
+  std::unique_ptr<vk::ComputeKernel> kernel_;
+  std::unique_ptr<vk::Dispatcher> dispatcher_;
+  std::unique_ptr<vk::Buffer> points_;
+  std::unique_ptr<vk::Buffer> values_;
+  std::unique_ptr<vk::Buffer> tables_;
+};
+
+}  // namespace noisegen

@@ -1,0 +1,44 @@
+// The W x H plane a render samples: pixel (i, j) lies at
+// origin + i * scale * e_x + j * scale * e_y (pixel corners, so pixel (0, 0) is
+// the origin itself and integer lattice points fall on pixels when 1 / scale
+// is an integer).
+//
+// The origin is split on the CPU in double precision into an integer lattice
+// cell and a float fraction; the shader adds only the in-plane float offset.
+// samplePoint() repeats the shader's float arithmetic, so the CPU reference
+// can be evaluated at exactly the points the GPU evaluated.
+#pragma once
+
+#include <cstdint>
+
+#include <glm/vec4.hpp>
+
+#include "ref/reference.h"
+
+namespace noisegen {
+
+struct Plane {
+  int width = 512;
+  int height = 512;
+  glm::dvec4 origin{0.0};
+  double scale = 1.0 / 64.0;  // lattice units per pixel
+};
+
+// What the shader receives (std430 push-constant layout of NgRenderParams).
+struct PlaneParams {
+  glm::ivec4 originCell{0};
+  glm::vec4 originFrac{0.0f};
+  glm::vec4 stepX{0.0f};
+  glm::vec4 stepY{0.0f};
+  std::uint32_t width = 0;
+  std::uint32_t rows = 0;
+  std::uint32_t firstRow = 0;
+};
+
+// Components at index >= dim are zeroed: they do not exist for the variant.
+PlaneParams planeParams(const Plane& plane, int dim);
+
+// The lattice point of pixel (i, j), computed as the shader computes it.
+ref::LatticePoint samplePoint(const PlaneParams& params, int i, int j);
+
+}  // namespace noisegen

@@ -1,0 +1,97 @@
+#include "run/renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+
+#include "gen/generate.h"
+#include "run/tables.h"
+
+namespace noisegen {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+std::uint32_t groupsFor(std::uint32_t items, int localSize) {
+  return (items + static_cast<std::uint32_t>(localSize) - 1) / static_cast<std::uint32_t>(localSize);
+}
+
+}  // namespace
+
+int bandRows(int width, int height) {
+  const std::size_t rows = Renderer::kMaxBandValues / static_cast<std::size_t>(std::max(width, 1));
+  return static_cast<int>(std::clamp<std::size_t>(rows, 1, static_cast<std::size_t>(height)));
+}
+
+Result<Renderer> Renderer::create(const vk::Context& context, const Spec& spec,
+                                  const CompileOptions& options) {
+  Renderer out;
+  out.context_ = &context;
+  out.spec_ = spec;
+
+  auto start = Clock::now();
+  auto glsl = generateGlsl(spec, ShaderForm::shader);
+  if (!glsl) return glsl.error();
+  out.timings_.generateMs = millisecondsSince(start);
+
+  start = Clock::now();
+  auto spirv = compileCompute(glsl->source, glsl->name, options);
+  if (!spirv) return spirv.error();
+  out.timings_.compileMs = millisecondsSince(start);
+
+  start = Clock::now();
+  const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                       VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
+  auto kernel = vk::ComputeKernel::create(context, *spirv, bindings, sizeof(PlaneParams));
+  if (!kernel) return kernel.error();
+  out.kernel_ = std::make_unique<vk::ComputeKernel>(std::move(*kernel));
+  auto tables = createTablesBuffer(context, spec);
+  if (!tables) return tables.error();
+  out.tables_ = std::make_unique<vk::Buffer>(std::move(*tables));
+  out.kernel_->bindBuffer(static_cast<std::uint32_t>(tablesBinding(ShaderForm::shader)), *out.tables_);
+  auto dispatcher = vk::Dispatcher::create(context);
+  if (!dispatcher) return dispatcher.error();
+  out.dispatcher_ = std::make_unique<vk::Dispatcher>(std::move(*dispatcher));
+  out.timings_.pipelineMs = millisecondsSince(start);
+  return out;
+}
+
+Status Renderer::ensureBuffer(std::size_t values) {
+  const VkDeviceSize bytes = values * sizeof(float);
+  if (buffer_ && buffer_->size() >= bytes) return okStatus();
+  buffer_.reset();
+  auto buffer = vk::Buffer::create(*context_, bytes, "render output buffer");
+  if (!buffer) return buffer.error();
+  buffer_ = std::make_unique<vk::Buffer>(std::move(*buffer));
+  kernel_->bindBuffer(0, *buffer_);
+  return okStatus();
+}
+
+Status Renderer::render(const Plane& plane, const BandSink& sink) {
+  const int rowsPerBand = bandRows(plane.width, plane.height);
+  NG_TRY(ensureBuffer(static_cast<std::size_t>(rowsPerBand) * static_cast<std::size_t>(plane.width)));
+  PlaneParams params = planeParams(plane, spec_.dim);
+  for (int y = 0; y < plane.height; y += rowsPerBand) {
+    const int rows = std::min(rowsPerBand, plane.height - y);
+    params.rows = static_cast<std::uint32_t>(rows);
+    params.firstRow = static_cast<std::uint32_t>(y);
+    std::byte push[sizeof(PlaneParams)];
+    std::memcpy(push, &params, sizeof params);
+    const auto start = Clock::now();
+    auto timing = dispatcher_->run(*kernel_, groupsFor(params.width, kLocalSizeX),
+                                   groupsFor(params.rows, kLocalSizeY), push);
+    if (!timing) return timing.error();
+    timings_.dispatchWallMs += millisecondsSince(start);
+    timings_.gpuMs += timing->gpuNs * 1e-6;
+    NG_TRY(buffer_->invalidate());
+    const auto* values = static_cast<const float*>(buffer_->data());
+    NG_TRY(sink(y, rows, std::span<const float>(values, std::size_t(rows) * std::size_t(plane.width))));
+  }
+  return okStatus();
+}
+
+}  // namespace noisegen

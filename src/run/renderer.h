@@ -1,0 +1,60 @@
+// A variant compiled once into a Vulkan pipeline, rendering planes band by
+// band: each band of rows is dispatched, read back and handed to a sink
+// before the next, so memory stays bounded at any image size.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <span>
+
+#include "compile/compile.h"
+#include "run/plane.h"
+#include "spec/spec.h"
+#include "util/result.h"
+#include "vk/compute.h"
+#include "vk/context.h"
+
+namespace noisegen {
+
+// Receives rows [y, y + rows) of a render, `rows * width` floats.
+using BandSink = std::function<Status(int y, int rows, std::span<const float> values)>;
+
+struct RenderTimings {
+  double generateMs = 0;  // template assembly
+  double compileMs = 0;   // glslang (and SPIRV-Tools with -O)
+  double pipelineMs = 0;  // shader module and pipeline creation
+  double gpuMs = 0;       // sum of dispatch timestamps
+  double dispatchWallMs = 0;  // submit to fence, summed over bands
+};
+
+class Renderer {
+ public:
+  // Largest band, in floats: 16 Mi floats = 64 MiB of readback buffer.
+  static constexpr std::size_t kMaxBandValues = std::size_t{1} << 24;
+
+  static Result<Renderer> create(const vk::Context& context, const Spec& spec,
+                                 const CompileOptions& options = {});
+
+  Status render(const Plane& plane, const BandSink& sink);
+
+  // Timings of creation plus every render so far.
+  const RenderTimings& timings() const { return timings_; }
+  const Spec& spec() const { return spec_; }
+
+ private:
+  Renderer() = default;
+  Status ensureBuffer(std::size_t values);
+
+  const vk::Context* context_ = nullptr;
+  Spec spec_;
+  std::unique_ptr<vk::ComputeKernel> kernel_;
+  std::unique_ptr<vk::Dispatcher> dispatcher_;
+  std::unique_ptr<vk::Buffer> tables_;
+  std::unique_ptr<vk::Buffer> buffer_;
+  RenderTimings timings_;
+};
+
+// Rows per band for an image `width` wide.
+int bandRows(int width, int height);
+
+}  // namespace noisegen

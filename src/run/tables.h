@@ -1,0 +1,26 @@
+// The constant tables a variant's shader reads from its uniform buffer
+// (templates/tables.glsl): Perlin's permutation and the sphere gradients.
+#pragma once
+
+#include <cstdint>
+
+#include "spec/spec.h"
+#include "util/result.h"
+#include "vk/buffer.h"
+#include "vk/context.h"
+
+namespace noisegen {
+
+// std140 layout of NgTables.
+struct GpuTables {
+  std::uint32_t perm[256];    // uvec4 perm[64]
+  float sphere[256][4];       // vec4 sphere[256]
+};
+static_assert(sizeof(GpuTables) == 1024 + 4096);
+
+GpuTables makeTables(const Spec& spec);
+
+// A uniform buffer holding makeTables(spec).
+Result<vk::Buffer> createTablesBuffer(const vk::Context& context, const Spec& spec);
+
+}  // namespace noisegen

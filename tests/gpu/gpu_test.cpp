@@ -1,0 +1,208 @@
+// GPU (lavapipe) against the CPU reference, for every registry variant.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "gpu/vulkan_fixture.h"
+#include "ref/reference.h"
+#include "run/evaluator.h"
+#include "run/renderer.h"
+#include "spec/registry.h"
+
+namespace noisegen {
+namespace {
+
+using testing::vulkan;
+
+// Float evaluation against the double reference. The fraction is rounded to
+// float (relative error 2^-24), each corner term sums n products and each of
+// the 2^n - 1 lerps and n fades adds a rounding of magnitude <= n; the bound
+// below is 4 * 2^-24 * n * (2^n + 2n), which comes to 1.1e-6 for 3D. The
+// values actually measured are printed with each test.
+double toleranceFor(int dim) {
+  return 4.0 * std::ldexp(1.0, -24) * dim * (std::ldexp(1.0, dim) + 2.0 * dim);
+}
+
+std::vector<ref::LatticePoint> randomPoints(int count, double range, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> coordinate(-range, range);
+  std::vector<ref::LatticePoint> points;
+  for (int i = 0; i < count; ++i) {
+    glm::dvec4 p{coordinate(rng), coordinate(rng), coordinate(rng), coordinate(rng)};
+    ref::LatticePoint point = ref::splitPoint(p);
+    // The GPU sees the fraction rounded to float; evaluate the CPU there too.
+    // (Rounding can reach 1.0f; keep the point inside its cell.)
+    for (int axis = 0; axis < 4; ++axis) {
+      point.frac[axis] = std::min(double(float(point.frac[axis])), std::nextafter(1.0, 0.0));
+      point.frac[axis] = double(std::min(float(point.frac[axis]), std::nextafter(1.0f, 0.0f)));
+    }
+    points.push_back(point);
+  }
+  return points;
+}
+
+TEST(Gpu, RenderOf256x256MatchesReference) {
+  for (const char* presetName : {"modified", "improved"}) {
+    const Spec spec = specFromPreset(*findPreset(presetName), 3);
+    auto renderer = Renderer::create(vulkan(), spec);
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    Plane plane;
+    plane.width = 256;
+    plane.height = 256;
+    plane.origin = {-3.25, 1.5, 0.5, 0.0};
+    plane.scale = 1.0 / 32.0;
+    const PlaneParams params = planeParams(plane, spec.dim);
+    double maxError = 0;
+    int rowsSeen = 0;
+    const Status status = renderer->render(plane, [&](int y, int rows, std::span<const float> values) {
+      for (int j = 0; j < rows; ++j) {
+        for (int i = 0; i < plane.width; ++i) {
+          const double expected = ref::noise(spec, samplePoint(params, i, y + j));
+          maxError = std::max(maxError, std::abs(double(values[std::size_t(j * plane.width + i)]) - expected));
+        }
+      }
+      rowsSeen += rows;
+      return okStatus();
+    });
+    ASSERT_TRUE(status.ok()) << status.error().message;
+    EXPECT_EQ(rowsSeen, plane.height);
+    EXPECT_LE(maxError, 1e-6) << presetName;
+    RecordProperty(std::string("max_error_") + presetName, std::to_string(maxError));
+    std::printf("%s 3D render 256x256: max |gpu - cpu| = %.3g\n", presetName, maxError);
+  }
+}
+
+TEST(Gpu, EveryVariantMatchesReferenceAtRandomPoints) {
+  const auto points = randomPoints(4096, 1e4, 11);
+  double worst[5] = {0, 0, 0, 0, 0};
+  for (Spec spec : allVariants()) {
+    for (std::uint32_t seed : {0u, 5u}) {
+      spec.seed = seed;
+      auto evaluator = Evaluator::create(vulkan(), spec);
+      ASSERT_TRUE(evaluator.ok()) << evaluator.error().message;
+      auto values = evaluator->evaluate(points);
+      ASSERT_TRUE(values.ok()) << values.error().message;
+      double maxError = 0;
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        maxError = std::max(maxError, std::abs(double((*values)[i]) - ref::noise(spec, points[i])));
+      }
+      EXPECT_LE(maxError, toleranceFor(spec.dim)) << canonicalName(spec);
+      worst[spec.dim] = std::max(worst[spec.dim], maxError);
+    }
+  }
+  for (int dim = 1; dim <= 4; ++dim) {
+    std::printf("dim %d: max |gpu - cpu| over all variants = %.3g (bound %.3g)\n", dim, worst[dim],
+                toleranceFor(dim));
+  }
+}
+
+TEST(Gpu, IntegerHashesAreBitExact) {
+  std::vector<ref::LatticePoint> cells = randomPoints(4096, 1e6, 12);
+  for (int x = -70; x <= 70; ++x) cells.push_back({glm::ivec4(x, -x, 2 * x, x * x), glm::dvec4(0.0)});
+  cells.push_back({glm::ivec4(2147483647, -2147483647 - 1, 0, 1), glm::dvec4(0.0)});
+  for (const HashInfo& hash : hashes()) {
+    for (int dim = 1; dim <= 4; ++dim) {
+      for (std::uint32_t seed : {0u, 1u, 300u, 4294967295u}) {
+        Spec spec;
+        spec.dim = dim;
+        spec.hash = hash.value;
+        spec.seed = seed;
+        auto probe = Evaluator::create(vulkan(), spec, ShaderForm::hashProbe);
+        ASSERT_TRUE(probe.ok()) << probe.error().message;
+        auto words = probe->evaluateWords(cells);
+        ASSERT_TRUE(words.ok()) << words.error().message;
+        int mismatches = 0;
+        for (std::size_t i = 0; i < cells.size(); ++i) {
+          glm::ivec4 cell = cells[i].cell;
+          for (int axis = dim; axis < 4; ++axis) cell[axis] = 0;
+          const std::uint32_t expected = ref::hash(spec, cell);
+          mismatches += (*words)[i] != expected;
+          ASSERT_LT(expected, hash.range);
+        }
+        EXPECT_EQ(mismatches, 0) << canonicalName(spec);
+      }
+    }
+  }
+}
+
+TEST(Gpu, ImprovedMatchesPerlinsPublishedValues) {
+  const Spec spec = specFromPreset(*findPreset("improved"), 3);
+  auto evaluator = Evaluator::create(vulkan(), spec);
+  ASSERT_TRUE(evaluator.ok()) << evaluator.error().message;
+  const std::vector<ref::LatticePoint> points{ref::splitPoint({3.14, 42, 7, 0}),
+                                              ref::splitPoint({-4.2, 10, 6, 0})};
+  auto values = evaluator->evaluate(points);
+  ASSERT_TRUE(values.ok());
+  EXPECT_NEAR((*values)[0], 0.13691995878400012, 1e-6);
+  EXPECT_NEAR((*values)[1], 0.14208000000000043, 1e-6);
+}
+
+TEST(Gpu, ZeroAtEveryLatticePoint) {
+  std::vector<ref::LatticePoint> lattice;
+  for (int i = -20; i <= 20; ++i) lattice.push_back({glm::ivec4(i, 3 - i, i * 7, -i), glm::dvec4(0.0)});
+  for (Spec spec : allVariants()) {
+    auto evaluator = Evaluator::create(vulkan(), spec);
+    ASSERT_TRUE(evaluator.ok());
+    auto values = evaluator->evaluate(lattice);
+    ASSERT_TRUE(values.ok());
+    for (float value : *values) ASSERT_EQ(value, 0.0f) << canonicalName(spec);
+  }
+}
+
+// noise_n(p) == noise_{n+1}(p, 0) on the GPU too, bit for bit.
+TEST(Gpu, SlicePropertyHoldsExactly) {
+  const auto points = randomPoints(10000, 1e4, 13);
+  for (const HashInfo& hash : hashes()) {
+    for (int n = 1; n + 1 <= hash.sliceMaxDim; ++n) {
+      for (std::uint32_t seed : {0u, 7u}) {
+        Spec lower;
+        lower.dim = n;
+        lower.hash = hash.value;
+        lower.seed = seed;
+        Spec higher = lower;
+        higher.dim = n + 1;
+        std::vector<ref::LatticePoint> sliced = points;
+        for (auto& point : sliced) {
+          for (int axis = n; axis < 4; ++axis) {
+            point.cell[axis] = 0;
+            point.frac[axis] = 0;
+          }
+        }
+        auto a = Evaluator::create(vulkan(), lower);
+        auto b = Evaluator::create(vulkan(), higher);
+        ASSERT_TRUE(a.ok() && b.ok());
+        auto va = a->evaluateWords(sliced);
+        auto vb = b->evaluateWords(sliced);
+        ASSERT_TRUE(va.ok() && vb.ok());
+        EXPECT_EQ(*va, *vb) << canonicalName(lower) << " vs " << canonicalName(higher);
+      }
+    }
+  }
+}
+
+TEST(Gpu, RepeatedRendersAreByteIdentical) {
+  auto renderer = Renderer::create(vulkan(), Spec{});
+  ASSERT_TRUE(renderer.ok());
+  Plane plane;
+  plane.width = 300;
+  plane.height = 200;
+  std::vector<float> first;
+  std::vector<float> second;
+  for (auto* out : {&first, &second}) {
+    ASSERT_TRUE(renderer
+                    ->render(plane,
+                             [&](int, int, std::span<const float> values) {
+                               out->insert(out->end(), values.begin(), values.end());
+                               return okStatus();
+                             })
+                    .ok());
+  }
+  ASSERT_EQ(first.size(), 300u * 200u);
+  EXPECT_EQ(std::memcmp(first.data(), second.data(), first.size() * sizeof(float)), 0);
+}
+
+}  // namespace
+}  // namespace noisegen

@@ -1,0 +1,113 @@
+// Template assembly and in-process compilation, for every registry variant.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "compile/compile.h"
+#include "gen/embedded_templates.h"
+#include "gen/generate.h"
+#include "spec/registry.h"
+
+namespace noisegen {
+namespace {
+
+TEST(Generate, EveryVariantCompilesAndValidates) {
+  int compiled = 0;
+  for (const Spec& spec : allVariants()) {
+    auto glsl = generateGlsl(spec, ShaderForm::shader);
+    ASSERT_TRUE(glsl.ok()) << canonicalName(spec) << ": " << glsl.error().message;
+    auto spirv = compileCompute(glsl->source, glsl->name);
+    ASSERT_TRUE(spirv.ok()) << canonicalName(spec) << ": " << spirv.error().message;
+    EXPECT_TRUE(validateSpirv(*spirv, TargetEnv::vulkan1_0).ok()) << canonicalName(spec);
+    ++compiled;
+  }
+  EXPECT_EQ(compiled, int(allVariants().size()));
+}
+
+TEST(Generate, HeaderNamesTheVariantAndTheCommand) {
+  Spec spec;
+  spec.seed = 9;
+  auto glsl = generateGlsl(spec, ShaderForm::shader);
+  ASSERT_TRUE(glsl.ok());
+  EXPECT_EQ(glsl->source.rfind("#version 450\n", 0), 0u);
+  EXPECT_NE(glsl->source.find("d3-corner-mod61-quintic-compute-s9"), std::string::npos);
+  EXPECT_NE(glsl->source.find("noisegen emit --spec d3-corner-mod61-quintic-compute-s9"),
+            std::string::npos);
+  EXPECT_NE(glsl->source.find("#define NG_SEED 9u"), std::string::npos);
+  EXPECT_NE(glsl->source.find("#line 1 \"templates/hash/mod61.glsl\""), std::string::npos);
+}
+
+TEST(Generate, ReadsOnlyTheTemplatesOfTheVariant) {
+  Spec spec;
+  spec.hash = Hash::pcg;
+  spec.gradient = Gradient::edge;
+  spec.dim = 2;
+  const auto names = templatesFor(spec, ShaderForm::shader);
+  EXPECT_NE(std::find(names.begin(), names.end(), "templates/hash/pcg.glsl"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "templates/gradient/edge.glsl"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "templates/noise/noise2.glsl"), names.end());
+  EXPECT_EQ(std::find(names.begin(), names.end(), "templates/hash/mod61.glsl"), names.end());
+}
+
+TEST(Generate, OutputIsByteIdenticalAcrossRuns) {
+  for (const Spec& spec : allVariants()) {
+    auto first = generateGlsl(spec, ShaderForm::shader);
+    auto second = generateGlsl(spec, ShaderForm::shader);
+    ASSERT_TRUE(first.ok() && second.ok());
+    EXPECT_EQ(first->source, second->source);
+    auto a = compileCompute(first->source, first->name, {TargetEnv::vulkan1_0, true});
+    auto b = compileCompute(second->source, second->name, {TargetEnv::vulkan1_0, true});
+    ASSERT_TRUE(a.ok() && b.ok());
+    EXPECT_EQ(a->words, b->words) << canonicalName(spec);
+    if (spec.dim == 3) break;  // the optimized compile is slow; one per dim is enough
+  }
+}
+
+TEST(Generate, UnsupportedVariantIsRefused) {
+  Spec spec;
+  spec.split = Split::factorized;
+  spec.hash = Hash::pcg;
+  auto glsl = generateGlsl(spec, ShaderForm::shader);
+  ASSERT_FALSE(glsl.ok());
+  EXPECT_EQ(glsl.error().kind, ErrorKind::usage);
+}
+
+// A compile error must name the template file and line, not "shader:340".
+TEST(Compile, ErrorsNameTheTemplateAndLine) {
+  const auto root = std::filesystem::path(testing::TempDir()) / "ng-broken-templates";
+  for (const EmbeddedFile& file : embeddedTemplates()) {
+    const auto path = root / file.name;
+    std::filesystem::create_directories(path.parent_path());
+    std::ofstream(path) << file.contents;
+  }
+  {
+    std::ofstream broken(root / "templates/hash/mod61.glsl", std::ios::app);
+    broken << "\nthis is not glsl;\n";
+  }
+  const auto lines = [&] {
+    std::ifstream in(root / "templates/hash/mod61.glsl");
+    int count = 0;
+    for (std::string line; std::getline(in, line);) ++count;
+    return count;
+  }();
+  auto glsl = generateGlsl(Spec{}, ShaderForm::shader, TemplateSource::directory(root));
+  ASSERT_TRUE(glsl.ok());
+  auto spirv = compileCompute(glsl->source, glsl->name);
+  ASSERT_FALSE(spirv.ok());
+  EXPECT_NE(spirv.error().message.find("templates/hash/mod61.glsl:" + std::to_string(lines)),
+            std::string::npos)
+      << spirv.error().message;
+}
+
+TEST(Templates, EveryListedTemplateIsEmbedded) {
+  EXPECT_GE(embeddedTemplates().size(), 13u);
+  for (const Spec& spec : allVariants()) {
+    for (const std::string& name : templatesFor(spec, ShaderForm::shader)) {
+      EXPECT_TRUE(TemplateSource::embedded().read(name).ok()) << name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace noisegen
