@@ -1,6 +1,7 @@
 add_executable(noisegen
   main.cpp
   common.cpp
+  compare_command.cpp
   eval_command.cpp
   list_command.cpp
   render_command.cpp)

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/common.h"
+#include "cli/compare_command.h"
 #include "cli/eval_command.h"
 #include "cli/list_command.h"
 #include "cli/render_command.h"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   registerRender(app, action);
   registerList(app, action);
   registerEval(app, action);
+  registerCompare(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,1 +1,6 @@
-# CLI tests
+# CLI tests (tests/cli/cli_test.cpp): run the built noisegen binary as a child
+# process and check its exit status, stderr and the files it writes, one small
+# case per option (glslc's test/option_*.py).
+noisegen_add_test(cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_test.cpp LABELS cli)
+target_compile_definitions(cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
+add_dependencies(cli_test noisegen)

@@ -8,6 +8,7 @@
 
 #include "gpu/vulkan_fixture.h"
 #include "ref/reference.h"
+#include "run/comparison.h"
 #include "run/evaluator.h"
 #include "run/renderer.h"
 #include "spec/registry.h"
@@ -206,6 +207,50 @@ TEST(Gpu, RepeatedRendersAreByteIdentical) {
   }
   ASSERT_EQ(first.size(), 300u * 200u);
   EXPECT_EQ(std::memcmp(first.data(), second.data(), first.size() * sizeof(float)), 0);
+}
+
+}  // namespace
+}  // namespace noisegen
+
+namespace noisegen {
+namespace {
+
+// The comparison figure's panels are the presets' renders, in registry order.
+TEST(Gpu, ComparisonFigureHoldsOnePanelPerPreset) {
+  ComparisonOptions options;
+  options.panel = 32;
+  auto figure = renderComparison(testing::vulkan(), options);
+  ASSERT_TRUE(figure.ok()) << figure.error().message;
+  ASSERT_EQ(figure->pixels.size(), std::size_t(figure->width) * std::size_t(figure->height));
+  const int labelHeight = 7 * 2 + 16;
+  EXPECT_EQ(figure->height, labelHeight + 32 + 8);
+  EXPECT_EQ(figure->width, 8 + 4 * (32 + 8));
+  Plane plane;
+  plane.width = plane.height = 32;
+  plane.origin = options.origin;
+  plane.scale = options.scale;
+  const PlaneParams params = planeParams(plane, 3);
+  for (std::size_t index = 0; index < presets().size(); ++index) {
+    const Spec spec = specFromPreset(presets()[index], 3);
+    const int left = 8 + int(index) * 40;
+    double maxError = 0;
+    for (int j = 0; j < 32; ++j) {
+      for (int i = 0; i < 32; ++i) {
+        const float value = figure->pixels[std::size_t(labelHeight + j) * std::size_t(figure->width) +
+                                           std::size_t(left + i)];
+        maxError = std::max(maxError, std::abs(double(value) - ref::noise(spec, samplePoint(params, i, j))));
+      }
+    }
+    EXPECT_LE(maxError, 1e-6) << presets()[index].name;
+    // The label strip holds white text on black.
+    bool ink = false;
+    for (int y = 0; y < labelHeight; ++y) {
+      for (int x = left; x < left + 32; ++x) {
+        ink |= figure->pixels[std::size_t(y) * std::size_t(figure->width) + std::size_t(x)] == 1.0f;
+      }
+    }
+    EXPECT_TRUE(ink) << presets()[index].name;
+  }
 }
 
 }  // namespace
