@@ -56,6 +56,7 @@ class Context {
 
   // Validation messages reported so far (0 without validation).
   int validationMessages() const;
+  bool validationEnabled() const { return validation_ != nullptr; }
 
  private:
   Context() = default;

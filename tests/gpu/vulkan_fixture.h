@@ -1,4 +1,6 @@
-// One Vulkan context (lavapipe by default) shared by a GPU test program.
+// One Vulkan context (lavapipe by default) shared by a GPU test program, with
+// the Khronos validation layer enabled: a program whose run drew any
+// validation message fails (ValidationEnvironment below).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -11,7 +13,9 @@ namespace noisegen::testing {
 
 inline const vk::Context& vulkan() {
   static std::unique_ptr<vk::Context> context = [] {
-    auto created = vk::Context::create({});
+    vk::ContextOptions options;
+    options.validation = true;
+    auto created = vk::Context::create(options);
     if (!created) {
       ADD_FAILURE() << created.error().message;
       std::abort();
@@ -20,5 +24,17 @@ inline const vk::Context& vulkan() {
   }();
   return *context;
 }
+
+// Fails the test program when the validation layer reported anything.
+class ValidationEnvironment : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    EXPECT_TRUE(vulkan().validationEnabled());
+    EXPECT_EQ(vulkan().validationMessages(), 0) << "see the messages printed above";
+  }
+};
+
+inline ::testing::Environment* const kValidationEnvironment =
+    ::testing::AddGlobalTestEnvironment(new ValidationEnvironment);
 
 }  // namespace noisegen::testing
