@@ -1,5 +1,7 @@
 add_executable(noisegen
   main.cpp
+  bench_command.cpp
+  emit_command.cpp
   common.cpp
   compare_command.cpp
   eval_command.cpp

@@ -5,8 +5,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/bench_command.h"
 #include "cli/common.h"
 #include "cli/compare_command.h"
+#include "cli/emit_command.h"
 #include "cli/eval_command.h"
 #include "cli/list_command.h"
 #include "cli/render_command.h"
@@ -21,6 +23,8 @@ int main(int argc, char** argv) {
   registerList(app, action);
   registerEval(app, action);
   registerCompare(app, action);
+  registerEmit(app, action);
+  registerBench(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

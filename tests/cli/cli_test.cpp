@@ -329,7 +329,7 @@ INSTANTIATE_TEST_SUITE_P(
                     std::pair<std::string, std::string>{"improved", "d3-edge-perm-quintic-compute"},
                     std::pair<std::string, std::string>{"corner", "d3-corner-perm-quintic-compute"},
                     std::pair<std::string, std::string>{"modified", "d3-corner-mod61-quintic-compute"}),
-    [](const auto& info) { return info.param.first; });
+    [](const auto& param_info) { return param_info.param.first; });
 
 TEST_F(CliTest, PresetsRenderDifferentImages) {
   const std::vector<float> original = renderNpy({"--size", "64x32", "--preset", "original"}, "o.npy");
@@ -359,7 +359,7 @@ TEST_P(CliDim, RendersDimension) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Dims, CliDim, testing::Values(1, 2, 3, 4),
-                         [](const auto& info) { return "d" + std::to_string(info.param); });
+                         [](const auto& param_info) { return "d" + std::to_string(param_info.param); });
 
 TEST_F(CliTest, SpecSelectsVariant) {
   const ProcessResult r = run({"render", "-o", "a.npy", "--size", "64x32", "--spec", "d2-edge-pcg-cubic-compute"});
@@ -413,7 +413,7 @@ TEST_P(CliLatticeRender, IntegerPixelsAreZero) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, CliLatticeRender, testing::ValuesIn(kPresetNames),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& param_info) { return param_info.param; });
 
 // Pixel (i, j) lies at origin + scale * (i, j): moving the origin one cell
 // along x moves the image 1 / scale pixels to the left, exactly.
@@ -530,7 +530,7 @@ TEST_P(CliBadUsage, ExitsTwoWithOneLineAndWritesNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Options, CliBadUsage, testing::ValuesIn(kBadCases),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& param_info) { return param_info.param.name; });
 
 TEST_F(CliTest, UsageErrorKeepsExistingFile) {
   write("keep.npy", "previous contents\n");
@@ -671,7 +671,7 @@ INSTANTIATE_TEST_SUITE_P(
                     BadPoints{"nan", "cpu", "0.5 nan 0.5\n", {"line 1", "nan"}},
                     BadPoints{"inf", "vulkan", "0.5 0.5 inf\n", {"line 1", "inf"}},
                     BadPoints{"out_of_range", "cpu", "1e999 0 0\n", {"line 1"}}),
-    [](const auto& info) { return info.param.name; });
+    [](const auto& param_info) { return param_info.param.name; });
 
 TEST_F(CliTest, EvalReadsInputFile) {
   write("points.txt", kPerlinPoints);
@@ -743,7 +743,7 @@ TEST_P(CliEvalLattice, IntegerPointsAreExactlyZero) {
 INSTANTIATE_TEST_SUITE_P(
     PresetsAndBackends, CliEvalLattice,
     testing::Combine(testing::ValuesIn(kPresetNames), testing::Values("cpu", "vulkan")),
-    [](const auto& info) { return std::get<0>(info.param) + "_" + std::get<1>(info.param); });
+    [](const auto& param_info) { return std::get<0>(param_info.param) + "_" + std::get<1>(param_info.param); });
 
 // --- list ------------------------------------------------------------------------
 
