@@ -85,7 +85,11 @@ Result<Spec> resolveSpec(const VariantOptions& options) {
   }
   spec.split = *split;
   spec.seed = options.seed;
-  NG_TRY(validate(spec));
+  const Status status = validate(spec);
+  if (!status) {
+    return usageError("--split " + options.split + ": " + status.error().message + " (variant " +
+                      canonicalName(spec) + ")");
+  }
   return spec;
 }
 

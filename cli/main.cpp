@@ -2,6 +2,7 @@
 // its own file; this file parses and maps CLI11's errors to one-line messages
 // with exit status 2.
 #include <cstdio>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -25,6 +26,19 @@ int main(int argc, char** argv) {
   registerCompare(app, action);
   registerEmit(app, action);
   registerBench(app, action);
+  // CLI11 reports an unknown command word only as "A subcommand is required".
+  const CLI::App& commands = app;
+  std::string known;
+  bool found = false;
+  for (const CLI::App* command : commands.get_subcommands([](const CLI::App*) { return true; })) {
+    known += (known.empty() ? "" : ", ") + command->get_name();
+    found |= argc > 1 && command->get_name() == argv[1];
+  }
+  if (argc > 1 && argv[1][0] != '-' && !found) {
+    std::fprintf(stderr, "noisegen: error: unknown command '%s' (commands: %s)\n", argv[1],
+                 known.c_str());
+    return kExitUsage;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

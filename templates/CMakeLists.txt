@@ -15,7 +15,8 @@ set(NOISEGEN_TEMPLATE_FILES
   noise/noise4.glsl
   main/render.comp
   main/eval.comp
-  main/hash_probe.comp)
+  main/hash_probe.comp
+  main/library.glsl)
 list(TRANSFORM NOISEGEN_TEMPLATE_FILES PREPEND "templates/" OUTPUT_VARIABLE template_names)
 list(TRANSFORM NOISEGEN_TEMPLATE_FILES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/" OUTPUT_VARIABLE template_paths)
 set(embedded "${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp")

@@ -6,9 +6,12 @@
 // 40x slower than `modified` and the compile of 4D variants take minutes
 // (measured in docs/architecture.md). A uniform buffer is the constant memory
 // of every GPU; the `table` split, by contrast, reads textures.
-// Needs: NG_TABLES_BINDING.
+// Declared only for variants that read a table (NG_USES_TABLES), so the
+// library form of e.g. modified noise needs no binding at all.
+// Needs: NG_USES_TABLES, NG_TABLES_SET, NG_TABLES_BINDING.
 
-layout(std140, set = 0, binding = NG_TABLES_BINDING) uniform NgTables {
+#if NG_USES_TABLES
+layout(std140, set = NG_TABLES_SET, binding = NG_TABLES_BINDING) uniform NgTables {
   uvec4 perm[64];     // perm[i] is component i % 4 of entry i / 4
   vec4 sphere[256];   // the pinned sphere gradients of this dimension
 } ng_tables;
@@ -16,3 +19,4 @@ layout(std140, set = 0, binding = NG_TABLES_BINDING) uniform NgTables {
 uint ng_table_perm(uint i) { return ng_tables.perm[(i & 255u) >> 2u][i & 3u]; }
 
 vec4 ng_table_sphere(uint i) { return ng_tables.sphere[i & 255u]; }
+#endif

@@ -1,3 +1,4 @@
 target_sources(noisegen_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/template_source.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/generate.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/generate.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/metadata.cpp)

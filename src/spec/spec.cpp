@@ -94,12 +94,12 @@ Result<Spec> parseSpec(std::string_view name) {
                         "': seed suffix must be s1 to s4294967295 (seed 0 has no suffix)");
     }
   }
-  NG_TRY(validate(spec));
+  const Status status = validate(spec);
+  if (!status) return usageError("--spec '" + shown + "': " + status.error().message);
   return spec;
 }
 
 Status validate(const Spec& spec) {
-  const std::string name = canonicalName(spec);
   if (spec.dim < kMinDim || spec.dim > kMaxDim) {
     return usageError("--dim " + std::to_string(spec.dim) + ": dimension must be 1 to 4");
   }
@@ -108,28 +108,27 @@ Status validate(const Spec& spec) {
       return okStatus();
     case Split::table:
       if (spec.hash != Hash::perm) {
-        return usageError(name + ": split 'table' reads permutation tables and needs hash 'perm'");
+        return usageError("split 'table' reads permutation tables and needs hash 'perm'");
       }
       break;
     case Split::texture:
       if (spec.dim > 2) {
-        return usageError(name + ": split 'texture' bakes 1D/2D noise and needs dim 1 or 2");
+        return usageError("split 'texture' bakes 1D/2D noise and needs dim 1 or 2");
       }
       break;
     case Split::factorized:
       if (spec.dim < 3) {
-        return usageError(name + ": split 'factorized' applies to dim 3 and 4");
+        return usageError("split 'factorized' applies to dim 3 and 4");
       }
       if (!info(spec.hash).nested) {
-        return usageError(name +
-                          ": split 'factorized' needs a nested hash (mod61 or mod289); '" +
+        return usageError("split 'factorized' needs a nested hash (mod61 or mod289); '" +
                           std::string(info(spec.hash).name) + "' is not nested");
       }
       break;
   }
   // Supported in principle (design.md section 4) but not built yet: refuse
   // rather than render something else under this name.
-  return usageError(name + ": split '" + std::string(info(spec.split).name) +
+  return usageError("split '" + std::string(info(spec.split).name) +
                     "' is not implemented yet; use 'compute'");
 }
 

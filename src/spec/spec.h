@@ -34,7 +34,8 @@ std::string canonicalName(const Spec& spec);
 // Parses a canonical name back exactly; the error names what was wrong.
 Result<Spec> parseSpec(std::string_view name);
 
-// Checks that the combination is supported; the error says why not.
+// Checks that the combination is supported; the error says why not (callers
+// prefix the option it came from).
 Status validate(const Spec& spec);
 
 }  // namespace noisegen

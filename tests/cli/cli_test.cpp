@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -519,6 +520,15 @@ const std::vector<BadCase> kBadCases = {
     {"list_bogus", {"list", "bogus"}, {"bogus"}},
 };
 
+std::string joined(const std::vector<std::string>& args) {
+  std::string out;
+  for (const std::string& arg : args) out += (out.empty() ? "" : " ") + arg;
+  return out;
+}
+
+// gtest prints a failing parameter with this, instead of its bytes.
+void PrintTo(const BadCase& bad, std::ostream* os) { *os << "noisegen " << joined(bad.args); }
+
 class CliBadUsage : public CliTest, public testing::WithParamInterface<BadCase> {};
 
 TEST_P(CliBadUsage, ExitsTwoWithOneLineAndWritesNothing) {
@@ -650,6 +660,10 @@ struct BadPoints {
   std::string input;
   std::vector<std::string> mentions;
 };
+
+void PrintTo(const BadPoints& bad, std::ostream* os) {
+  *os << "eval --backend " << bad.backend << " with stdin '" << bad.input << "'";
+}
 
 class CliEvalBadPoints : public CliTest, public testing::WithParamInterface<BadPoints> {};
 

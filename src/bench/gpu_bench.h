@@ -1,0 +1,51 @@
+// Times variants on a Vulkan device: a registry variant through Renderer, or a
+// user's GLSL function `float NAME(vecN p)` wrapped in the same render main.
+// Each is built once, run `warmup` times untimed (lavapipe compiles the
+// pipeline's code at its first dispatch), then `repeat` times, each run's GPU
+// time read from the dispatcher's timestamp queries.
+#pragma once
+
+#include <string>
+
+#include "bench/report.h"
+#include "compile/compile.h"
+#include "run/plane.h"
+#include "spec/spec.h"
+#include "util/result.h"
+#include "vk/context.h"
+
+namespace noisegen::bench {
+
+struct BenchOptions {
+  int width = 2048;
+  int height = 2048;
+  int warmup = 1;
+  int repeat = 5;
+  CompileOptions compile;
+};
+
+// The plane every row samples, GPU and CPU alike: the render defaults (origin
+// (0, 0, 0.5, 0.5), 1/64 lattice unit per pixel), so 3D rows are the slice z = 0.5.
+Plane benchPlane(const BenchOptions& options);
+
+// Generates, compiles and times one registry variant.
+Result<Row> benchVariant(const vk::Context& context, const Spec& spec, const BenchOptions& options);
+
+struct CustomFunction {
+  std::string source;      // GLSL defining `float <entry>(vecN p)` (a #version line is ignored)
+  std::string sourceName;  // names the source in compile errors, e.g. the file path
+  std::string entry;
+  int dim = 3;
+};
+
+// The compute shader around a custom function: the push-constant block and
+// output binding 0 of templates/main/render.comp, and a main that passes the
+// entry one float position, vec(originCell) + originFrac + stepX * i + stepY * j.
+// A bad entry name or dimension is a usage error naming --entry or --dim.
+Result<std::string> generateCustomGlsl(const CustomFunction& function);
+
+// Compiles and times a custom function; its row is named "custom:<entry>".
+Result<Row> benchCustom(const vk::Context& context, const CustomFunction& function,
+                        const BenchOptions& options);
+
+}  // namespace noisegen::bench

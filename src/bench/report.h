@@ -1,0 +1,80 @@
+// What `noisegen bench` measured, and the three ways it is written out: an
+// aligned table for people, JSON for scripts (bench/plot.py), CSV for
+// spreadsheets. Every format carries the machine it was measured on.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace noisegen::bench {
+
+struct Stats {
+  double median = 0;
+  double min = 0;
+  double max = 0;
+};
+
+// Median (mean of the middle two for an even count), min and max; all 0 for
+// an empty list.
+Stats summarize(std::span<const double> values);
+
+enum class Backend { gpu, cpu };
+
+// One line of the table: a registry variant, a custom GLSL function or a CPU peer.
+struct Row {
+  std::string name;  // canonical name, "custom:NAME" or "cpu:stb_perlin (1 thread)"
+  Backend backend = Backend::gpu;
+  int dim = 3;
+  int threads = 0;  // CPU rows: worker threads; GPU rows: 0
+  // GPU rows: template assembly plus glslang, and shader module plus pipeline
+  // creation (lavapipe compiles the pipeline's code at the first dispatch,
+  // which the warm-up absorbs).
+  double generateCompileMs = 0;
+  double pipelineMs = 0;
+  // "timestamps" (Vulkan timestamp queries around each dispatch) or "wall"
+  // (steady clock: CPU rows, and devices without timestamps).
+  std::string timer = "timestamps";
+  std::vector<double> runMs;  // one entry per timed repeat, in run order
+  Stats timeMs;               // summary of runMs
+  Stats samplesPerSecond;     // summary of samples / runMs
+  std::optional<double> checksum;  // CPU rows: sum of every value written
+};
+
+// Fills timeMs and samplesPerSecond from runMs.
+void summarizeRow(Row& row, double samples);
+
+struct Report {
+  std::string noisegenVersion;
+  std::string deviceName;
+  std::string driverName;
+  std::string driverInfo;
+  std::string deviceType;
+  std::string apiVersion;        // "1.3.230"
+  std::optional<int> lpNumThreads;  // LP_NUM_THREADS when set to a number
+  int hardwareThreads = 0;
+  int width = 0;
+  int height = 0;
+  int warmup = 0;
+  int repeat = 0;
+  bool optimize = false;
+  std::vector<Row> rows;
+};
+
+// The table printed on stdout: a few header lines naming the machine, then one
+// aligned row per measurement, M samples/s as median, min and max.
+std::string formatTable(const Report& report);
+
+// JSON with keys noisegen_version, device{name, driver_name, driver_info,
+// type, api_version}, host{hardware_threads, lp_num_threads}, size{width,
+// height}, warmup, repeat, optimize, rows[{name, backend, dim, threads,
+// timer, generate_compile_ms, pipeline_ms, time_ms{median, min, max, runs},
+// samples_per_second{median, min, max}, checksum}].
+std::string toJson(const Report& report);
+
+// One header line, then one line per row; the machine's fields are repeated
+// on every line so each line stands alone. Fields are quoted per RFC 4180.
+std::string toCsv(const Report& report);
+
+}  // namespace noisegen::bench

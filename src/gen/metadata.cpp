@@ -1,0 +1,86 @@
+#include "gen/metadata.h"
+
+#include <nlohmann/json.hpp>
+
+#include "spec/registry.h"
+
+namespace noisegen {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json binding(int set, int number, const char* kind, const char* block, const std::string& content) {
+  return Json{{"set", set}, {"binding", number}, {"kind", kind}, {"block", block},
+              {"content", content}};
+}
+
+Json tablesBinding(const GlslOptions& options) {
+  const int number = options.tablesBinding >= 0 ? options.tablesBinding : tablesBinding(options.form);
+  Json entry = binding(options.tablesSet, number, "uniform_buffer", "NgTables",
+                       "noise tables: uvec4 perm[64] (Perlin's permutation, entry i in "
+                       "component i % 4 of perm[i / 4]) then vec4 sphere[256] (the sphere "
+                       "gradients of this dimension), std140, 5120 bytes");
+  entry["bytes"] = 5120;
+  return entry;
+}
+
+Json pushConstant(const char* name, int offset, const char* type) {
+  return Json{{"name", name}, {"offset", offset}, {"type", type}};
+}
+
+}  // namespace
+
+std::string targetEnvName(TargetEnv target) {
+  switch (target) {
+    case TargetEnv::vulkan1_0:
+      return "vulkan1.0";
+    case TargetEnv::vulkan1_1:
+      return "vulkan1.1";
+    case TargetEnv::vulkan1_2:
+      return "vulkan1.2";
+    case TargetEnv::vulkan1_3:
+      break;
+  }
+  return "vulkan1.3";
+}
+
+std::string bindingMetadata(const Spec& spec, const GlslOptions& options, TargetEnv target) {
+  const HashInfo& hash = info(spec.hash);
+  Json out;
+  out["noisegen_version"] = NOISEGEN_VERSION;
+  out["variant"] = canonicalName(spec);
+  out["dim"] = spec.dim;
+  out["period"] = hash.period > 0 ? Json(hash.period) : Json(nullptr);
+  out["value_range"] = "[-" + std::to_string(spec.dim) + ", " + std::to_string(spec.dim) +
+                       "] bound for corner gradients; see docs/variants.md";
+  Json bindings = Json::array();
+  if (options.form == ShaderForm::library) {
+    out["form"] = "library";
+    const std::string entry = options.prefix + "noise" + std::to_string(spec.dim);
+    out["functions"] = Json::array({entry, entry + "_cell"});
+  } else {
+    out["form"] = "shader";
+    out["target_env"] = targetEnvName(target);
+    out["entry_point"] = "main";
+    out["local_size"] = Json::array({kLocalSizeX, kLocalSizeY, 1});
+    bindings.push_back(binding(0, 0, "storage_buffer", "NgOutput",
+                               "output: one float per pixel, row-major, width floats per row"));
+    out["push_constants"] = Json::array({
+        pushConstant("originCell", 0, "ivec4"),
+        pushConstant("originFrac", 16, "vec4"),
+        pushConstant("stepX", 32, "vec4"),
+        pushConstant("stepY", 48, "vec4"),
+        pushConstant("width", 64, "uint"),
+        pushConstant("rows", 68, "uint"),
+        pushConstant("firstRow", 72, "uint"),
+    });
+    out["push_constant_bytes"] = 76;
+    out["dispatch"] = "ceil(width / 16) x ceil(rows / 16) workgroups; pixel (i, j) samples "
+                      "originCell + originFrac + i * stepX + (j + firstRow) * stepY";
+  }
+  if (usesTables(spec)) bindings.push_back(tablesBinding(options));
+  out["descriptor_bindings"] = bindings;
+  return out.dump(2) + "\n";
+}
+
+}  // namespace noisegen
