@@ -51,3 +51,23 @@ if(NOISEGEN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Installation and the CMake package (find_package(noisegen CONFIG)).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(NOISEGEN_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/noisegen")
+set(NOISEGEN_INSTALL_DATADIR "${CMAKE_INSTALL_DATADIR}/noisegen")
+install(TARGETS noisegen EXPORT noisegenTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT noisegenTargets NAMESPACE noisegen:: DESTINATION ${NOISEGEN_INSTALL_CMAKEDIR})
+install(DIRECTORY templates/ DESTINATION ${NOISEGEN_INSTALL_DATADIR}/templates
+        FILES_MATCHING PATTERN "*.glsl" PATTERN "*.comp")
+configure_package_config_file(cmake/noisegenConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/noisegenConfig.cmake
+  INSTALL_DESTINATION ${NOISEGEN_INSTALL_CMAKEDIR}
+  PATH_VARS NOISEGEN_INSTALL_DATADIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/noisegenConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/noisegenConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/noisegenConfigVersion.cmake
+              cmake/noisegenAddShader.cmake
+        DESTINATION ${NOISEGEN_INSTALL_CMAKEDIR})

@@ -3,6 +3,7 @@
 // with exit status 2.
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -39,8 +40,14 @@ int main(int argc, char** argv) {
                  known.c_str());
     return kExitUsage;
   }
+  // glslc's -MD / -MF spellings; CLI11 allows one-letter single-dash names only.
+  std::vector<std::string> arguments;
+  for (int i = argc - 1; i >= 1; --i) {
+    const std::string argument = argv[i];
+    arguments.push_back(argument == "-MD" || argument == "-MF" ? "-" + argument : argument);
+  }
   try {
-    app.parse(argc, argv);
+    app.parse(arguments);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

@@ -57,8 +57,11 @@ std::string cHeader(const SpirvModule& module, std::string_view name, std::strin
   return out;
 }
 
-std::string makeDepfile(std::string_view target, const std::vector<std::string>& dependencies) {
-  std::string out = escapeMakePath(target) + ":";
+std::string makeDepfile(const std::vector<std::string>& targets,
+                        const std::vector<std::string>& dependencies) {
+  std::string out;
+  for (const std::string& target : targets) out += (out.empty() ? "" : " ") + escapeMakePath(target);
+  out += ":";
   for (const std::string& dependency : dependencies) out += " \\\n  " + escapeMakePath(dependency);
   out += "\n";
   for (const std::string& dependency : dependencies) out += "\n" + escapeMakePath(dependency) + ":\n";

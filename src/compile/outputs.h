@@ -20,9 +20,10 @@ bool isCIdentifier(std::string_view name);
 // `static const uint32_t NAME_size` (bytes). `comment` heads the file.
 std::string cHeader(const SpirvModule& module, std::string_view name, std::string_view comment);
 
-// "target: dep1 dep2\n" in make syntax (spaces, '#' and '$' escaped), which
+// "target1 target2: dep1 dep2\n" in make syntax (spaces, '#' and '$' escaped), which
 // CMake's DEPFILE and Ninja's deps = gcc read. Each dependency also gets an
 // empty rule, as gcc -MP writes, so deleting one does not break the build.
-std::string makeDepfile(std::string_view target, const std::vector<std::string>& dependencies);
+std::string makeDepfile(const std::vector<std::string>& targets,
+                        const std::vector<std::string>& dependencies);
 
 }  // namespace noisegen

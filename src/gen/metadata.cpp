@@ -51,8 +51,9 @@ std::string bindingMetadata(const Spec& spec, const GlslOptions& options, Target
   out["variant"] = canonicalName(spec);
   out["dim"] = spec.dim;
   out["period"] = hash.period > 0 ? Json(hash.period) : Json(nullptr);
-  out["value_range"] = "[-" + std::to_string(spec.dim) + ", " + std::to_string(spec.dim) +
-                       "] bound for corner gradients; see docs/variants.md";
+  // |noise| <= dim with corner gradients (docs/variants.md); other sets have
+  // no closed-form bound and are omitted rather than guessed.
+  if (spec.gradient == Gradient::corner) out["abs_bound"] = spec.dim;
   Json bindings = Json::array();
   if (options.form == ShaderForm::library) {
     out["form"] = "library";

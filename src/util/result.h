@@ -50,9 +50,14 @@ inline Status okStatus() { return Ok{}; }
 
 }  // namespace noisegen
 
-// Propagate an error from an expression returning Result<...>.
-#define NG_TRY(expr)                          \
+// Propagate an error from an expression returning Result<...>. The local's
+// name is unique per use, so NG_TRY nests (e.g. inside a lambda passed to a
+// call wrapped in NG_TRY) without shadowing.
+#define NG_TRY_CONCAT_INNER(a, b) a##b
+#define NG_TRY_CONCAT(a, b) NG_TRY_CONCAT_INNER(a, b)
+#define NG_TRY_IMPL(expr, name)               \
   do {                                        \
-    auto ng_try_result_ = (expr);             \
-    if (!ng_try_result_) return ng_try_result_.error(); \
+    auto name = (expr);                       \
+    if (!name) return name.error();           \
   } while (0)
+#define NG_TRY(expr) NG_TRY_IMPL(expr, NG_TRY_CONCAT(ng_try_result_, __COUNTER__))

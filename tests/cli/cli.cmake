@@ -4,3 +4,9 @@
 noisegen_add_test(cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cli_test.cpp LABELS cli)
 target_compile_definitions(cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
 add_dependencies(cli_test noisegen)
+
+noisegen_add_test(emit_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/emit_test.cpp LABELS cli)
+target_compile_definitions(emit_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>"
+                                              NOISEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(emit_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(emit_test noisegen)
