@@ -1,5 +1,6 @@
 add_executable(noisegen
   main.cpp
+  progress.cpp
   bench_command.cpp
   emit_command.cpp
   common.cpp

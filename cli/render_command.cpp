@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <memory>
 
+#include <glm/common.hpp>
+
+#include "cli/progress.h"
 #include "io/image_writer.h"
 #include "run/renderer.h"
 #include "vk/context.h"
@@ -20,6 +23,8 @@ struct RenderOptions {
   std::string size = "512x512";
   std::string origin = "0,0,0.5,0.5";
   std::string scale = "0.015625";
+  std::string region;
+  std::int64_t maxPixels = std::int64_t{1} << 30;
   std::vector<std::string> outputs;
   std::string device;
   bool optimize = false;
@@ -33,12 +38,35 @@ Result<Plane> resolvePlane(const RenderOptions& options) {
   if (!origin) return origin.error();
   auto scale = parseFinite(options.scale, "--scale", true);
   if (!scale) return scale.error();
+  if (options.maxPixels < 1) return usageError("--max-pixels must be at least 1");
   Plane plane;
   plane.width = size->x;
   plane.height = size->y;
   plane.origin = *origin;
   plane.scale = *scale;
-  const double extent = *scale * double(std::max(plane.width, plane.height));
+  if (!options.region.empty()) {
+    // x0,y0,w,h inside the --size image.
+    auto region = parseVector(options.region, "--region");
+    if (!region) return region.error();
+    const glm::dvec4 r = *region;
+    const bool integral = r == glm::floor(r);
+    if (!integral || r.x < 0 || r.y < 0 || r.z < 1 || r.w < 1 || r.x + r.z > plane.width ||
+        r.y + r.w > plane.height) {
+      return usageError("--region '" + options.region +
+                        "': expected x0,y0,w,h, whole numbers, inside the --size image (" +
+                        options.size + ")");
+    }
+    plane.regionX = static_cast<int>(r.x);
+    plane.regionY = static_cast<int>(r.y);
+    plane.width = static_cast<int>(r.z);
+    plane.height = static_cast<int>(r.w);
+  }
+  const std::int64_t pixels = std::int64_t{plane.width} * plane.height;
+  if (pixels > options.maxPixels) {
+    return usageError("--size " + options.size + ": " + std::to_string(pixels) +
+                      " pixels exceeds the limit --max-pixels " + std::to_string(options.maxPixels));
+  }
+  const double extent = *scale * double(std::max(size->x, size->y));
   for (int axis = 0; axis < 4; ++axis) {
     if (std::abs(plane.origin[axis]) + extent > kMaxCoordinate) {
       return usageError("--origin/--scale: the plane must stay within +-1e9 lattice units");
@@ -73,8 +101,10 @@ int runRender(const RenderOptions& options) {
     if (!writer) return reportError(writer.error());
     writers.push_back(std::move(*writer));
   }
+  Progress progress("render", "rows", plane->height, double(plane->width));
   const Status rendered = renderer->render(*plane, [&](int y, int rows, std::span<const float> values) -> Status {
     for (auto& writer : writers) NG_TRY(writer->writeRows(y, rows, values.data()));
+    progress.update(y + rows);
     return okStatus();
   });
   if (!rendered) return reportError(rendered.error());
@@ -110,6 +140,12 @@ void registerRender(CLI::App& app, Action& action) {
                       "the dimension are ignored")
       ->capture_default_str();
   command->add_option("--scale", options->scale, "Lattice units per pixel (> 0)")
+      ->capture_default_str();
+  command->add_option("--region", options->region,
+                      "Render only x0,y0,w,h of the --size image; tiles from separate runs "
+                      "assemble bit for bit into the full image");
+  command->add_option("--max-pixels", options->maxPixels,
+                      "Refuse renders of more pixels than this, before allocating anything")
       ->capture_default_str();
   command->add_option("-o,--output", options->outputs, "Output file: .exr (float32, channel Y), "
                       ".png (8-bit, [-1,1] -> [0,255]) or .npy (float32); repeatable")

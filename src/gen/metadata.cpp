@@ -74,10 +74,11 @@ std::string bindingMetadata(const Spec& spec, const GlslOptions& options, Target
         pushConstant("width", 64, "uint"),
         pushConstant("rows", 68, "uint"),
         pushConstant("firstRow", 72, "uint"),
+        pushConstant("firstColumn", 76, "uint"),
     });
-    out["push_constant_bytes"] = 76;
+    out["push_constant_bytes"] = 80;
     out["dispatch"] = "ceil(width / 16) x ceil(rows / 16) workgroups; pixel (i, j) samples "
-                      "originCell + originFrac + i * stepX + (j + firstRow) * stepY";
+                      "originCell + originFrac + (i + firstColumn) * stepX + (j + firstRow) * stepY";
   }
   if (usesTables(spec)) bindings.push_back(tablesBinding(options));
   out["descriptor_bindings"] = bindings;

@@ -15,13 +15,15 @@ PlaneParams planeParams(const Plane& plane, int dim) {
   if (dim >= 2) params.stepY.y = static_cast<float>(plane.scale);
   params.width = static_cast<std::uint32_t>(plane.width);
   params.rows = static_cast<std::uint32_t>(plane.height);
+  params.firstColumn = static_cast<std::uint32_t>(plane.regionX);
+  params.firstRow = static_cast<std::uint32_t>(plane.regionY);
   return params;
 }
 
 ref::LatticePoint samplePoint(const PlaneParams& params, int i, int j) {
   ref::LatticePoint point;
-  const float fi = static_cast<float>(i);
-  const float fj = static_cast<float>(j);
+  const float fi = static_cast<float>(static_cast<std::uint32_t>(i) + params.firstColumn);
+  const float fj = static_cast<float>(static_cast<std::uint32_t>(j) + params.firstRow);
   for (int axis = 0; axis < 4; ++axis) {
     // Same operation order as render.comp: originFrac + stepX * i + stepY * j.
     const float p = params.originFrac[axis] + params.stepX[axis] * fi + params.stepY[axis] * fj;

@@ -22,6 +22,11 @@ struct Plane {
   int height = 512;
   glm::dvec4 origin{0.0};
   double scale = 1.0 / 64.0;  // lattice units per pixel
+  // A region of a larger image: output pixel (i, j) is pixel
+  // (regionX + i, regionY + j) of the full image, computed with exactly the
+  // same arithmetic, so separately rendered tiles assemble bit for bit.
+  int regionX = 0;
+  int regionY = 0;
 };
 
 // What the shader receives (std430 push-constant layout of NgRenderParams).
@@ -33,12 +38,14 @@ struct PlaneParams {
   std::uint32_t width = 0;
   std::uint32_t rows = 0;
   std::uint32_t firstRow = 0;
+  std::uint32_t firstColumn = 0;
 };
 
 // Components at index >= dim are zeroed: they do not exist for the variant.
 PlaneParams planeParams(const Plane& plane, int dim);
 
-// The lattice point of pixel (i, j), computed as the shader computes it.
+// The lattice point of pixel (i, j), computed as the shader computes it
+// (i and j relative to firstColumn and firstRow).
 ref::LatticePoint samplePoint(const PlaneParams& params, int i, int j);
 
 }  // namespace noisegen

@@ -78,7 +78,7 @@ Status Renderer::render(const Plane& plane, const BandSink& sink) {
   for (int y = 0; y < plane.height; y += rowsPerBand) {
     const int rows = std::min(rowsPerBand, plane.height - y);
     params.rows = static_cast<std::uint32_t>(rows);
-    params.firstRow = static_cast<std::uint32_t>(y);
+    params.firstRow = static_cast<std::uint32_t>(plane.regionY + y);
     std::byte push[sizeof(PlaneParams)];
     std::memcpy(push, &params, sizeof params);
     const auto start = Clock::now();

@@ -10,3 +10,6 @@ target_compile_definitions(emit_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:nois
                                               NOISEGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(emit_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(emit_test noisegen)
+
+add_test(NAME reliability COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/reliability_test.sh $<TARGET_FILE:noisegen>)
+set_tests_properties(reliability PROPERTIES LABELS cli TIMEOUT 300)

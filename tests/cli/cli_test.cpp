@@ -695,3 +695,53 @@ TEST_F(CliTest, NoDriverUsageErrorStillExitsTwo) {
 
 }  // namespace
 }  // namespace noisegen::test
+
+namespace noisegen::test {
+namespace {
+
+// Tiles rendered by separate runs assemble into exactly the full image.
+TEST_F(CliTest, RegionTilesAssembleIntoTheFullImageBitForBit) {
+  const std::vector<std::string> common{"--size", "200x120", "--scale", "0.0173", "--origin",
+                                        "-3.7,2.2,0.5"};
+  const std::vector<float> full = renderNpy(common, "full.npy");
+  ASSERT_EQ(full.size(), 200u * 120u);
+  std::vector<float> assembled(full.size(), -9.0f);
+  const int tiles[4][4] = {{0, 0, 120, 50}, {120, 0, 80, 50}, {0, 50, 120, 70}, {120, 50, 80, 70}};
+  for (const auto& tile : tiles) {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), {"--region", std::to_string(tile[0]) + "," + std::to_string(tile[1]) + "," +
+                                             std::to_string(tile[2]) + "," + std::to_string(tile[3])});
+    const std::vector<float> part = renderNpy(args, "tile.npy");
+    ASSERT_EQ(part.size(), std::size_t(tile[2] * tile[3]));
+    for (int j = 0; j < tile[3]; ++j) {
+      for (int i = 0; i < tile[2]; ++i) {
+        assembled[std::size_t((tile[1] + j) * 200 + tile[0] + i)] = part[std::size_t(j * tile[2] + i)];
+      }
+    }
+  }
+  EXPECT_EQ(std::memcmp(assembled.data(), full.data(), full.size() * sizeof(float)), 0);
+}
+
+class CliBadRegion : public CliTest, public testing::WithParamInterface<std::string> {};
+
+TEST_P(CliBadRegion, IsRefused) {
+  const auto r = run({"render", "--size", "64x32", "--region", GetParam(), "-o", "a.npy"});
+  EXPECT_EQ(r.exitStatus, 2) << describe(r);
+  expectOneErrorLine(r, {"--region"});
+  EXPECT_EQ(workEntries().size(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, CliBadRegion,
+                         testing::Values("0,0,65,32", "0,0,64,33", "-1,0,10,10", "1.5,0,10,10",
+                                         "0,0,0,10", "0,0,10", "a,b,c,d", "10,10,60,10"));
+
+TEST_F(CliTest, MaxPixelsRefusesBeforeAllocating) {
+  const auto r = run({"render", "--size", "1000x1000", "--max-pixels", "999999", "-o", "a.npy"});
+  EXPECT_EQ(r.exitStatus, 2) << describe(r);
+  expectOneErrorLine(r, {"--max-pixels 999999", "1000000"});
+  EXPECT_EQ(workEntries().size(), 0u);
+  EXPECT_EQ(run({"render", "--size", "1000x1000", "--max-pixels", "1000000", "-o", "a.npy"}).exitStatus, 0);
+}
+
+}  // namespace
+}  // namespace noisegen::test

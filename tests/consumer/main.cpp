@@ -28,7 +28,7 @@ struct Params {
   float originFrac[4];
   float stepX[4];
   float stepY[4];
-  unsigned width, rows, firstRow;
+  unsigned width, rows, firstRow, firstColumn;
 };
 
 struct Vulkan {
@@ -192,7 +192,7 @@ void print(const char* label, const std::vector<float>& values, const Params& pa
 
 int main() {
   Vulkan vk = open();
-  Params params{{-3, 2, 0, 0}, {0.25f, 0.5f, 0.5f, 0.0f}, {0.125f, 0, 0, 0}, {0, 0.125f, 0, 0}, 32, 16, 0};
+  Params params{{-3, 2, 0, 0}, {0.25f, 0.5f, 0.5f, 0.0f}, {0.125f, 0, 0, 0}, {0, 0.125f, 0, 0}, 32, 16, 0, 0};
 
   std::ifstream file(MODIFIED3_SPV, std::ios::binary);
   std::vector<char> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());

@@ -1,0 +1,34 @@
+#include "cli/progress.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace noisegen::cli {
+
+Progress::Progress(std::string what, std::string unit, std::int64_t total, double itemsPerUnit)
+    : what_(std::move(what)),
+      unit_(std::move(unit)),
+      total_(total),
+      itemsPerUnit_(itemsPerUnit),
+      visible_(isatty(STDERR_FILENO) == 1),
+      start_(std::chrono::steady_clock::now()) {}
+
+Progress::~Progress() {
+  if (printed_) std::fputc('\n', stderr);
+}
+
+void Progress::update(std::int64_t done) {
+  if (!visible_ || total_ <= 0) return;
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double rate = seconds > 0 ? double(done) / seconds : 0;
+  const double left = rate > 0 ? double(total_ - done) / rate : 0;
+  std::fprintf(stderr, "\rnoisegen: %s %lld/%lld %s (%d%%), %.1f M/s, %.1f s left   ", what_.c_str(),
+               static_cast<long long>(done), static_cast<long long>(total_), unit_.c_str(),
+               static_cast<int>(100 * done / total_), rate * itemsPerUnit_ * 1e-6, left);
+  std::fflush(stderr);
+  printed_ = true;
+}
+
+}  // namespace noisegen::cli
