@@ -745,3 +745,43 @@ TEST_F(CliTest, MaxPixelsRefusesBeforeAllocating) {
 
 }  // namespace
 }  // namespace noisegen::test
+
+namespace noisegen::test {
+namespace {
+
+TEST_F(CliTest, CompareWritesTheFigure) {
+  const auto r = run({"compare", "--panel", "32", "-o", "c.png"});
+  ASSERT_EQ(r.exitStatus, 0) << describe(r);
+  EXPECT_TRUE(contains(r.out, "original, improved, corner, modified"));
+  const std::string png = read("c.png");
+  ASSERT_GE(png.size(), 24u);
+  EXPECT_EQ(png.compare(0, 8, "\x89PNG\r\n\x1a\n"), 0);
+  EXPECT_EQ(bigEndian32(png, 16), 8u + 4u * (32u + 8u));  // width
+}
+
+class CliBadCompare : public CliTest,
+                      public testing::WithParamInterface<std::pair<std::vector<std::string>, std::string>> {};
+
+TEST_P(CliBadCompare, IsRefused) {
+  std::vector<std::string> args{"compare"};
+  args.insert(args.end(), GetParam().first.begin(), GetParam().first.end());
+  const auto r = run(args);
+  EXPECT_EQ(r.exitStatus, 2) << describe(r);
+  expectOneErrorLine(r, {GetParam().second});
+  EXPECT_EQ(workEntries().size(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliBadCompare,
+    testing::Values(std::make_pair(std::vector<std::string>{}, std::string("--output")),
+                    std::make_pair(std::vector<std::string>{"-o", "c.txt"}, std::string("-o")),
+                    std::make_pair(std::vector<std::string>{"--panel", "8", "-o", "c.png"}, std::string("--panel")),
+                    std::make_pair(std::vector<std::string>{"--panel", "5000", "-o", "c.png"}, std::string("--panel")),
+                    std::make_pair(std::vector<std::string>{"--panel", "x", "-o", "c.png"}, std::string("--panel")),
+                    std::make_pair(std::vector<std::string>{"--scale", "0", "-o", "c.png"}, std::string("--scale")),
+                    std::make_pair(std::vector<std::string>{"--scale", "nan", "-o", "c.png"}, std::string("--scale")),
+                    std::make_pair(std::vector<std::string>{"--origin", "1,inf", "-o", "c.png"}, std::string("--origin")),
+                    std::make_pair(std::vector<std::string>{"--device", "42", "-o", "c.png"}, std::string("--device"))));
+
+}  // namespace
+}  // namespace noisegen::test
