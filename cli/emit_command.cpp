@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "cli/progress.h"
 #include "compile/outputs.h"
 #include "io/atomic_file.h"
 #include "run/emit.h"
@@ -137,6 +138,7 @@ int runEmit(const EmitOptions& options) {
   // every output as it was.
   std::vector<Emitted> emitted;
   std::vector<std::string> allTemplates;
+  Progress progress("emit", "outputs", static_cast<std::int64_t>(entries.size()), 1.0);
   for (const ManifestEntry& entry : entries) {
     const auto start = Clock::now();
     auto result = emitVariant(entry.request, source);
@@ -151,6 +153,7 @@ int runEmit(const EmitOptions& options) {
       }
     }
     emitted.push_back(std::move(*result));
+    if (entries.size() > 1) progress.update(static_cast<std::int64_t>(emitted.size()));
   }
   for (std::size_t i = 0; i < entries.size(); ++i) {
     Status status = writeOutput(entries[i].output, emitted[i].content);

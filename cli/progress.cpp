@@ -24,9 +24,12 @@ void Progress::update(std::int64_t done) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = seconds > 0 ? double(done) / seconds : 0;
   const double left = rate > 0 ? double(total_ - done) / rate : 0;
-  std::fprintf(stderr, "\rnoisegen: %s %lld/%lld %s (%d%%), %.1f M/s, %.1f s left   ", what_.c_str(),
+  // Pixels are counted in millions per second; outputs one by one.
+  const bool millions = itemsPerUnit_ > 1;
+  std::fprintf(stderr, "\rnoisegen: %s %lld/%lld %s (%d%%), %.1f %s, %.1f s left   ", what_.c_str(),
                static_cast<long long>(done), static_cast<long long>(total_), unit_.c_str(),
-               static_cast<int>(100 * done / total_), rate * itemsPerUnit_ * 1e-6, left);
+               static_cast<int>(100 * done / total_),
+               millions ? rate * itemsPerUnit_ * 1e-6 : rate, millions ? "M/s" : "/s", left);
   std::fflush(stderr);
   printed_ = true;
 }

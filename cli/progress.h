@@ -11,8 +11,9 @@ namespace noisegen::cli {
 
 class Progress {
  public:
-  // `unit` names what is counted ("rows"); `itemsPerUnit` converts units into
-  // items for the rate ("M/s" of pixels, say).
+  // `unit` names what is counted ("rows"); `itemsPerUnit` > 1 converts units
+  // into items for a rate in millions per second (pixels per row); 1 shows
+  // units per second.
   Progress(std::string what, std::string unit, std::int64_t total, double itemsPerUnit);
   ~Progress();
   Progress(const Progress&) = delete;
