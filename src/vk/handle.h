@@ -47,50 +47,37 @@ class DeviceHandle {
   Destroy destroy_ = nullptr;
 };
 
-// VkInstance and VkDevice: destroyed by their own calls.
-class InstanceHandle {
+// VkInstance and VkDevice: each destroyed by its own call.
+template <typename T, void (*Destroy)(T)>
+class RootHandle {
  public:
-  InstanceHandle() = default;
-  explicit InstanceHandle(VkInstance instance) : handle_(instance) {}
-  InstanceHandle(InstanceHandle&& other) noexcept
-      : handle_(std::exchange(other.handle_, VK_NULL_HANDLE)) {}
-  InstanceHandle& operator=(InstanceHandle&& other) noexcept {
+  RootHandle() = default;
+  explicit RootHandle(T handle) : handle_(handle) {}
+  RootHandle(RootHandle&& other) noexcept : handle_(std::exchange(other.handle_, VK_NULL_HANDLE)) {}
+  RootHandle& operator=(RootHandle&& other) noexcept {
     std::swap(handle_, other.handle_);
     return *this;
   }
-  InstanceHandle(const InstanceHandle&) = delete;
-  InstanceHandle& operator=(const InstanceHandle&) = delete;
-  ~InstanceHandle() {
-    if (handle_ != VK_NULL_HANDLE) vkDestroyInstance(handle_, nullptr);
+  RootHandle(const RootHandle&) = delete;
+  RootHandle& operator=(const RootHandle&) = delete;
+  ~RootHandle() {
+    if (handle_ != VK_NULL_HANDLE) Destroy(handle_);
   }
-  VkInstance get() const { return handle_; }
+  T get() const { return handle_; }
 
  private:
-  VkInstance handle_ = VK_NULL_HANDLE;
+  T handle_ = VK_NULL_HANDLE;
 };
 
-class LogicalDeviceHandle {
- public:
-  LogicalDeviceHandle() = default;
-  explicit LogicalDeviceHandle(VkDevice device) : handle_(device) {}
-  LogicalDeviceHandle(LogicalDeviceHandle&& other) noexcept
-      : handle_(std::exchange(other.handle_, VK_NULL_HANDLE)) {}
-  LogicalDeviceHandle& operator=(LogicalDeviceHandle&& other) noexcept {
-    std::swap(handle_, other.handle_);
-    return *this;
-  }
-  LogicalDeviceHandle(const LogicalDeviceHandle&) = delete;
-  LogicalDeviceHandle& operator=(const LogicalDeviceHandle&) = delete;
-  ~LogicalDeviceHandle() {
-    if (handle_ != VK_NULL_HANDLE) {
-      vkDeviceWaitIdle(handle_);
-      vkDestroyDevice(handle_, nullptr);
-    }
-  }
-  VkDevice get() const { return handle_; }
+inline void destroyInstance(VkInstance instance) { vkDestroyInstance(instance, nullptr); }
 
- private:
-  VkDevice handle_ = VK_NULL_HANDLE;
-};
+// Waits for the device's work first, so no queue still uses what goes away.
+inline void destroyDevice(VkDevice device) {
+  vkDeviceWaitIdle(device);
+  vkDestroyDevice(device, nullptr);
+}
+
+using InstanceHandle = RootHandle<VkInstance, destroyInstance>;
+using LogicalDeviceHandle = RootHandle<VkDevice, destroyDevice>;
 
 }  // namespace noisegen::vk
