@@ -39,8 +39,11 @@ if(NOISEGEN_WERROR)
   target_compile_options(noisegen_warnings INTERFACE -Werror)
 endif()
 if(NOISEGEN_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  # -fno-sanitize=vptr: Debian's glslang is built without RTTI, and UBSan's
+  # vptr check needs the typeinfo of glslang's classes to link.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 add_subdirectory(templates)

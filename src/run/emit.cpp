@@ -101,7 +101,7 @@ Result<std::vector<ManifestEntry>> parseManifest(std::string_view text, std::str
   Json document;
   try {
     document = Json::parse(text);
-  } catch (const Json::parse_error& error) {
+  } catch (const Json::exception& error) {  // parse_error, and out_of_range for 1e999
     std::string message = error.what();
     return usageError(where + ": not valid JSON: " + message.substr(message.find(' ') + 1));
   }

@@ -159,6 +159,8 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, EmitBadManifest,
     testing::Values(
         BadManifest{"not_json", "{\"outputs\": [", "not valid JSON"},
+        // Found by tests/fuzz/spec_fuzzer: nlohmann throws out_of_range, not parse_error.
+        BadManifest{"number_overflow", "{\"outputs\": [], \"x\": 1e999}", "number overflow"},
         BadManifest{"no_outputs", "{}", "outputs"},
         BadManifest{"entry_not_object", "{\"outputs\": [3]}", "outputs[0]"},
         BadManifest{"missing_output", R"({"outputs": [{"spec": "d3-corner-mod61-quintic-compute"}]})",

@@ -60,7 +60,10 @@ fi
 rm -f p.npy q.npy
 
 # 4. Bounded memory: a 16384x16384 render streams band by band.
-/usr/bin/time -f "%M" -o rss.txt "$noisegen" render --size 16384x16384 -o big.npy >/dev/null
+# (Under AddressSanitizer, freed memory sits in a quarantine that would count
+# as RSS; it is switched off for this one run.)
+ASAN_OPTIONS="${ASAN_OPTIONS:-}:quarantine_size_mb=0" \
+  /usr/bin/time -f "%M" -o rss.txt "$noisegen" render --size 16384x16384 -o big.npy >/dev/null
 rss_kb=$(tail -1 rss.txt)
 rm -f big.npy
 [ "$rss_kb" -lt 1048576 ] || fail "peak RSS ${rss_kb} KB at 16384x16384 (limit 1 GiB)"

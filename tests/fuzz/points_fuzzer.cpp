@@ -1,0 +1,40 @@
+// libFuzzer target for parsePoints (the point files of `noisegen eval`). The
+// first byte picks the dimension (byte % 4 + 1); the rest is the file's text.
+//
+// Bad input must come back as a Result error naming the source. A crash, a
+// sanitizer report or an exception escaping is a bug; so is an accepted point
+// that is not finite or has components beyond its dimension.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+
+#include "io/points.h"
+
+namespace {
+
+void require(bool condition) {
+  if (!condition) std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return 0;
+  const int dim = data[0] % 4 + 1;
+  std::istringstream in(std::string(reinterpret_cast<const char*>(data) + 1, size - 1));
+  const auto points = noisegen::io::parsePoints(in, dim, "fuzz.txt");
+  if (!points) {
+    require(points.error().message.rfind("fuzz.txt", 0) == 0);
+    return 0;
+  }
+  for (const auto& point : *points) {
+    for (int i = 0; i < 4; ++i) {
+      require(std::isfinite(point[i]));
+      if (i >= dim) require(point[i] == 0.0);
+    }
+  }
+  return 0;
+}
