@@ -1,10 +1,9 @@
 #include "bench/matrix.h"
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "spec/registry.h"
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-
 #include <nlohmann/json.hpp>
 
 namespace noisegen::bench {
@@ -93,22 +92,26 @@ std::string formatTable(const Report& report) {
   out += "device: " + report.deviceName + " (" + report.deviceType + "), driver " +
          report.driverName + ": " + report.driverInfo + ", Vulkan " + report.apiVersion + "\n";
   out += "host: " + std::to_string(report.hardwareThreads) + " hardware threads, LP_NUM_THREADS " +
-         lpThreadsText(report) + "\n\n";
+         lpThreadsText(report) +
+         (report.loadAverage ? ", load average " + fixed(*report.loadAverage, 2) : std::string()) +
+         "\n\n";
 
   std::vector<std::vector<std::string>> lines;
-  lines.push_back({"variant", "backend", "build ms", "pipeline ms", "time ms", "M samples/s",
-                   "min", "max"});
+  lines.push_back(
+      {"variant", "backend", "build ms", "pipeline ms", "time ms", "M samples/s", "min", "max"});
   for (const Row& row : report.rows) {
     const bool gpu = row.backend == Backend::gpu;
-    lines.push_back({row.name, backendName(row.backend) + std::string(row.timer == "wall" && gpu ? " (wall)" : ""),
-                     gpu ? fixed(row.generateCompileMs, 1) : "-", gpu ? fixed(row.pipelineMs, 1) : "-",
-                     fixed(row.timeMs.median, 2), fixed(row.samplesPerSecond.median * 1e-6, 1),
-                     fixed(row.samplesPerSecond.min * 1e-6, 1),
-                     fixed(row.samplesPerSecond.max * 1e-6, 1)});
+    lines.push_back(
+        {row.name,
+         backendName(row.backend) + std::string(row.timer == "wall" && gpu ? " (wall)" : ""),
+         gpu ? fixed(row.generateCompileMs, 1) : "-", gpu ? fixed(row.pipelineMs, 1) : "-",
+         fixed(row.timeMs.median, 2), fixed(row.samplesPerSecond.median * 1e-6, 1),
+         fixed(row.samplesPerSecond.min * 1e-6, 1), fixed(row.samplesPerSecond.max * 1e-6, 1)});
   }
   out += alignColumns(lines);
-  out += "\nbuild ms: generate + compile to SPIR-V; time ms: median per render (GPU: "
-         "timestamp queries, CPU: wall clock); M samples/s: median, min, max over the repeats\n";
+  out +=
+      "\nbuild ms: generate + compile to SPIR-V; time ms: median per render (GPU: "
+      "timestamp queries, CPU: wall clock); M samples/s: median, min, max over the repeats\n";
   return out;
 }
 
@@ -124,6 +127,8 @@ std::string toJson(const Report& report) {
   host["hardware_threads"] = report.hardwareThreads;
   host["lp_num_threads"] = report.lpNumThreads ? nlohmann::ordered_json(*report.lpNumThreads)
                                                : nlohmann::ordered_json(nullptr);
+  host["load_average"] = report.loadAverage ? nlohmann::ordered_json(*report.loadAverage)
+                                            : nlohmann::ordered_json(nullptr);
   json["host"] = host;
   json["size"] = {{"width", report.width}, {"height", report.height}};
   json["warmup"] = report.warmup;
@@ -146,8 +151,8 @@ std::string toJson(const Report& report) {
     entry["samples_per_second"] = {{"median", row.samplesPerSecond.median},
                                    {"min", row.samplesPerSecond.min},
                                    {"max", row.samplesPerSecond.max}};
-    entry["checksum"] = row.checksum ? nlohmann::ordered_json(*row.checksum)
-                                     : nlohmann::ordered_json(nullptr);
+    entry["checksum"] =
+        row.checksum ? nlohmann::ordered_json(*row.checksum) : nlohmann::ordered_json(nullptr);
     rows.push_back(std::move(entry));
   }
   json["rows"] = std::move(rows);
@@ -157,7 +162,8 @@ std::string toJson(const Report& report) {
 std::string toCsv(const Report& report) {
   std::string out =
       "noisegen_version,device,driver_name,driver_info,api_version,hardware_threads,"
-      "lp_num_threads,width,height,warmup,repeat,optimize,name,backend,dim,threads,timer,"
+      "lp_num_threads,load_average,width,height,warmup,repeat,optimize,name,backend,dim,threads,"
+      "timer,"
       "generate_compile_ms,pipeline_ms,time_ms_median,time_ms_min,time_ms_max,"
       "samples_per_second_median,samples_per_second_min,samples_per_second_max,checksum\n";
   const std::string machine =
@@ -165,6 +171,7 @@ std::string toCsv(const Report& report) {
       csvField(report.driverName) + "," + csvField(report.driverInfo) + "," +
       csvField(report.apiVersion) + "," + std::to_string(report.hardwareThreads) + "," +
       (report.lpNumThreads ? std::to_string(*report.lpNumThreads) : std::string()) + "," +
+      (report.loadAverage ? exact(*report.loadAverage) : std::string()) + "," +
       std::to_string(report.width) + "," + std::to_string(report.height) + "," +
       std::to_string(report.warmup) + "," + std::to_string(report.repeat) + "," +
       (report.optimize ? "1" : "0");

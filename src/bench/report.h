@@ -36,9 +36,9 @@ struct Row {
   // "timestamps" (Vulkan timestamp queries around each dispatch) or "wall"
   // (steady clock: CPU rows, and devices without timestamps).
   std::string timer = "timestamps";
-  std::vector<double> runMs;  // one entry per timed repeat, in run order
-  Stats timeMs;               // summary of runMs
-  Stats samplesPerSecond;     // summary of samples / runMs
+  std::vector<double> runMs;       // one entry per timed repeat, in run order
+  Stats timeMs;                    // summary of runMs
+  Stats samplesPerSecond;          // summary of samples / runMs
   std::optional<double> checksum;  // CPU rows: sum of every value written
 };
 
@@ -51,9 +51,12 @@ struct Report {
   std::string driverName;
   std::string driverInfo;
   std::string deviceType;
-  std::string apiVersion;        // "1.3.230"
+  std::string apiVersion;           // "1.3.230"
   std::optional<int> lpNumThreads;  // LP_NUM_THREADS when set to a number
   int hardwareThreads = 0;
+  // The host's 1-minute load average when the run began: other work on the
+  // machine (a build) slows lavapipe and the CPU peers alike.
+  std::optional<double> loadAverage;
   int width = 0;
   int height = 0;
   int warmup = 0;
@@ -67,7 +70,8 @@ struct Report {
 std::string formatTable(const Report& report);
 
 // JSON with keys noisegen_version, device{name, driver_name, driver_info,
-// type, api_version}, host{hardware_threads, lp_num_threads}, size{width,
+// type, api_version}, host{hardware_threads, lp_num_threads,
+// load_average}, size{width,
 // height}, warmup, repeat, optimize, rows[{name, backend, dim, threads,
 // timer, generate_compile_ms, pipeline_ms, time_ms{median, min, max, runs},
 // samples_per_second{median, min, max}, checksum}].

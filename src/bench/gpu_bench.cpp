@@ -1,0 +1,254 @@
+#include "bench/gpu_bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <memory>
+
+#include "gen/generate.h"
+#include "run/renderer.h"
+#include "vk/buffer.h"
+#include "vk/compute.h"
+
+namespace noisegen::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+double samplesOf(const BenchOptions& options) {
+  return double(options.width) * double(options.height);
+}
+
+double sum(std::span<const float> values) {
+  double total = 0;
+  for (float value : values) total += value;
+  return total;
+}
+
+bool isIdentifier(const std::string& name) {
+  if (name.empty()) return false;
+  const auto alpha = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+  };
+  const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  if (!alpha(name[0])) return false;
+  return std::all_of(name.begin(), name.end(), [&](char c) { return alpha(c) || digit(c); });
+}
+
+// The user's file may begin with its own #version line; the generated shader
+// supplies one, so the line is commented out (keeping line numbers).
+std::string withoutVersionLine(std::string source) {
+  std::size_t start = 0;
+  while (start < source.size()) {
+    const std::size_t end = std::min(source.find('\n', start), source.size());
+    const std::size_t text = source.find_first_not_of(" \t\r", start);
+    if (text != std::string::npos && text < end) {
+      if (source.compare(text, 8, "#version") == 0) source.insert(text, "// ");
+      break;
+    }
+    start = end + 1;
+  }
+  return source;
+}
+
+const char* positionType(int dim) {
+  switch (dim) {
+    case 1:
+      return "float";
+    case 2:
+      return "vec2";
+    case 3:
+      return "vec3";
+    default:
+      return "vec4";
+  }
+}
+
+const char* positionSwizzle(int dim) {
+  switch (dim) {
+    case 1:
+      return "p.x";
+    case 2:
+      return "p.xy";
+    case 3:
+      return "p.xyz";
+    default:
+      return "p";
+  }
+}
+
+std::uint32_t groupsFor(std::uint32_t items, int localSize) {
+  return (items + static_cast<std::uint32_t>(localSize) - 1) /
+         static_cast<std::uint32_t>(localSize);
+}
+
+// The warm-up and the timed repeats around one callable returning a run's
+// time in milliseconds. `last` is true for the final timed run.
+template <typename RunOnce>
+Status timeRuns(Row& row, const BenchOptions& options, RunOnce runOnce) {
+  for (int i = 0; i < options.warmup; ++i) {
+    auto ms = runOnce(false);
+    if (!ms) return ms.error();
+  }
+  row.runMs.clear();
+  for (int i = 0; i < options.repeat; ++i) {
+    auto ms = runOnce(i + 1 == options.repeat);
+    if (!ms) return ms.error();
+    row.runMs.push_back(*ms);
+  }
+  summarizeRow(row, samplesOf(options));
+  return okStatus();
+}
+
+}  // namespace
+
+Plane benchPlane(const BenchOptions& options) {
+  Plane plane;
+  plane.width = options.width;
+  plane.height = options.height;
+  plane.origin = glm::dvec4(0.0, 0.0, 0.5, 0.5);
+  plane.scale = 1.0 / 64.0;
+  return plane;
+}
+
+Result<Row> benchVariant(const vk::Context& context, const Spec& spec,
+                         const BenchOptions& options) {
+  auto renderer = Renderer::create(context, spec, options.compile);
+  if (!renderer) return renderer.error();
+  Row row;
+  row.name = canonicalName(spec);
+  row.backend = Backend::gpu;
+  row.dim = spec.dim;
+  row.generateCompileMs = renderer->timings().generateMs + renderer->timings().compileMs;
+  row.pipelineMs = renderer->timings().pipelineMs;
+  const bool timestamps = context.timestampPeriodNs() > 0;
+  row.timer = timestamps ? "timestamps" : "wall";
+  const Plane plane = benchPlane(options);
+  double checksum = 0;
+  NG_TRY(timeRuns(row, options, [&](bool last) -> Result<double> {
+    const RenderTimings before = renderer->timings();
+    checksum = 0;
+    NG_TRY(renderer->render(plane, [&](int, int, std::span<const float> values) -> Status {
+      if (last) checksum += sum(values);
+      return okStatus();
+    }));
+    const RenderTimings& after = renderer->timings();
+    return timestamps ? after.gpuMs - before.gpuMs : after.dispatchWallMs - before.dispatchWallMs;
+  }));
+  row.checksum = checksum;
+  return row;
+}
+
+Result<std::string> generateCustomGlsl(const CustomFunction& function) {
+  if (!isIdentifier(function.entry) || function.entry == "main" ||
+      function.entry.rfind("gl_", 0) == 0) {
+    return usageError("--entry '" + function.entry +
+                      "': expected the name of a GLSL function (letters, digits, '_'; not main)");
+  }
+  if (function.dim < kMinDim || function.dim > kMaxDim) {
+    return usageError("--dim " + std::to_string(function.dim) + ": dimension must be 1 to 4");
+  }
+  const std::string type = positionType(function.dim);
+  std::string out = "#version 450\n";
+  out += "#extension GL_GOOGLE_cpp_style_line_directive : require\n";
+  out += "// Generated by noisegen " NOISEGEN_VERSION " bench: custom function float " +
+         function.entry + "(" + type + " p) from " + function.sourceName + "\n";
+  out += "#line 1 \"" + function.sourceName + "\"\n";
+  out += withoutVersionLine(function.source);
+  if (!out.empty() && out.back() != '\n') out += '\n';
+  out += "#line 1 \"noisegen-bench-custom-main\"\n";
+  out += "layout(local_size_x = " + std::to_string(kLocalSizeX) +
+         ", local_size_y = " + std::to_string(kLocalSizeY) + ") in;\n";
+  out +=
+      "layout(push_constant) uniform NgRenderParams {\n"
+      "  ivec4 originCell;\n"
+      "  vec4 originFrac;\n"
+      "  vec4 stepX;\n"
+      "  vec4 stepY;\n"
+      "  uint width;\n"
+      "  uint rows;\n"
+      "  uint firstRow;\n"
+      "  uint firstColumn;\n"
+      "} ng_params;\n"
+      "layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { float ng_values[]; };\n"
+      "void main() {\n"
+      "  uvec2 id = gl_GlobalInvocationID.xy;\n"
+      "  if (id.x >= ng_params.width || id.y >= ng_params.rows) return;\n"
+      "  vec4 p = vec4(ng_params.originCell) + ng_params.originFrac +\n"
+      "           ng_params.stepX * float(id.x + ng_params.firstColumn) +\n"
+      "           ng_params.stepY * float(id.y + ng_params.firstRow);\n";
+  out += "  ng_values[id.y * ng_params.width + id.x] = " + function.entry + "(" +
+         positionSwizzle(function.dim) + ");\n";
+  out += "}\n";
+  return out;
+}
+
+Result<Row> benchCustom(const vk::Context& context, const CustomFunction& function,
+                        const BenchOptions& options) {
+  Row row;
+  row.name = "custom:" + function.entry;
+  row.backend = Backend::gpu;
+  row.dim = function.dim;
+
+  auto start = Clock::now();
+  auto glsl = generateCustomGlsl(function);
+  if (!glsl) return glsl.error();
+  auto spirv = compileCompute(*glsl, function.sourceName, options.compile);
+  if (!spirv) {
+    return runtimeError("--custom " + function.sourceName + ": expected float " + function.entry +
+                        "(" + positionType(function.dim) + " p); " + spirv.error().message);
+  }
+  row.generateCompileMs = millisecondsSince(start);
+
+  start = Clock::now();
+  const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
+  auto kernel = vk::ComputeKernel::create(context, *spirv, bindings, sizeof(PlaneParams));
+  if (!kernel) return kernel.error();
+  auto dispatcher = vk::Dispatcher::create(context);
+  if (!dispatcher) return dispatcher.error();
+  row.pipelineMs = millisecondsSince(start);
+
+  const Plane plane = benchPlane(options);
+  const int rowsPerBand = bandRows(plane.width, plane.height);
+  auto buffer = vk::Buffer::create(
+      context, VkDeviceSize(rowsPerBand) * VkDeviceSize(plane.width) * sizeof(float),
+      "bench custom output buffer");
+  if (!buffer) return buffer.error();
+  kernel->bindBuffer(0, *buffer);
+
+  const bool timestamps = context.timestampPeriodNs() > 0;
+  row.timer = timestamps ? "timestamps" : "wall";
+  double checksum = 0;
+  NG_TRY(timeRuns(row, options, [&](bool last) -> Result<double> {
+    PlaneParams params = planeParams(plane, function.dim);
+    double ms = 0;
+    checksum = 0;
+    for (int y = 0; y < plane.height; y += rowsPerBand) {
+      const int rows = std::min(rowsPerBand, plane.height - y);
+      params.rows = static_cast<std::uint32_t>(rows);
+      params.firstRow = static_cast<std::uint32_t>(plane.regionY + y);
+      std::byte push[sizeof(PlaneParams)];
+      std::memcpy(push, &params, sizeof params);
+      const auto dispatched = Clock::now();
+      auto timing = dispatcher->run(*kernel, groupsFor(params.width, kLocalSizeX),
+                                    groupsFor(params.rows, kLocalSizeY), push);
+      if (!timing) return timing.error();
+      ms += timestamps ? timing->gpuNs * 1e-6 : millisecondsSince(dispatched);
+      if (last) {
+        NG_TRY(buffer->invalidate());
+        const auto* values = static_cast<const float*>(buffer->data());
+        checksum +=
+            sum(std::span<const float>(values, std::size_t(rows) * std::size_t(plane.width)));
+      }
+    }
+    return ms;
+  }));
+  row.checksum = checksum;
+  return row;
+}
+
+}  // namespace noisegen::bench
