@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "bench/cpu_peers.h"
+#include "cli/progress.h"
 #include "bench/gpu_bench.h"
 #include "bench/matrix.h"
 #include "bench/report.h"
@@ -109,33 +110,6 @@ std::string apiVersionText(std::uint32_t version) {
          std::to_string(VK_API_VERSION_PATCH(version));
 }
 
-// Progress on stderr for a person watching; nothing when stderr is redirected.
-class Progress {
- public:
-  explicit Progress(std::size_t total) : total_(total), shown_(isatty(STDERR_FILENO) != 0) {}
-  ~Progress() { clear(); }
-  Progress(const Progress&) = delete;
-  Progress& operator=(const Progress&) = delete;
-
-  void next(const std::string& what) {
-    if (!shown_) return;
-    std::fprintf(stderr, "\rnoisegen: bench %zu/%zu %-48s", ++done_, total_, what.c_str());
-    std::fflush(stderr);
-  }
-  // Before the table or an error message.
-  void clear() {
-    if (!shown_ || done_ == 0) return;
-    std::fprintf(stderr, "\r%*s\r", 80, "");
-    std::fflush(stderr);
-    done_ = 0;
-  }
-
- private:
-  std::size_t total_;
-  std::size_t done_ = 0;
-  bool shown_;
-};
-
 int runBench(const BenchCommandOptions& options) {
   auto size = parseSize(options.size, "--size", kMaxSide);
   if (!size) return reportError(size.error());
@@ -192,19 +166,20 @@ int runBench(const BenchCommandOptions& options) {
                                             : std::vector<int>{1};
   const std::size_t total = specs->size() + (*custom ? 1 : 0) +
                             (options.cpuPeers ? bench::cpuPeers().size() * threadCounts.size() : 0);
-  Progress progress(total);
+  Progress progress("bench", "rows", static_cast<std::int64_t>(total), 1.0);
+  std::int64_t done = 0;
   const auto fail = [&progress](const Error& error) {
     progress.clear();
     return reportError(error);
   };
   for (const Spec& spec : *specs) {
-    progress.next(canonicalName(spec));
+    progress.update(done++, canonicalName(spec));
     auto row = bench::benchVariant(**context, spec, benchOptions);
     if (!row) return fail(row.error());
     report.rows.push_back(std::move(*row));
   }
   if (*custom) {
-    progress.next("custom:" + (*custom)->entry);
+    progress.update(done++, "custom:" + (*custom)->entry);
     auto row = bench::benchCustom(**context, **custom, benchOptions);
     if (!row) return fail(row.error());
     report.rows.push_back(std::move(*row));
@@ -212,7 +187,7 @@ int runBench(const BenchCommandOptions& options) {
   if (options.cpuPeers) {
     for (const bench::CpuPeer& peer : bench::cpuPeers()) {
       for (int threads : threadCounts) {
-        progress.next("cpu:" + std::string(peer.name));
+        progress.update(done++, "cpu:" + std::string(peer.name));
         auto row = bench::benchCpuPeer(peer, threads, benchOptions);
         if (!row) return fail(row.error());
         report.rows.push_back(std::move(*row));

@@ -1,6 +1,6 @@
 // Progress of long work on stderr, only when stderr is a terminal, so logs
 // and build output stay clean: "noisegen: render 1024/4096 rows (25%),
-// 150.2 M/s, 3.1 s left".
+// 150.2 M/s, 3.1 s left". The line is erased when the work ends.
 #pragma once
 
 #include <chrono>
@@ -19,7 +19,11 @@ class Progress {
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;
 
-  void update(std::int64_t done);
+  // `note` names the item in hand (a variant, say).
+  void update(std::int64_t done, const std::string& note = {});
+
+  // Erases the line (before a table or an error message); also on destruction.
+  void clear();
 
   // Whether anything is shown (stderr is a terminal).
   bool visible() const { return visible_; }
