@@ -81,11 +81,6 @@ const char* positionSwizzle(int dim) {
   }
 }
 
-std::uint32_t groupsFor(std::uint32_t items, int localSize) {
-  return (items + static_cast<std::uint32_t>(localSize) - 1) /
-         static_cast<std::uint32_t>(localSize);
-}
-
 // The warm-up and the timed repeats around one callable returning a run's
 // time in milliseconds. `last` is true for the final timed run.
 template <typename RunOnce>
@@ -115,6 +110,33 @@ Plane benchPlane(const BenchOptions& options) {
   return plane;
 }
 
+namespace {
+
+// Times `renderer` over the bench plane: GPU timestamps where the queue has
+// them, else the dispatches' wall time; the checksum comes from the last run.
+Status timeRenderer(Renderer& renderer, const vk::Context& context, const BenchOptions& options,
+                    Row& row) {
+  const bool timestamps = context.timestampPeriodNs() > 0;
+  row.timer = timestamps ? "timestamps" : "wall";
+  row.pipelineMs = renderer.timings().pipelineMs;
+  const Plane plane = benchPlane(options);
+  double checksum = 0;
+  NG_TRY(timeRuns(row, options, [&](bool last) -> Result<double> {
+    const RenderTimings before = renderer.timings();
+    checksum = 0;
+    NG_TRY(renderer.render(plane, [&](int, int, std::span<const float> values) -> Status {
+      if (last) checksum += sum(values);
+      return okStatus();
+    }));
+    const RenderTimings& after = renderer.timings();
+    return timestamps ? after.gpuMs - before.gpuMs : after.dispatchWallMs - before.dispatchWallMs;
+  }));
+  row.checksum = checksum;
+  return okStatus();
+}
+
+}  // namespace
+
 Result<Row> benchVariant(const vk::Context& context, const Spec& spec,
                          const BenchOptions& options) {
   auto renderer = Renderer::create(context, spec, options.compile);
@@ -124,22 +146,7 @@ Result<Row> benchVariant(const vk::Context& context, const Spec& spec,
   row.backend = Backend::gpu;
   row.dim = spec.dim;
   row.generateCompileMs = renderer->timings().generateMs + renderer->timings().compileMs;
-  row.pipelineMs = renderer->timings().pipelineMs;
-  const bool timestamps = context.timestampPeriodNs() > 0;
-  row.timer = timestamps ? "timestamps" : "wall";
-  const Plane plane = benchPlane(options);
-  double checksum = 0;
-  NG_TRY(timeRuns(row, options, [&](bool last) -> Result<double> {
-    const RenderTimings before = renderer->timings();
-    checksum = 0;
-    NG_TRY(renderer->render(plane, [&](int, int, std::span<const float> values) -> Status {
-      if (last) checksum += sum(values);
-      return okStatus();
-    }));
-    const RenderTimings& after = renderer->timings();
-    return timestamps ? after.gpuMs - before.gpuMs : after.dispatchWallMs - before.dispatchWallMs;
-  }));
-  row.checksum = checksum;
+  NG_TRY(timeRenderer(*renderer, context, options, row));
   return row;
 }
 
@@ -204,50 +211,11 @@ Result<Row> benchCustom(const vk::Context& context, const CustomFunction& functi
   }
   row.generateCompileMs = millisecondsSince(start);
 
-  start = Clock::now();
-  const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER};
-  auto kernel = vk::ComputeKernel::create(context, *spirv, bindings, sizeof(PlaneParams));
-  if (!kernel) return kernel.error();
-  auto dispatcher = vk::Dispatcher::create(context);
-  if (!dispatcher) return dispatcher.error();
-  row.pipelineMs = millisecondsSince(start);
-
-  const Plane plane = benchPlane(options);
-  const int rowsPerBand = bandRows(plane.width, plane.height);
-  auto buffer = vk::Buffer::create(
-      context, VkDeviceSize(rowsPerBand) * VkDeviceSize(plane.width) * sizeof(float),
-      "bench custom output buffer");
-  if (!buffer) return buffer.error();
-  kernel->bindBuffer(0, *buffer);
-
-  const bool timestamps = context.timestampPeriodNs() > 0;
-  row.timer = timestamps ? "timestamps" : "wall";
-  double checksum = 0;
-  NG_TRY(timeRuns(row, options, [&](bool last) -> Result<double> {
-    PlaneParams params = planeParams(plane, function.dim);
-    double ms = 0;
-    checksum = 0;
-    for (int y = 0; y < plane.height; y += rowsPerBand) {
-      const int rows = std::min(rowsPerBand, plane.height - y);
-      params.rows = static_cast<std::uint32_t>(rows);
-      params.firstRow = static_cast<std::uint32_t>(plane.regionY + y);
-      std::byte push[sizeof(PlaneParams)];
-      std::memcpy(push, &params, sizeof params);
-      const auto dispatched = Clock::now();
-      auto timing = dispatcher->run(*kernel, groupsFor(params.width, kLocalSizeX),
-                                    groupsFor(params.rows, kLocalSizeY), push);
-      if (!timing) return timing.error();
-      ms += timestamps ? timing->gpuNs * 1e-6 : millisecondsSince(dispatched);
-      if (last) {
-        NG_TRY(buffer->invalidate());
-        const auto* values = static_cast<const float*>(buffer->data());
-        checksum +=
-            sum(std::span<const float>(values, std::size_t(rows) * std::size_t(plane.width)));
-      }
-    }
-    return ms;
-  }));
-  row.checksum = checksum;
+  Spec spec;
+  spec.dim = function.dim;
+  auto renderer = Renderer::createFromSpirv(context, *spirv, spec);
+  if (!renderer) return renderer.error();
+  NG_TRY(timeRenderer(*renderer, context, options, row));
   return row;
 }
 

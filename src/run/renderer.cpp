@@ -29,24 +29,33 @@ int bandRows(int width, int height) {
 
 Result<Renderer> Renderer::create(const vk::Context& context, const Spec& spec,
                                   const CompileOptions& options) {
-  Renderer out;
-  out.context_ = &context;
-  out.spec_ = spec;
-
   auto start = Clock::now();
   auto glsl = generateGlsl(spec, ShaderForm::shader);
   if (!glsl) return glsl.error();
-  out.timings_.generateMs = millisecondsSince(start);
+  const double generateMs = millisecondsSince(start);
 
   start = Clock::now();
   auto spirv = compileCompute(glsl->source, glsl->name, options);
   if (!spirv) return spirv.error();
-  out.timings_.compileMs = millisecondsSince(start);
+  const double compileMs = millisecondsSince(start);
 
-  start = Clock::now();
+  auto out = createFromSpirv(context, *spirv, spec);
+  if (!out) return out.error();
+  out->spec_ = spec;
+  out->timings_.generateMs = generateMs;
+  out->timings_.compileMs = compileMs;
+  return out;
+}
+
+Result<Renderer> Renderer::createFromSpirv(const vk::Context& context, const SpirvModule& spirv,
+                                           const Spec& spec) {
+  Renderer out;
+  out.context_ = &context;
+  out.spec_ = spec;
+  const auto start = Clock::now();
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                                        VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
-  auto kernel = vk::ComputeKernel::create(context, *spirv, bindings, sizeof(PlaneParams));
+  auto kernel = vk::ComputeKernel::create(context, spirv, bindings, sizeof(PlaneParams));
   if (!kernel) return kernel.error();
   out.kernel_ = std::make_unique<vk::ComputeKernel>(std::move(*kernel));
   auto tables = createTablesBuffer(context, spec);

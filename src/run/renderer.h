@@ -35,6 +35,13 @@ class Renderer {
   static Result<Renderer> create(const vk::Context& context, const Spec& spec,
                                  const CompileOptions& options = {});
 
+  // A compiled compute shader with render.comp's interface (push constants
+  // NgRenderParams, output buffer at binding 0, tables at binding 1 if it
+  // reads them), e.g. a user's function wrapped by `bench --custom`. Only
+  // spec.dim (the plane's dimensions and the tables) is read from `spec`.
+  static Result<Renderer> createFromSpirv(const vk::Context& context, const SpirvModule& spirv,
+                                          const Spec& spec);
+
   Status render(const Plane& plane, const BandSink& sink);
 
   // Timings of creation plus every render so far.
