@@ -1,6 +1,9 @@
 #include "cli/common.h"
 
+#include <unistd.h>
+
 #include <charconv>
+#include <filesystem>
 #include <cmath>
 #include <cstdio>
 
@@ -105,6 +108,24 @@ Result<glm::ivec2> parseSize(const std::string& text, const std::string& option,
     return usageError(option + " " + text + ": each side must be " + range);
   }
   return size;
+}
+
+Status checkOutputPath(const std::string& path, const std::string& option) {
+  namespace fs = std::filesystem;
+  if (path == "-") return okStatus();
+  const fs::path destination(path);
+  const fs::path folder = destination.has_parent_path() ? destination.parent_path() : fs::path(".");
+  std::error_code error;
+  const std::string shown = option + " '" + path + "'";
+  if (path.empty()) return usageError(option + ": the path is empty");
+  if (fs::is_directory(destination, error)) return usageError(shown + ": is a directory");
+  if (!fs::is_directory(folder, error)) {
+    return usageError(shown + ": folder '" + folder.string() + "' does not exist");
+  }
+  if (access(folder.c_str(), W_OK) != 0) {
+    return usageError(shown + ": folder '" + folder.string() + "' is not writable");
+  }
+  return okStatus();
 }
 
 Result<double> parseFinite(const std::string& text, const std::string& option, bool positive) {

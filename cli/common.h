@@ -51,6 +51,11 @@ Result<glm::ivec2> parseSize(const std::string& text, const std::string& option,
 // "x,y[,z[,w]]" -> finite doubles, missing components 0.
 Result<glm::dvec4> parseVector(const std::string& text, const std::string& option);
 
+// An output path the user gave: its folder must exist and be writable and the
+// path must not be a folder. Checked before any work, so a bad -o is bad
+// usage (exit 2) naming the option; failures while writing stay runtime errors.
+Status checkOutputPath(const std::string& path, const std::string& option);
+
 // A finite double; `positive` also requires > 0.
 Result<double> parseFinite(const std::string& text, const std::string& option, bool positive);
 

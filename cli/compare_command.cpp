@@ -25,6 +25,8 @@ int runCompare(const CompareOptions& options) {
     return reportError(usageError("-o '" + options.output +
                                   "': unknown extension (allowed: .png, .exr, .npy)"));
   }
+  const Status writable = checkOutputPath(options.output, "-o");
+  if (!writable) return reportError(writable.error());
   if (options.panel < 16 || options.panel > kMaxPanel) {
     return reportError(usageError("--panel " + std::to_string(options.panel) +
                                   ": panel size must be 16 to " + std::to_string(kMaxPanel)));

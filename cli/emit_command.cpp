@@ -134,6 +134,16 @@ int runEmit(const EmitOptions& options) {
     entries.push_back({*request, options.output, options.json});
   }
 
+  for (const ManifestEntry& entry : entries) {
+    Status writable = checkOutputPath(entry.output, options.manifest.empty() ? "-o" : "output");
+    if (writable && !entry.metadata.empty()) writable = checkOutputPath(entry.metadata, "--json");
+    if (!writable) return reportError(writable.error());
+  }
+  if (!options.depfile.empty()) {
+    const Status writable = checkOutputPath(options.depfile, "-MF");
+    if (!writable) return reportError(writable.error());
+  }
+
   // Generate everything before writing anything, so a failing entry leaves
   // every output as it was.
   std::vector<Emitted> emitted;

@@ -86,6 +86,8 @@ int runRender(const RenderOptions& options) {
     if (!io::formatFromPath(output)) {
       return reportError(usageError("-o '" + output + "': unknown extension (allowed: .exr, .png, .npy)"));
     }
+    const Status writable = checkOutputPath(output, "-o");
+    if (!writable) return reportError(writable.error());
   }
 
   auto context = vk::Context::create({options.device, false});

@@ -388,12 +388,12 @@ TEST_F(CliTest, UsageErrorKeepsExistingFile) {
   EXPECT_EQ(workEntries(), (std::vector<std::string>{"keep.npy"}));
 }
 
-// --- failure to write: exit 1, one line naming the path, nothing written ------
+// --- a bad output path: exit 2, one line naming -o and the path, nothing written
 
 TEST_F(CliTest, OutputIntoMissingFolderFails) {
   const ProcessResult r = run({"render", "-o", "missing_dir/x.exr", "--size", "64x32"});
-  EXPECT_EQ(r.exitStatus, 1) << describe(r);
-  expectOneErrorLine(r, {"missing_dir/x.exr"});
+  EXPECT_EQ(r.exitStatus, 2) << describe(r);
+  expectOneErrorLine(r, {"-o", "missing_dir/x.exr"});
   EXPECT_EQ(r.out, "") << describe(r);
   EXPECT_TRUE(workEntries().empty()) << describe(r);
 }
@@ -401,8 +401,8 @@ TEST_F(CliTest, OutputIntoMissingFolderFails) {
 TEST_F(CliTest, OutputOntoDirectoryFails) {
   fs::create_directory(work() / "d.exr");
   const ProcessResult r = run({"render", "-o", "d.exr", "--size", "64x32"});
-  EXPECT_EQ(r.exitStatus, 1) << describe(r);
-  expectOneErrorLine(r, {"d.exr"});
+  EXPECT_EQ(r.exitStatus, 2) << describe(r);
+  expectOneErrorLine(r, {"-o", "d.exr"});
   EXPECT_EQ(r.out, "") << describe(r);
   EXPECT_EQ(workEntries(), (std::vector<std::string>{"d.exr"})) << describe(r);
   EXPECT_TRUE(fs::is_directory(work() / "d.exr"));
@@ -411,8 +411,8 @@ TEST_F(CliTest, OutputOntoDirectoryFails) {
 TEST_F(CliTest, FailedOutputKeepsEarlierExistingFile) {
   write("keep.png", "previous contents\n");
   const ProcessResult r = run({"render", "-o", "keep.png", "-o", "missing_dir/x.exr", "--size", "64x32"});
-  EXPECT_EQ(r.exitStatus, 1) << describe(r);
-  expectOneErrorLine(r, {"missing_dir/x.exr"});
+  EXPECT_EQ(r.exitStatus, 2) << describe(r);
+  expectOneErrorLine(r, {"-o", "missing_dir/x.exr"});
   EXPECT_EQ(read("keep.png"), "previous contents\n");
   EXPECT_EQ(workEntries(), (std::vector<std::string>{"keep.png"})) << describe(r);
 }
@@ -420,8 +420,8 @@ TEST_F(CliTest, FailedOutputKeepsEarlierExistingFile) {
 TEST_F(CliTest, FailedOutputKeepsLaterExistingFile) {
   write("keep.png", "previous contents\n");
   const ProcessResult r = run({"render", "-o", "missing_dir/x.exr", "-o", "keep.png", "--size", "64x32"});
-  EXPECT_EQ(r.exitStatus, 1) << describe(r);
-  expectOneErrorLine(r, {"missing_dir/x.exr"});
+  EXPECT_EQ(r.exitStatus, 2) << describe(r);
+  expectOneErrorLine(r, {"-o", "missing_dir/x.exr"});
   EXPECT_EQ(read("keep.png"), "previous contents\n");
   EXPECT_EQ(workEntries(), (std::vector<std::string>{"keep.png"})) << describe(r);
 }
@@ -430,8 +430,8 @@ TEST_F(CliTest, DirectoryOutputKeepsExistingFile) {
   write("keep.npy", "previous contents\n");
   fs::create_directory(work() / "d.png");
   const ProcessResult r = run({"render", "-o", "keep.npy", "-o", "d.png", "--size", "64x32"});
-  EXPECT_EQ(r.exitStatus, 1) << describe(r);
-  expectOneErrorLine(r, {"d.png"});
+  EXPECT_EQ(r.exitStatus, 2) << describe(r);
+  expectOneErrorLine(r, {"-o", "d.png"});
   EXPECT_EQ(read("keep.npy"), "previous contents\n");
   EXPECT_EQ(workEntries(), (std::vector<std::string>{"d.png", "keep.npy"})) << describe(r);
 }

@@ -97,8 +97,11 @@ TEST_F(EmitTest, DepfileListsEveryTemplateRead) {
     EXPECT_TRUE(contains(depfile, kRepository + "/" + name)) << name << "\n" << depfile;
   }
   EXPECT_FALSE(contains(depfile, "perm.glsl"));
-  // A depfile that cannot be written is a runtime failure.
-  ASSERT_EQ(run({"emit", "-MF", "deps/x.d", "--template-dir", kRepository, "-o", "m.spv"}).exitStatus, 1);
+  // A depfile into a missing folder is refused before anything is written.
+  const auto missing = run({"emit", "-MF", "deps/x.d", "--template-dir", kRepository, "-o", "m.spv"});
+  ASSERT_EQ(missing.exitStatus, 2);
+  expectOneErrorLine(missing, {"-MF", "deps"});
+  EXPECT_FALSE(fs::exists(work() / "m.spv"));
   fs::create_directories(work() / "deps");
   ASSERT_EQ(run({"emit", "-MF", "deps/x.d", "--template-dir", kRepository, "-o", "m.spv"}).exitStatus, 0);
   EXPECT_EQ(read("deps/x.d").rfind("m.spv:", 0), 0u);
@@ -201,6 +204,8 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, EmitBadUsage,
     testing::Values(BadEmit{"no_output", {}, "-o"},
                     BadEmit{"unknown_extension", {"-o", "x.txt"}, "-o"},
+                    BadEmit{"output_missing_folder", {"-o", "nope/x.spv"}, "-o"},
+                    BadEmit{"json_missing_folder", {"-o", "x.spv", "--json", "nope/x.json"}, "--json"},
                     BadEmit{"bad_format", {"--format", "dxil", "-o", "x.spv"}, "--format"},
                     BadEmit{"bad_as", {"--as", "kernel", "-o", "x.spv"}, "--as"},
                     BadEmit{"library_spirv", {"--as", "library", "-o", "x.spv"}, "--as library"},
