@@ -785,3 +785,31 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace noisegen::test
+
+namespace noisegen::test {
+namespace {
+
+class CliBadBench : public CliTest,
+                    public testing::WithParamInterface<std::pair<std::vector<std::string>, std::string>> {};
+
+TEST_P(CliBadBench, IsRefused) {
+  std::vector<std::string> args{"bench"};
+  args.insert(args.end(), GetParam().first.begin(), GetParam().first.end());
+  const auto r = run(args);
+  EXPECT_EQ(r.exitStatus, 2) << describe(r);
+  expectOneErrorLine(r, {GetParam().second});
+  EXPECT_EQ(workEntries().size(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CliBadBench,
+    testing::Values(std::make_pair(std::vector<std::string>{"--size", "0x5"}, std::string("--size")),
+                    std::make_pair(std::vector<std::string>{"--repeat", "0"}, std::string("--repeat")),
+                    std::make_pair(std::vector<std::string>{"--custom", "nope.glsl", "--entry", "f"},
+                                   std::string("--custom")),
+                    std::make_pair(std::vector<std::string>{"--json", "nope/x.json"}, std::string("--json")),
+                    std::make_pair(std::vector<std::string>{"--matrix", "nope.json"}, std::string("--matrix")),
+                    std::make_pair(std::vector<std::string>{"--spec", "bogus"}, std::string("--spec"))));
+
+}  // namespace
+}  // namespace noisegen::test
