@@ -759,29 +759,29 @@ TEST_F(CliTest, CompareWritesTheFigure) {
   EXPECT_EQ(bigEndian32(png, 16), 8u + 4u * (32u + 8u));  // width
 }
 
-class CliBadCompare : public CliTest,
-                      public testing::WithParamInterface<std::pair<std::vector<std::string>, std::string>> {};
+// A whole command line (subcommand first) that must be refused: exit 2, one
+// error line naming the option, nothing written.
+class CliRefused : public CliTest,
+                   public testing::WithParamInterface<std::pair<std::vector<std::string>, std::string>> {};
 
-TEST_P(CliBadCompare, IsRefused) {
-  std::vector<std::string> args{"compare"};
-  args.insert(args.end(), GetParam().first.begin(), GetParam().first.end());
-  const auto r = run(args);
+TEST_P(CliRefused, WithOneLineAndNoFile) {
+  const auto r = run(GetParam().first);
   EXPECT_EQ(r.exitStatus, 2) << describe(r);
   expectOneErrorLine(r, {GetParam().second});
   EXPECT_EQ(workEntries().size(), 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Cases, CliBadCompare,
-    testing::Values(std::make_pair(std::vector<std::string>{}, std::string("--output")),
-                    std::make_pair(std::vector<std::string>{"-o", "c.txt"}, std::string("-o")),
-                    std::make_pair(std::vector<std::string>{"--panel", "8", "-o", "c.png"}, std::string("--panel")),
-                    std::make_pair(std::vector<std::string>{"--panel", "5000", "-o", "c.png"}, std::string("--panel")),
-                    std::make_pair(std::vector<std::string>{"--panel", "x", "-o", "c.png"}, std::string("--panel")),
-                    std::make_pair(std::vector<std::string>{"--scale", "0", "-o", "c.png"}, std::string("--scale")),
-                    std::make_pair(std::vector<std::string>{"--scale", "nan", "-o", "c.png"}, std::string("--scale")),
-                    std::make_pair(std::vector<std::string>{"--origin", "1,inf", "-o", "c.png"}, std::string("--origin")),
-                    std::make_pair(std::vector<std::string>{"--device", "42", "-o", "c.png"}, std::string("--device"))));
+    Compare, CliRefused,
+    testing::Values(std::make_pair(std::vector<std::string>{"compare"}, std::string("--output")),
+                    std::make_pair(std::vector<std::string>{"compare", "-o", "c.txt"}, std::string("-o")),
+                    std::make_pair(std::vector<std::string>{"compare", "--panel", "8", "-o", "c.png"}, std::string("--panel")),
+                    std::make_pair(std::vector<std::string>{"compare", "--panel", "5000", "-o", "c.png"}, std::string("--panel")),
+                    std::make_pair(std::vector<std::string>{"compare", "--panel", "x", "-o", "c.png"}, std::string("--panel")),
+                    std::make_pair(std::vector<std::string>{"compare", "--scale", "0", "-o", "c.png"}, std::string("--scale")),
+                    std::make_pair(std::vector<std::string>{"compare", "--scale", "nan", "-o", "c.png"}, std::string("--scale")),
+                    std::make_pair(std::vector<std::string>{"compare", "--origin", "1,inf", "-o", "c.png"}, std::string("--origin")),
+                    std::make_pair(std::vector<std::string>{"compare", "--device", "42", "-o", "c.png"}, std::string("--device"))));
 
 }  // namespace
 }  // namespace noisegen::test
@@ -789,27 +789,15 @@ INSTANTIATE_TEST_SUITE_P(
 namespace noisegen::test {
 namespace {
 
-class CliBadBench : public CliTest,
-                    public testing::WithParamInterface<std::pair<std::vector<std::string>, std::string>> {};
-
-TEST_P(CliBadBench, IsRefused) {
-  std::vector<std::string> args{"bench"};
-  args.insert(args.end(), GetParam().first.begin(), GetParam().first.end());
-  const auto r = run(args);
-  EXPECT_EQ(r.exitStatus, 2) << describe(r);
-  expectOneErrorLine(r, {GetParam().second});
-  EXPECT_EQ(workEntries().size(), 0u);
-}
-
 INSTANTIATE_TEST_SUITE_P(
-    Cases, CliBadBench,
-    testing::Values(std::make_pair(std::vector<std::string>{"--size", "0x5"}, std::string("--size")),
-                    std::make_pair(std::vector<std::string>{"--repeat", "0"}, std::string("--repeat")),
-                    std::make_pair(std::vector<std::string>{"--custom", "nope.glsl", "--entry", "f"},
+    Bench, CliRefused,
+    testing::Values(std::make_pair(std::vector<std::string>{"bench", "--size", "0x5"}, std::string("--size")),
+                    std::make_pair(std::vector<std::string>{"bench", "--repeat", "0"}, std::string("--repeat")),
+                    std::make_pair(std::vector<std::string>{"bench", "--custom", "nope.glsl", "--entry", "f"},
                                    std::string("--custom")),
-                    std::make_pair(std::vector<std::string>{"--json", "nope/x.json"}, std::string("--json")),
-                    std::make_pair(std::vector<std::string>{"--matrix", "nope.json"}, std::string("--matrix")),
-                    std::make_pair(std::vector<std::string>{"--spec", "bogus"}, std::string("--spec"))));
+                    std::make_pair(std::vector<std::string>{"bench", "--json", "nope/x.json"}, std::string("--json")),
+                    std::make_pair(std::vector<std::string>{"bench", "--matrix", "nope.json"}, std::string("--matrix")),
+                    std::make_pair(std::vector<std::string>{"bench", "--spec", "bogus"}, std::string("--spec"))));
 
 }  // namespace
 }  // namespace noisegen::test
