@@ -8,6 +8,7 @@
 #include <glm/common.hpp>
 
 #include "cli/progress.h"
+#include "cli/split_options.h"
 #include "io/image_writer.h"
 #include "run/renderer.h"
 #include "vk/context.h"
@@ -20,6 +21,7 @@ constexpr double kMaxCoordinate = 1e9;  // keeps every lattice cell inside int32
 
 struct RenderOptions {
   VariantOptions variant;
+  SplitCliOptions split;
   std::string size = "512x512";
   std::string origin = "0,0,0.5,0.5";
   std::string scale = "0.015625";
@@ -82,6 +84,9 @@ int runRender(const RenderOptions& options) {
   if (!spec) return reportError(spec.error());
   auto plane = resolvePlane(options);
   if (!plane) return reportError(plane.error());
+  auto split = resolveSplitOptions(options.split);
+  if (!split) return reportError(split.error());
+  if (auto lookups = lookupsFor(*spec, *split); !lookups) return reportError(lookups.error());
   for (const std::string& output : options.outputs) {
     if (!io::formatFromPath(output)) {
       return reportError(usageError("-o '" + output + "': unknown extension (allowed: .exr, .png, .npy)"));
@@ -92,7 +97,7 @@ int runRender(const RenderOptions& options) {
 
   auto context = vk::Context::create({options.device, false});
   if (!context) return reportError(context.error());
-  auto renderer = Renderer::create(**context, *spec, {TargetEnv::vulkan1_0, options.optimize});
+  auto renderer = Renderer::create(**context, *spec, {TargetEnv::vulkan1_0, options.optimize}, *split);
   if (!renderer) return reportError(renderer.error());
 
   // Every writer holds a temporary file until finish(); any failure before
@@ -125,6 +130,7 @@ int runRender(const RenderOptions& options) {
     std::printf("timings: generate %.3f ms, compile %.3f ms, pipeline %.3f ms, gpu %.3f ms, "
                 "wall %.3f ms\n",
                 t.generateMs, t.compileMs, t.pipelineMs, t.gpuMs, wallMs);
+    if (spec->split != Split::compute) std::printf("timings: lookup textures baked in %.3f ms\n", t.bakeMs);
   }
   return 0;
 }
@@ -135,6 +141,7 @@ void registerRender(CLI::App& app, Action& action) {
   auto options = std::make_shared<RenderOptions>();
   CLI::App* command = app.add_subcommand("render", "Render a variant over a plane to EXR/PNG/NPY");
   addVariantOptions(*command, options->variant);
+  addSplitOptions(*command, options->split);
   command->add_option("--size", options->size, "Image size WxH, each side 1 to 65536")
       ->capture_default_str();
   command->add_option("--origin", options->origin,

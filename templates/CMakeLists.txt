@@ -17,6 +17,13 @@ set(NOISEGEN_TEMPLATE_FILES
   main/eval.comp
   main/hash_probe.comp
   main/library.glsl)
+# Texture-based splits (docs/splits.md) and their bake shader.
+list(APPEND NOISEGEN_TEMPLATE_FILES
+  split/texture.glsl
+  split/texture_bake.glsl
+  split/factorized.glsl
+  split/factorized_bake.glsl
+  main/bake.comp)
 list(TRANSFORM NOISEGEN_TEMPLATE_FILES PREPEND "templates/" OUTPUT_VARIABLE template_names)
 list(TRANSFORM NOISEGEN_TEMPLATE_FILES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/" OUTPUT_VARIABLE template_paths)
 set(embedded "${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp")

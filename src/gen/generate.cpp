@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "gen/split_glsl.h"
 #include "spec/registry.h"
 
 namespace noisegen {
@@ -50,6 +51,11 @@ int tablesBinding(ShaderForm form) {
   return 2;
 }
 
+int lookupBinding(const GlslOptions& options) {
+  if (options.lookupBinding >= 0) return options.lookupBinding;
+  return (options.tablesBinding >= 0 ? options.tablesBinding : tablesBinding(options.form)) + 1;
+}
+
 bool usesTables(const Spec& spec) {
   return spec.hash == Hash::perm || spec.gradient == Gradient::sphere;
 }
@@ -60,7 +66,7 @@ std::vector<std::string> templatesFor(const Spec& spec, ShaderForm form) {
       "templates/tables.glsl",
       "templates/hash/" + std::string(info(spec.hash).name) + ".glsl",
       "templates/gradient/" + std::string(info(spec.gradient).name) + ".glsl",
-      "templates/noise/noise" + std::to_string(spec.dim) + ".glsl",
+      noiseCoreTemplate(spec),
       mainTemplate(form),
   };
 }
@@ -78,6 +84,7 @@ std::string definePreamble(const Spec& spec, const GlslOptions& options) {
   out += "#define NG_USES_TABLES " + std::string(usesTables(spec) ? "1" : "0") + "\n";
   out += "#define NG_TABLES_SET " + std::to_string(options.tablesSet) + "\n";
   out += "#define NG_TABLES_BINDING " + std::to_string(binding) + "\n";
+  out += splitDefines(spec, lookupBinding(options));
   if (isLibrary(options)) {
     out += "#define NG_ENTRY " + options.prefix + "noise" + std::to_string(spec.dim) + "\n";
     out += "#define NG_ENTRY_CELL " + options.prefix + "noise" + std::to_string(spec.dim) + "_cell\n";

@@ -34,6 +34,9 @@ struct GlslOptions {
   // tables); -1 picks the form's default (tablesBinding()).
   int tablesSet = 0;
   int tablesBinding = -1;
+  // Texture-based splits: the first lookup texture's binding in set
+  // tablesSet; -1 picks the tables binding + 1 (lookupBinding()).
+  int lookupBinding = -1;
 };
 
 struct GeneratedGlsl {
@@ -46,6 +49,11 @@ struct GeneratedGlsl {
 // evaluator and hashProbe: 0 points, 1 values, 2 tables. library: 0 tables.
 // The tables are a uniform buffer laid out as GpuTables (run/tables.h).
 int tablesBinding(ShaderForm form);
+
+// Texture-based splits (table, texture, factorized) read combined image
+// samplers starting at the binding after the tables: shader 2, evaluator and
+// hashProbe 3, library 1 (src/gen/split_glsl.h lists them per split).
+int lookupBinding(const GlslOptions& options);
 
 // Whether the variant reads the tables uniform buffer at all.
 bool usesTables(const Spec& spec);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <vector>
 
 #include "gen/generate.h"
 #include "run/tables.h"
@@ -19,14 +20,21 @@ static_assert(sizeof(GpuPoint) == 32);
 }  // namespace
 
 Result<Evaluator> Evaluator::create(const vk::Context& context, const Spec& spec,
-                                    ShaderForm form) {
+                                    ShaderForm form, const SplitOptions& split) {
   auto glsl = generateGlsl(spec, form);
   if (!glsl) return glsl.error();
   auto spirv = compileCompute(glsl->source, glsl->name);
   if (!spirv) return spirv.error();
-  const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                       VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                       VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
+  std::unique_ptr<LookupTextures> lookups;
+  if (spec.split != Split::compute) {
+    auto baked = LookupTextures::create(context, spec, split);
+    if (!baked) return baked.error();
+    lookups = std::move(*baked);
+  }
+  std::vector<VkDescriptorType> bindings{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                         VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                         VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
+  if (lookups) bindings.resize(bindings.size() + lookups->count(), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
   auto kernel = vk::ComputeKernel::create(context, *spirv, bindings, sizeof(std::uint32_t));
   if (!kernel) return kernel.error();
   auto dispatcher = vk::Dispatcher::create(context);
@@ -48,6 +56,12 @@ Result<Evaluator> Evaluator::create(const vk::Context& context, const Spec& spec
   out.kernel_->bindBuffer(0, *out.points_);
   out.kernel_->bindBuffer(1, *out.values_);
   out.kernel_->bindBuffer(static_cast<std::uint32_t>(tablesBinding(form)), *out.tables_);
+  if (lookups) {
+    GlslOptions glslOptions;
+    glslOptions.form = form;
+    lookups->bind(*out.kernel_, static_cast<std::uint32_t>(lookupBinding(glslOptions)));
+    out.lookups_ = std::move(lookups);
+  }
   return out;
 }
 

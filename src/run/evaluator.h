@@ -9,6 +9,7 @@
 
 #include "gen/generate.h"
 #include "ref/reference.h"
+#include "run/lookup_textures.h"
 #include "spec/spec.h"
 #include "util/result.h"
 #include "vk/compute.h"
@@ -22,9 +23,11 @@ class Evaluator {
   static constexpr std::size_t kBatch = std::size_t{1} << 20;
 
   // `form` is ShaderForm::evaluator (noise values) or ShaderForm::hashProbe
-  // (the lattice hash of each point's cell).
+  // (the lattice hash of each point's cell). Texture-based splits bake their
+  // lookup textures with `split` (docs/splits.md).
   static Result<Evaluator> create(const vk::Context& context, const Spec& spec,
-                                  ShaderForm form = ShaderForm::evaluator);
+                                  ShaderForm form = ShaderForm::evaluator,
+                                  const SplitOptions& split = {});
 
   // One float per point, in order. The fraction is rounded to float, as the
   // shader sees it.
@@ -42,6 +45,7 @@ class Evaluator {
   std::unique_ptr<vk::Buffer> points_;
   std::unique_ptr<vk::Buffer> values_;
   std::unique_ptr<vk::Buffer> tables_;
+  std::unique_ptr<LookupTextures> lookups_;
 };
 
 }  // namespace noisegen

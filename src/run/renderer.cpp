@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <vector>
 
 #include "gen/generate.h"
 #include "run/tables.h"
@@ -28,7 +29,8 @@ int bandRows(int width, int height) {
 }
 
 Result<Renderer> Renderer::create(const vk::Context& context, const Spec& spec,
-                                  const CompileOptions& options) {
+                                  const CompileOptions& options, const SplitOptions& split,
+                                  std::unique_ptr<LookupTextures> lookups) {
   auto start = Clock::now();
   auto glsl = generateGlsl(spec, ShaderForm::shader);
   if (!glsl) return glsl.error();
@@ -39,8 +41,16 @@ Result<Renderer> Renderer::create(const vk::Context& context, const Spec& spec,
   if (!spirv) return spirv.error();
   const double compileMs = millisecondsSince(start);
 
-  auto out = createFromSpirv(context, *spirv, spec);
+  double bakeMs = 0;
+  if (!lookups && spec.split != Split::compute) {
+    auto baked = LookupTextures::create(context, spec, split);
+    if (!baked) return baked.error();
+    bakeMs = (*baked)->bakeMs();
+    lookups = std::move(*baked);
+  }
+  auto out = createFromSpirv(context, *spirv, spec, std::move(lookups));
   if (!out) return out.error();
+  out->timings_.bakeMs = bakeMs;
   out->spec_ = spec;
   out->timings_.generateMs = generateMs;
   out->timings_.compileMs = compileMs;
@@ -48,13 +58,15 @@ Result<Renderer> Renderer::create(const vk::Context& context, const Spec& spec,
 }
 
 Result<Renderer> Renderer::createFromSpirv(const vk::Context& context, const SpirvModule& spirv,
-                                           const Spec& spec) {
+                                           const Spec& spec,
+                                           std::unique_ptr<LookupTextures> lookups) {
   Renderer out;
   out.context_ = &context;
   out.spec_ = spec;
   const auto start = Clock::now();
-  const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                       VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
+  std::vector<VkDescriptorType> bindings{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                         VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
+  if (lookups) bindings.resize(bindings.size() + lookups->count(), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
   auto kernel = vk::ComputeKernel::create(context, spirv, bindings, sizeof(PlaneParams));
   if (!kernel) return kernel.error();
   out.kernel_ = std::make_unique<vk::ComputeKernel>(std::move(*kernel));
@@ -62,6 +74,10 @@ Result<Renderer> Renderer::createFromSpirv(const vk::Context& context, const Spi
   if (!tables) return tables.error();
   out.tables_ = std::make_unique<vk::Buffer>(std::move(*tables));
   out.kernel_->bindBuffer(static_cast<std::uint32_t>(tablesBinding(ShaderForm::shader)), *out.tables_);
+  if (lookups) {
+    lookups->bind(*out.kernel_, static_cast<std::uint32_t>(lookupBinding(GlslOptions{})));
+    out.lookups_ = std::move(lookups);
+  }
   auto dispatcher = vk::Dispatcher::create(context);
   if (!dispatcher) return dispatcher.error();
   out.dispatcher_ = std::make_unique<vk::Dispatcher>(std::move(*dispatcher));

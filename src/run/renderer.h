@@ -8,6 +8,7 @@
 #include <span>
 
 #include "compile/compile.h"
+#include "run/lookup_textures.h"
 #include "run/plane.h"
 #include "spec/spec.h"
 #include "util/result.h"
@@ -25,6 +26,7 @@ struct RenderTimings {
   double pipelineMs = 0;  // shader module and pipeline creation
   double gpuMs = 0;       // sum of dispatch timestamps
   double dispatchWallMs = 0;  // submit to fence, summed over bands
+  double bakeMs = 0;  // lookup textures of a texture-based split (bake + upload)
 };
 
 class Renderer {
@@ -32,15 +34,20 @@ class Renderer {
   // Largest band, in floats: 16 Mi floats = 64 MiB of readback buffer.
   static constexpr std::size_t kMaxBandValues = std::size_t{1} << 24;
 
+  // Texture-based splits (docs/splits.md) read lookup textures: `lookups`
+  // when given (e.g. read back from `noisegen bake`'s EXR), else baked here
+  // on Vulkan with `split`.
   static Result<Renderer> create(const vk::Context& context, const Spec& spec,
-                                 const CompileOptions& options = {});
+                                 const CompileOptions& options = {}, const SplitOptions& split = {},
+                                 std::unique_ptr<LookupTextures> lookups = nullptr);
 
   // A compiled compute shader with render.comp's interface (push constants
   // NgRenderParams, output buffer at binding 0, tables at binding 1 if it
   // reads them), e.g. a user's function wrapped by `bench --custom`. Only
   // spec.dim (the plane's dimensions and the tables) is read from `spec`.
   static Result<Renderer> createFromSpirv(const vk::Context& context, const SpirvModule& spirv,
-                                          const Spec& spec);
+                                          const Spec& spec,
+                                          std::unique_ptr<LookupTextures> lookups = nullptr);
 
   Status render(const Plane& plane, const BandSink& sink);
 
@@ -57,6 +64,7 @@ class Renderer {
   std::unique_ptr<vk::ComputeKernel> kernel_;
   std::unique_ptr<vk::Dispatcher> dispatcher_;
   std::unique_ptr<vk::Buffer> tables_;
+  std::unique_ptr<LookupTextures> lookups_;
   std::unique_ptr<vk::Buffer> buffer_;
   RenderTimings timings_;
 };

@@ -31,11 +31,11 @@ constexpr std::array kFades{
 };
 
 constexpr std::array kSplits{
-    SplitInfo{Split::compute, "compute", "all arithmetic, no texture reads"},
-    SplitInfo{Split::table, "table", "perm and gradient tables read from textures or buffers"},
-    SplitInfo{Split::texture, "texture", "noise baked into a 1D/2D texture, linear filtering"},
+    SplitInfo{Split::compute, "compute", "all arithmetic, no texture reads", true},
+    SplitInfo{Split::table, "table", "perm and gradient tables read from textures", true},
+    SplitInfo{Split::texture, "texture", "noise baked into a 2D texture, linear filtering", false},
     SplitInfo{Split::factorized, "factorized",
-              "3D from two 2D texture reads, 4D from four (Olano 2005)"},
+              "3D from two 2D texture reads, 4D from four (Olano 2005)", false},
 };
 
 constexpr std::array kPresets{

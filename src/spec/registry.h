@@ -46,6 +46,10 @@ struct SplitInfo {
   Split value;
   std::string_view name;
   std::string_view description;
+  // True when the split evaluates the same float arithmetic as `compute`
+  // (tables read from textures give the same values); false when it
+  // approximates the noise through filtered textures (docs/splits.md).
+  bool exact;
 };
 
 struct Preset {

@@ -115,7 +115,11 @@ Status validate(const Spec& spec) {
       if (spec.dim > 2) {
         return usageError("split 'texture' bakes 1D/2D noise and needs dim 1 or 2");
       }
-      break;
+      if (info(spec.hash).period == 0) {
+        return usageError("split 'texture' wraps its texture over the hash period; '" +
+                          std::string(info(spec.hash).name) + "' has none (use mod61, mod289 or perm)");
+      }
+      return okStatus();
     case Split::factorized:
       if (spec.dim < 3) {
         return usageError("split 'factorized' applies to dim 3 and 4");
@@ -124,7 +128,7 @@ Status validate(const Spec& spec) {
         return usageError("split 'factorized' needs a nested hash (mod61 or mod289); '" +
                           std::string(info(spec.hash).name) + "' is not nested");
       }
-      break;
+      return okStatus();
   }
   // Supported in principle (design.md section 4) but not built yet: refuse
   // rather than render something else under this name.

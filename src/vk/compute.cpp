@@ -85,6 +85,17 @@ void ComputeKernel::bindBuffer(std::uint32_t binding, const Buffer& buffer) {
   vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
 }
 
+void ComputeKernel::bindImage(std::uint32_t binding, VkImageView view, VkSampler sampler) {
+  VkDescriptorImageInfo imageInfo{sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  write.dstSet = descriptorSet_;
+  write.dstBinding = binding;
+  write.descriptorCount = 1;
+  write.descriptorType = types_[binding];
+  write.pImageInfo = &imageInfo;
+  vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
+}
+
 Result<Dispatcher> Dispatcher::create(const Context& context) {
   const VkDevice device = context.device();
   Dispatcher out;

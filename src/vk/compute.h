@@ -17,13 +17,17 @@ namespace noisegen::vk {
 class ComputeKernel {
  public:
   // `bindings[i]` is the descriptor type of binding i of set 0
-  // (VK_DESCRIPTOR_TYPE_STORAGE_BUFFER or VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER).
+  // (VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, _UNIFORM_BUFFER or _COMBINED_IMAGE_SAMPLER).
   static Result<ComputeKernel> create(const Context& context, const SpirvModule& module,
                                       std::span<const VkDescriptorType> bindings,
                                       std::uint32_t pushConstantBytes);
 
   // Points binding `binding` of set 0 at the whole buffer.
   void bindBuffer(std::uint32_t binding, const Buffer& buffer);
+
+  // Points a VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER binding at an image
+  // view in SHADER_READ_ONLY_OPTIMAL layout and a sampler.
+  void bindImage(std::uint32_t binding, VkImageView view, VkSampler sampler);
 
   VkPipeline pipeline() const { return pipeline_.get(); }
   VkPipelineLayout layout() const { return pipelineLayout_.get(); }

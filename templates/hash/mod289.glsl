@@ -26,6 +26,10 @@ uint ng_hash(ivec4 q) {
   return v;
 }
 
+// One level of the chain, h(mod(q) + inner) with inner in [0, M): the
+// factorized split computes the y offset h(Z + h(W + seed)) with it.
+uint ng_hash_nest(int q, uint inner) { return ng_permute(ng_reduce(q) + inner); }
+
 // floor(v * 2^k / 289): the first k binary digits of v / 289.
 uint ng_hash_top(uint v, uint k) { return (v << k) / NG_HASH_RANGE; }
 

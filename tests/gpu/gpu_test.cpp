@@ -84,6 +84,8 @@ TEST(Gpu, EveryVariantMatchesReferenceAtRandomPoints) {
   const auto points = randomPoints(4096, 1e4, 11);
   double worst[5] = {0, 0, 0, 0, 0};
   for (Spec spec : allVariants()) {
+    // Texture-based approximations have their own bounds (tests/gpu/splits_test.cpp).
+    if (!info(spec.split).exact) continue;
     for (std::uint32_t seed : {0u, 5u}) {
       spec.seed = seed;
       auto evaluator = Evaluator::create(vulkan(), spec);
@@ -149,6 +151,8 @@ TEST(Gpu, ZeroAtEveryLatticePoint) {
   std::vector<ref::LatticePoint> lattice;
   for (int i = -20; i <= 20; ++i) lattice.push_back({glm::ivec4(i, 3 - i, i * 7, -i), glm::dvec4(0.0)});
   for (Spec spec : allVariants()) {
+    // Filtered textures land within about 1e-6 of 0 (tests/gpu/splits_test.cpp).
+    if (!info(spec.split).exact) continue;
     auto evaluator = Evaluator::create(vulkan(), spec);
     ASSERT_TRUE(evaluator.ok());
     auto values = evaluator->evaluate(lattice);

@@ -1,0 +1,35 @@
+// GLSL for the texture-based splits (docs/splits.md): which noise core a
+// split reads, the defines that place its samplers, and the compute shader
+// that bakes its lookup textures (templates/main/bake.comp).
+#pragma once
+
+#include <string>
+
+#include "gen/generate.h"
+#include "gen/template_source.h"
+#include "spec/spec.h"
+#include "util/result.h"
+
+namespace noisegen {
+
+// The template defining ng_noise_lattice(): templates/noise/noise<dim>.glsl
+// for compute, templates/split/<split>.glsl otherwise.
+std::string noiseCoreTemplate(const Spec& spec);
+
+// NG_PERIOD, NG_LOOKUP_SET and NG_LOOKUP_BINDING for texture-based splits;
+// empty for compute, so its output does not change.
+std::string splitDefines(const Spec& spec, int lookupBinding);
+
+// The bake shader for one lookup texture of `spec`'s split: `bakeSpec` is the
+// variant whose ng_bake_texel() is evaluated (for `texture`, the compute
+// variant that is baked; for `factorized`, the variant at seed 0).
+// `channels` is 1, 2 or 4; `half` packs the texels as 16-bit floats.
+struct BakeShader {
+  Spec bakeSpec;
+  int channels = 1;
+  bool half = false;
+};
+Result<GeneratedGlsl> generateBakeGlsl(const BakeShader& shader,
+                                       const TemplateSource& source = TemplateSource::embedded());
+
+}  // namespace noisegen

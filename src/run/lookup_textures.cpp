@@ -1,0 +1,263 @@
+#include "run/lookup_textures.h"
+
+#include <chrono>
+#include <cstring>
+
+#include "compile/compile.h"
+#include "gen/generate.h"
+#include "gen/split_glsl.h"
+#include "run/tables.h"
+#include "spec/registry.h"
+
+namespace noisegen {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Push constants of templates/main/bake.comp.
+struct BakeParams {
+  std::uint32_t width;
+  std::uint32_t height;
+  std::uint32_t pitch;
+  std::uint32_t texelsPerUnit;
+};
+
+// 1D shares the 2D texture when noise1(x) == noise2(x, 0) (design.md
+// section 3: corner gradients with a nested hash).
+bool sharesTwoDimensionalTexture(const Spec& spec) {
+  return spec.gradient == Gradient::corner && info(spec.hash).nested;
+}
+
+LookupDesc textureLookup(const Spec& spec, const SplitOptions& options) {
+  LookupDesc desc;
+  desc.name = "noise";
+  desc.period = info(spec.hash).period;
+  desc.texelsPerUnit = options.texelsPerUnit;
+  desc.format = options.format;
+  desc.width = desc.period * options.texelsPerUnit;
+  const bool twoD = spec.dim == 2 || sharesTwoDimensionalTexture(spec);
+  desc.height = twoD ? desc.width : 1;
+  desc.channels = 1;
+  desc.bakeSpec = spec;
+  desc.bakeSpec.dim = twoD ? 2 : 1;
+  const std::string where = twoD ? "(i / k, j / k)" : "i / k";
+  desc.named = {{"noise", "the noise of " + canonicalName(desc.bakeSpec) + " at lattice point " + where}};
+  return desc;
+}
+
+LookupDesc factorLookup(const Spec& spec, const SplitOptions& options) {
+  LookupDesc desc;
+  desc.name = "factor";
+  desc.period = info(spec.hash).period;
+  desc.texelsPerUnit = options.texelsPerUnit;
+  desc.format = options.format;
+  desc.width = desc.height = desc.period * options.texelsPerUnit;
+  desc.channels = spec.dim == 3 ? 2 : 4;
+  desc.bakeSpec = spec;
+  desc.bakeSpec.seed = 0;
+  const std::string corners =
+      " of the four corners' seed-0 2D hashes H(X + cx, Y + cy), blended in x and y with the "
+      "fade weights, at lattice point (i / k, j / k)";
+  desc.named = {
+      {"zconst", "the x-y part g.x (x - cx) + g.y (y - cy) of the corner terms" + corners +
+                     (spec.gradient == Gradient::corner ? " (the 2D noise itself)" : "")},
+      {"zgrad", "the z gradient component g.z" + corners},
+  };
+  if (spec.dim == 4) desc.named.push_back({"wgrad", "the w gradient component g.w" + corners});
+  return desc;
+}
+
+Result<vk::Buffer> bakeIntoBuffer(const vk::Context& context, const LookupDesc& desc) {
+  BakeShader shader;
+  shader.bakeSpec = desc.bakeSpec;
+  shader.channels = desc.channels;
+  shader.half = desc.format == TextureFormat::float16;
+  auto glsl = generateBakeGlsl(shader);
+  if (!glsl) return glsl.error();
+  auto spirv = compileCompute(glsl->source, glsl->name);
+  if (!spirv) return spirv.error();
+  const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                                       VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
+  auto kernel = vk::ComputeKernel::create(context, *spirv, bindings, sizeof(BakeParams));
+  if (!kernel) return kernel.error();
+  auto texels = vk::Buffer::create(context, desc.bufferBytes(), "lookup texture '" + desc.name + "' texels",
+                                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+  if (!texels) return texels.error();
+  auto tables = createTablesBuffer(context, desc.bakeSpec);
+  if (!tables) return tables.error();
+  kernel->bindBuffer(0, *texels);
+  kernel->bindBuffer(1, *tables);
+  auto dispatcher = vk::Dispatcher::create(context);
+  if (!dispatcher) return dispatcher.error();
+  const BakeParams params{static_cast<std::uint32_t>(desc.width), static_cast<std::uint32_t>(desc.height),
+                          static_cast<std::uint32_t>(desc.pitch()),
+                          static_cast<std::uint32_t>(desc.texelsPerUnit)};
+  std::byte push[sizeof params];
+  std::memcpy(push, &params, sizeof params);
+  const auto groups = [](int items, int local) {
+    return static_cast<std::uint32_t>((items + local - 1) / local);
+  };
+  auto timing = dispatcher->run(*kernel, groups(desc.pitch() / 2, kLocalSizeX),
+                                groups(desc.height, kLocalSizeY), push);
+  if (!timing) return timing.error();
+  NG_TRY(texels->invalidate());
+  return texels;
+}
+
+}  // namespace
+
+std::string_view textureFormatName(TextureFormat format) {
+  return format == TextureFormat::float16 ? "float16" : "float32";
+}
+
+std::optional<TextureFormat> findTextureFormat(std::string_view name) {
+  if (name == "float32") return TextureFormat::float32;
+  if (name == "float16") return TextureFormat::float16;
+  return std::nullopt;
+}
+
+std::uint64_t LookupDesc::imageBytes() const {
+  return std::uint64_t(width) * std::uint64_t(height) * std::uint64_t(bytesPerTexel());
+}
+
+std::uint64_t LookupDesc::bufferBytes() const {
+  const std::uint64_t bytes = std::uint64_t(pitch()) * std::uint64_t(height) * std::uint64_t(bytesPerTexel());
+  return (bytes + 3) / 4 * 4;
+}
+
+VkFormat LookupDesc::vkFormat() const {
+  const bool half = format == TextureFormat::float16;
+  switch (channels) {
+    case 1:
+      return half ? VK_FORMAT_R16_SFLOAT : VK_FORMAT_R32_SFLOAT;
+    case 2:
+      return half ? VK_FORMAT_R16G16_SFLOAT : VK_FORMAT_R32G32_SFLOAT;
+    default:
+      break;
+  }
+  return half ? VK_FORMAT_R16G16B16A16_SFLOAT : VK_FORMAT_R32G32B32A32_SFLOAT;
+}
+
+Result<std::vector<LookupDesc>> lookupsFor(const Spec& spec, const SplitOptions& options) {
+  NG_TRY(validate(spec));
+  const int k = options.texelsPerUnit;
+  if (k < kMinTexelsPerUnit || k > kMaxTexelsPerUnit) {
+    return usageError("--texels-per-unit " + std::to_string(k) + ": must be " +
+                      std::to_string(kMinTexelsPerUnit) + " to " + std::to_string(kMaxTexelsPerUnit));
+  }
+  std::vector<LookupDesc> out;
+  switch (spec.split) {
+    case Split::texture:
+      out.push_back(textureLookup(spec, options));
+      break;
+    case Split::factorized:
+      out.push_back(factorLookup(spec, options));
+      break;
+    case Split::table:
+    case Split::compute:
+      break;
+  }
+  for (const LookupDesc& desc : out) {
+    if (desc.bufferBytes() > kMaxLookupBytes) {
+      return usageError("--texels-per-unit " + std::to_string(k) + ": the '" + desc.name + "' texture of " +
+                        canonicalName(spec) + " would be " + std::to_string(desc.width) + "x" +
+                        std::to_string(desc.height) + " (" +
+                        std::to_string(desc.bufferBytes() >> 20) + " MiB), over the " +
+                        std::to_string(kMaxLookupBytes >> 20) + " MiB limit");
+    }
+  }
+  return out;
+}
+
+Result<std::vector<LookupData>> bakeLookups(const vk::Context& context, const Spec& spec,
+                                            const SplitOptions& options) {
+  auto descs = lookupsFor(spec, options);
+  if (!descs) return descs.error();
+  std::vector<LookupData> out;
+  for (const LookupDesc& desc : *descs) {
+    auto texels = bakeIntoBuffer(context, desc);
+    if (!texels) return texels.error();
+    LookupData data;
+    data.desc = desc;
+    data.words.resize(desc.bufferBytes() / 4);
+    std::memcpy(data.words.data(), texels->data(), desc.bufferBytes());
+    out.push_back(std::move(data));
+  }
+  return out;
+}
+
+Status LookupTextures::addImage(const vk::Context& context, const LookupDesc& desc,
+                                const vk::Buffer& texels) {
+  const std::string label = "lookup texture '" + desc.name + "'";
+  NG_TRY(vk::checkSampledFormat(context, desc.vkFormat(), desc.linear, label));
+  const auto maxSide = context.limits().maxImageDimension2D;
+  if (std::uint32_t(desc.width) > maxSide || std::uint32_t(desc.height) > maxSide) {
+    return usageError("--texels-per-unit " + std::to_string(desc.texelsPerUnit) + ": " + label + " would be " +
+                      std::to_string(desc.width) + "x" + std::to_string(desc.height) +
+                      ", over the device's largest 2D image side " + std::to_string(maxSide));
+  }
+  auto image = vk::SampledImage::create(context, std::uint32_t(desc.width), std::uint32_t(desc.height),
+                                        desc.vkFormat(), label);
+  if (!image) return image.error();
+  NG_TRY(image->upload(context, texels, std::uint32_t(desc.pitch())));
+  images_.push_back(std::move(*image));
+  descs_.push_back(desc);
+  return okStatus();
+}
+
+Status LookupTextures::createSamplers(const vk::Context& context) {
+  auto linear = vk::Sampler::create(context, VK_FILTER_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT);
+  if (!linear) return linear.error();
+  auto nearest = vk::Sampler::create(context, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_REPEAT);
+  if (!nearest) return nearest.error();
+  linear_ = std::make_unique<vk::Sampler>(std::move(*linear));
+  nearest_ = std::make_unique<vk::Sampler>(std::move(*nearest));
+  return okStatus();
+}
+
+Result<std::unique_ptr<LookupTextures>> LookupTextures::create(const vk::Context& context,
+                                                               const Spec& spec,
+                                                               const SplitOptions& options) {
+  const auto start = Clock::now();
+  auto descs = lookupsFor(spec, options);
+  if (!descs) return descs.error();
+  std::unique_ptr<LookupTextures> out(new LookupTextures());
+  for (const LookupDesc& desc : *descs) {
+    NG_TRY(vk::checkSampledFormat(context, desc.vkFormat(), desc.linear, "lookup texture '" + desc.name + "'"));
+    auto texels = bakeIntoBuffer(context, desc);
+    if (!texels) return texels.error();
+    NG_TRY(out->addImage(context, desc, *texels));
+  }
+  NG_TRY(out->createSamplers(context));
+  out->bakeMs_ = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  return out;
+}
+
+Result<std::unique_ptr<LookupTextures>> LookupTextures::upload(const vk::Context& context,
+                                                               std::span<const LookupData> data) {
+  std::unique_ptr<LookupTextures> out(new LookupTextures());
+  for (const LookupData& lookup : data) {
+    const std::uint64_t bytes = lookup.desc.bufferBytes();
+    if (lookup.words.size() * 4 != bytes) {
+      return runtimeError("lookup texture '" + lookup.desc.name + "': " + std::to_string(lookup.words.size() * 4) +
+                          " bytes of texels, expected " + std::to_string(bytes));
+    }
+    auto staging = vk::Buffer::create(context, bytes, "lookup texture '" + lookup.desc.name + "' staging",
+                                      VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+    if (!staging) return staging.error();
+    std::memcpy(staging->data(), lookup.words.data(), bytes);
+    NG_TRY(staging->flush());
+    NG_TRY(out->addImage(context, lookup.desc, *staging));
+  }
+  NG_TRY(out->createSamplers(context));
+  return out;
+}
+
+void LookupTextures::bind(vk::ComputeKernel& kernel, std::uint32_t firstBinding) const {
+  for (std::size_t i = 0; i < images_.size(); ++i) {
+    const VkSampler sampler = descs_[i].linear ? linear_->handle() : nearest_->handle();
+    kernel.bindImage(firstBinding + std::uint32_t(i), images_[i].view(), sampler);
+  }
+}
+
+}  // namespace noisegen
