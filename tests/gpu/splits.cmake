@@ -1,0 +1,1 @@
+noisegen_add_test(gpu_splits_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/splits_test.cpp LABELS gpu)
