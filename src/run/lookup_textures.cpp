@@ -1,7 +1,9 @@
 #include "run/lookup_textures.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <functional>
 
 #include "compile/compile.h"
 #include "gen/generate.h"
@@ -17,10 +19,13 @@ using Clock = std::chrono::steady_clock;
 // Push constants of templates/main/bake.comp.
 struct BakeParams {
   std::uint32_t width;
-  std::uint32_t height;
   std::uint32_t pitch;
   std::uint32_t texelsPerUnit;
+  std::uint32_t firstRow;
+  std::uint32_t rows;
 };
+
+constexpr std::uint64_t kMaxBakeBandBytes = std::uint64_t{64} << 20;
 
 // 1D shares the 2D texture when noise1(x) == noise2(x, 0) (design.md
 // section 3: corner gradients with a nested hash).
@@ -67,7 +72,12 @@ LookupDesc factorLookup(const Spec& spec, const SplitOptions& options) {
   return desc;
 }
 
-Result<vk::Buffer> bakeIntoBuffer(const vk::Context& context, const LookupDesc& desc) {
+// Bakes `desc` band by band (a storage buffer binding is limited to
+// maxStorageBufferRange, 128 MiB on lavapipe), handing each band's buffer to
+// `sink(firstRow, rows, buffer)` before the next is dispatched.
+using BandSink = std::function<Status(int firstRow, int rows, const vk::Buffer& texels)>;
+
+Status bakeInBands(const vk::Context& context, const LookupDesc& desc, const BandSink& sink) {
   BakeShader shader;
   shader.bakeSpec = desc.bakeSpec;
   shader.channels = desc.channels;
@@ -80,7 +90,13 @@ Result<vk::Buffer> bakeIntoBuffer(const vk::Context& context, const LookupDesc& 
                                        VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
   auto kernel = vk::ComputeKernel::create(context, *spirv, bindings, sizeof(BakeParams));
   if (!kernel) return kernel.error();
-  auto texels = vk::Buffer::create(context, desc.bufferBytes(), "lookup texture '" + desc.name + "' texels",
+
+  const std::uint64_t rowBytes = std::uint64_t(desc.pitch()) * std::uint64_t(desc.bytesPerTexel());
+  const std::uint64_t bandBytes =
+      std::min<std::uint64_t>(context.limits().maxStorageBufferRange, kMaxBakeBandBytes);
+  const int bandRows = static_cast<int>(std::clamp<std::uint64_t>(bandBytes / rowBytes, 1, std::uint64_t(desc.height)));
+  auto texels = vk::Buffer::create(context, (rowBytes * std::uint64_t(bandRows) + 3) / 4 * 4,
+                                   "lookup texture '" + desc.name + "' texels",
                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
   if (!texels) return texels.error();
   auto tables = createTablesBuffer(context, desc.bakeSpec);
@@ -89,19 +105,22 @@ Result<vk::Buffer> bakeIntoBuffer(const vk::Context& context, const LookupDesc& 
   kernel->bindBuffer(1, *tables);
   auto dispatcher = vk::Dispatcher::create(context);
   if (!dispatcher) return dispatcher.error();
-  const BakeParams params{static_cast<std::uint32_t>(desc.width), static_cast<std::uint32_t>(desc.height),
-                          static_cast<std::uint32_t>(desc.pitch()),
-                          static_cast<std::uint32_t>(desc.texelsPerUnit)};
-  std::byte push[sizeof params];
-  std::memcpy(push, &params, sizeof params);
   const auto groups = [](int items, int local) {
     return static_cast<std::uint32_t>((items + local - 1) / local);
   };
-  auto timing = dispatcher->run(*kernel, groups(desc.pitch() / 2, kLocalSizeX),
-                                groups(desc.height, kLocalSizeY), push);
-  if (!timing) return timing.error();
-  NG_TRY(texels->invalidate());
-  return texels;
+  for (int firstRow = 0; firstRow < desc.height; firstRow += bandRows) {
+    const int rows = std::min(bandRows, desc.height - firstRow);
+    const BakeParams params{static_cast<std::uint32_t>(desc.width), static_cast<std::uint32_t>(desc.pitch()),
+                            static_cast<std::uint32_t>(desc.texelsPerUnit),
+                            static_cast<std::uint32_t>(firstRow), static_cast<std::uint32_t>(rows)};
+    std::byte push[sizeof params];
+    std::memcpy(push, &params, sizeof params);
+    auto timing = dispatcher->run(*kernel, groups(desc.pitch() / 2, kLocalSizeX), groups(rows, kLocalSizeY), push);
+    if (!timing) return timing.error();
+    NG_TRY(texels->invalidate());
+    NG_TRY(sink(firstRow, rows, *texels));
+  }
+  return okStatus();
 }
 
 }  // namespace
@@ -175,19 +194,21 @@ Result<std::vector<LookupData>> bakeLookups(const vk::Context& context, const Sp
   if (!descs) return descs.error();
   std::vector<LookupData> out;
   for (const LookupDesc& desc : *descs) {
-    auto texels = bakeIntoBuffer(context, desc);
-    if (!texels) return texels.error();
     LookupData data;
     data.desc = desc;
     data.words.resize(desc.bufferBytes() / 4);
-    std::memcpy(data.words.data(), texels->data(), desc.bufferBytes());
+    const std::size_t rowBytes = std::size_t(desc.pitch()) * std::size_t(desc.bytesPerTexel());
+    NG_TRY(bakeInBands(context, desc, [&](int firstRow, int rows, const vk::Buffer& texels) -> Status {
+      std::memcpy(reinterpret_cast<std::byte*>(data.words.data()) + std::size_t(firstRow) * rowBytes,
+                  texels.data(), std::size_t(rows) * rowBytes);
+      return okStatus();
+    }));
     out.push_back(std::move(data));
   }
   return out;
 }
 
-Status LookupTextures::addImage(const vk::Context& context, const LookupDesc& desc,
-                                const vk::Buffer& texels) {
+Result<vk::SampledImage*> LookupTextures::addImage(const vk::Context& context, const LookupDesc& desc) {
   const std::string label = "lookup texture '" + desc.name + "'";
   NG_TRY(vk::checkSampledFormat(context, desc.vkFormat(), desc.linear, label));
   const auto maxSide = context.limits().maxImageDimension2D;
@@ -199,10 +220,9 @@ Status LookupTextures::addImage(const vk::Context& context, const LookupDesc& de
   auto image = vk::SampledImage::create(context, std::uint32_t(desc.width), std::uint32_t(desc.height),
                                         desc.vkFormat(), label);
   if (!image) return image.error();
-  NG_TRY(image->upload(context, texels, std::uint32_t(desc.pitch())));
   images_.push_back(std::move(*image));
   descs_.push_back(desc);
-  return okStatus();
+  return &images_.back();
 }
 
 Status LookupTextures::createSamplers(const vk::Context& context) {
@@ -223,10 +243,12 @@ Result<std::unique_ptr<LookupTextures>> LookupTextures::create(const vk::Context
   if (!descs) return descs.error();
   std::unique_ptr<LookupTextures> out(new LookupTextures());
   for (const LookupDesc& desc : *descs) {
-    NG_TRY(vk::checkSampledFormat(context, desc.vkFormat(), desc.linear, "lookup texture '" + desc.name + "'"));
-    auto texels = bakeIntoBuffer(context, desc);
-    if (!texels) return texels.error();
-    NG_TRY(out->addImage(context, desc, *texels));
+    auto image = out->addImage(context, desc);
+    if (!image) return image.error();
+    NG_TRY(bakeInBands(context, desc, [&](int firstRow, int rows, const vk::Buffer& texels) {
+      return (*image)->upload(context, texels, std::uint32_t(desc.pitch()), std::uint32_t(firstRow),
+                              std::uint32_t(rows));
+    }));
   }
   NG_TRY(out->createSamplers(context));
   out->bakeMs_ = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -247,7 +269,10 @@ Result<std::unique_ptr<LookupTextures>> LookupTextures::upload(const vk::Context
     if (!staging) return staging.error();
     std::memcpy(staging->data(), lookup.words.data(), bytes);
     NG_TRY(staging->flush());
-    NG_TRY(out->addImage(context, lookup.desc, *staging));
+    auto image = out->addImage(context, lookup.desc);
+    if (!image) return image.error();
+    NG_TRY((*image)->upload(context, *staging, std::uint32_t(lookup.desc.pitch()), 0,
+                            std::uint32_t(lookup.desc.height)));
   }
   NG_TRY(out->createSamplers(context));
   return out;

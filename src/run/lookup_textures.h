@@ -97,7 +97,8 @@ class LookupTextures {
  private:
   LookupTextures() = default;
   Status createSamplers(const vk::Context& context);
-  Status addImage(const vk::Context& context, const LookupDesc& desc, const vk::Buffer& texels);
+  // Creates the image (not yet filled); valid until the next addImage().
+  Result<vk::SampledImage*> addImage(const vk::Context& context, const LookupDesc& desc);
 
   std::vector<LookupDesc> descs_;
   std::vector<vk::SampledImage> images_;

@@ -90,7 +90,8 @@ Result<SampledImage> SampledImage::create(const Context& context, std::uint32_t 
   return out;
 }
 
-Status SampledImage::upload(const Context& context, const Buffer& source, std::uint32_t rowLength) {
+Status SampledImage::upload(const Context& context, const Buffer& source, std::uint32_t rowLength,
+                            std::uint32_t firstRow, std::uint32_t rows) {
   const VkDevice device = context.device();
   VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   poolInfo.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
@@ -120,9 +121,10 @@ Status SampledImage::upload(const Context& context, const Buffer& source, std::u
   written.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
   written.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
   VkImageMemoryBarrier toTransfer{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-  toTransfer.srcAccessMask = 0;
+  // From UNDEFINED the first time; later from SHADER_READ_ONLY, keeping the rows there.
+  toTransfer.srcAccessMask = layout_ == VK_IMAGE_LAYOUT_UNDEFINED ? 0 : VK_ACCESS_SHADER_READ_BIT;
   toTransfer.dstAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-  toTransfer.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  toTransfer.oldLayout = layout_;
   toTransfer.newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
   toTransfer.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   toTransfer.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
@@ -134,9 +136,10 @@ Status SampledImage::upload(const Context& context, const Buffer& source, std::u
   VkBufferImageCopy region{};
   region.bufferOffset = 0;
   region.bufferRowLength = rowLength;
-  region.bufferImageHeight = height_;
+  region.bufferImageHeight = rows;
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-  region.imageExtent = {width_, height_, 1};
+  region.imageOffset = {0, static_cast<std::int32_t>(firstRow), 0};
+  region.imageExtent = {width_, rows, 1};
   vkCmdCopyBufferToImage(commands, source.handle(), image_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                          1, &region);
 
@@ -154,6 +157,7 @@ Status SampledImage::upload(const Context& context, const Buffer& source, std::u
   submit.pCommandBuffers = &commands;
   NG_VK_CHECK(vkQueueSubmit(context.queue(), 1, &submit, rawFence), label_);
   NG_VK_CHECK(vkWaitForFences(device, 1, &rawFence, VK_TRUE, UINT64_MAX), label_);
+  layout_ = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
   return okStatus();
 }
 

@@ -24,10 +24,13 @@ class SampledImage {
   static Result<SampledImage> create(const Context& context, std::uint32_t width,
                                      std::uint32_t height, VkFormat format, std::string_view label);
 
-  // Copies the whole image from `source` (rows `rowLength` texels apart,
-  // tightly packed texels of this format) and leaves it ready for sampling.
-  // Waits for the copy; earlier compute writes to `source` are made visible.
-  Status upload(const Context& context, const Buffer& source, std::uint32_t rowLength);
+  // Copies rows [firstRow, firstRow + rows) of the image from the start of
+  // `source` (rows `rowLength` texels apart, tightly packed texels of this
+  // format) and leaves the image ready for sampling; rows uploaded earlier
+  // are kept. Waits for the copy; earlier compute writes to `source` are
+  // made visible to it.
+  Status upload(const Context& context, const Buffer& source, std::uint32_t rowLength,
+                std::uint32_t firstRow, std::uint32_t rows);
 
   VkImageView view() const { return view_.get(); }
   std::uint32_t width() const { return width_; }
@@ -43,6 +46,7 @@ class SampledImage {
   std::uint32_t width_ = 0;
   std::uint32_t height_ = 0;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
+  VkImageLayout layout_ = VK_IMAGE_LAYOUT_UNDEFINED;
   std::string label_;
 };
 

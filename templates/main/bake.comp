@@ -4,7 +4,8 @@
 // lattice position (i / k, j / k). Each invocation writes two neighbouring
 // texels of a row, so that half-float single-channel texels (two per 32-bit
 // word) are never shared between invocations; rows are `pitch` texels long
-// (the width rounded up to even).
+// (the width rounded up to even). Large textures are baked in bands of rows
+// starting at firstRow; the buffer holds one band.
 // Needs: NG_LOCAL_SIZE_X, NG_LOCAL_SIZE_Y, NG_BAKE_CHANNELS (1, 2 or 4),
 // NG_BAKE_HALF (0 or 1), ng_bake_texel().
 
@@ -12,9 +13,10 @@ layout(local_size_x = NG_LOCAL_SIZE_X, local_size_y = NG_LOCAL_SIZE_Y) in;
 
 layout(push_constant) uniform NgBakeParams {
   uint width;
-  uint height;
   uint pitch;
   uint texelsPerUnit;
+  uint firstRow;
+  uint rows;
 } ng_bake;
 
 layout(std430, set = 0, binding = 0) writeonly buffer NgTexels { uint ng_words[]; };
@@ -45,9 +47,9 @@ void ng_store(uint texel, vec4 value) {
 void main() {
   uint i = 2u * gl_GlobalInvocationID.x;
   uint j = gl_GlobalInvocationID.y;
-  if (i >= ng_bake.width || j >= ng_bake.height) return;
-  vec4 a = ng_texel(i, j);
-  vec4 b = i + 1u < ng_bake.width ? ng_texel(i + 1u, j) : vec4(0.0);
+  if (i >= ng_bake.width || j >= ng_bake.rows) return;
+  vec4 a = ng_texel(i, ng_bake.firstRow + j);
+  vec4 b = i + 1u < ng_bake.width ? ng_texel(i + 1u, ng_bake.firstRow + j) : vec4(0.0);
   uint texel = j * ng_bake.pitch + i;
 #if NG_BAKE_HALF && NG_BAKE_CHANNELS == 1
   ng_words[texel / 2u] = packHalf2x16(vec2(a.x, b.x));

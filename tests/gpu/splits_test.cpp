@@ -1,1 +1,218 @@
+// The texture-based splits on lavapipe, through real filtered textures: the
+// baked texels against the CPU reference, and each split's error against the
+// compute split as the density goes 4 -> 8 -> 16 texels per lattice unit.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <random>
+
+#include "gpu/vulkan_fixture.h"
+#include "ref/factorized.h"
+#include "ref/reference.h"
+#include "run/evaluator.h"
+#include "run/lookup_textures.h"
+#include "run/renderer.h"
+#include "spec/registry.h"
+
+namespace noisegen {
+namespace {
+
+using testing::vulkan;
+
+Spec parsed(const char* name) {
+  auto spec = parseSpec(name);
+  EXPECT_TRUE(spec.ok()) << name;
+  return *spec;
+}
+
+std::vector<ref::LatticePoint> randomPoints(int dim, int count, int range, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> cell(-range, range);
+  std::uniform_real_distribution<float> frac(0.0f, 1.0f);
+  std::vector<ref::LatticePoint> points(static_cast<std::size_t>(count));
+  for (auto& point : points) {
+    for (int axis = 0; axis < dim; ++axis) {
+      point.cell[axis] = cell(rng);
+      point.frac[axis] = double(std::min(frac(rng), std::nextafter(1.0f, 0.0f)));
+    }
+  }
+  return points;
+}
+
+std::vector<float> evaluate(const Spec& spec, const SplitOptions& options,
+                            const std::vector<ref::LatticePoint>& points) {
+  auto evaluator = Evaluator::create(vulkan(), spec, ShaderForm::evaluator, options);
+  EXPECT_TRUE(evaluator.ok()) << canonicalName(spec) << ": " << evaluator.error().message;
+  if (!evaluator) return {};
+  auto values = evaluator->evaluate(points);
+  EXPECT_TRUE(values.ok()) << values.error().message;
+  return values.ok() ? *values : std::vector<float>{};
+}
+
+double maxDifference(const std::vector<float>& a, const std::vector<float>& b) {
+  double worst = 0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    worst = std::max(worst, std::abs(double(a[i]) - double(b[i])));
+  }
+  return a.size() == b.size() && !a.empty() ? worst : 1e9;
+}
+
+// The GPU bake against the CPU reference of the same texel function.
+TEST(SplitsGpu, BakedTexelsMatchTheReference) {
+  for (const char* name : {"d3-corner-mod61-quintic-factorized", "d4-edge-mod289-cubic-factorized",
+                           "d3-sphere-mod61-quintic-factorized-s9", "d2-corner-mod61-quintic-texture",
+                           "d1-edge-perm-quintic-texture-s3", "d1-corner-mod289-cubic-texture"}) {
+    const Spec spec = parsed(name);
+    SplitOptions options;
+    options.texelsPerUnit = 3;  // not a power of two: fractions are rounded to float
+    auto baked = bakeLookups(vulkan(), spec, options);
+    ASSERT_TRUE(baked.ok()) << baked.error().message;
+    ASSERT_EQ(baked->size(), 1u);
+    const LookupData& data = (*baked)[0];
+    const LookupDesc& desc = data.desc;
+    const int k = desc.texelsPerUnit;
+    double worst = 0;
+    for (int j = 0; j < desc.height; ++j) {
+      for (int i = 0; i < desc.width; ++i) {
+        const glm::ivec2 cell{i / k, j / k};
+        const glm::dvec2 f{double(float(i % k) / float(k)), double(float(j % k) / float(k))};
+        glm::dvec3 expected{0.0};
+        if (spec.split == Split::factorized) {
+          expected = ref::factorTexel(spec, cell, f);
+        } else {
+          expected.x = ref::noise(desc.bakeSpec, ref::LatticePoint{{cell.x, cell.y, 0, 0}, {f.x, f.y, 0, 0}});
+        }
+        const std::size_t texel = std::size_t(j) * std::size_t(desc.pitch()) + std::size_t(i);
+        for (int c = 0; c < int(desc.named.size()); ++c) {
+          float value;
+          std::memcpy(&value, &data.words[texel * std::size_t(desc.channels) + std::size_t(c)], sizeof value);
+          worst = std::max(worst, std::abs(double(value) - expected[c]));
+        }
+      }
+    }
+    EXPECT_LE(worst, 2e-6) << name;
+    std::printf("%s: %dx%d bake, max |gpu - cpu| = %.3g\n", name, desc.width, desc.height, worst);
+  }
+}
+
+struct Density {
+  int texelsPerUnit;
+  double maxError;
+};
+
+// Linear filtering of a smooth function sampled at spacing 1/k errs by about
+// (1/k)^2 / 8 times its second derivative: the bound is C / k^2, with C from
+// the measured curvature of each split's texture (the error table of
+// docs/splits.md; measured C is 1.5-2.8).
+TEST(SplitsGpu, ErrorAgainstComputeFallsWithTexelDensity) {
+  const struct {
+    const char* name;
+    double c;
+  } cases[] = {
+      {"d1-corner-mod61-quintic-texture", 1.5},  {"d1-edge-mod289-quintic-texture", 1.5},
+      {"d2-corner-mod61-quintic-texture", 4.0},  {"d2-edge-perm-quintic-texture", 4.0},
+      {"d3-corner-mod61-quintic-factorized", 4.0}, {"d3-edge-mod289-quintic-factorized", 4.0},
+      {"d4-corner-mod61-quintic-factorized", 4.0}, {"d4-corner-mod289-cubic-factorized-s5", 4.0},
+  };
+  for (const auto& test : cases) {
+    const Spec spec = parsed(test.name);
+    Spec compute = spec;
+    compute.split = Split::compute;
+    const auto points = randomPoints(spec.dim, 20000, 100000, 7);
+    const auto exact = evaluate(compute, {}, points);
+    std::vector<Density> measured;
+    for (int k : {4, 8, 16}) {
+      SplitOptions options;
+      options.texelsPerUnit = k;
+      const double error = maxDifference(evaluate(spec, options, points), exact);
+      measured.push_back({k, error});
+      EXPECT_LE(error, test.c / (k * k)) << test.name << " at " << k << " texels per unit";
+    }
+    EXPECT_LT(measured[1].maxError, measured[0].maxError) << test.name;
+    EXPECT_LT(measured[2].maxError, measured[1].maxError) << test.name;
+    std::printf("%-40s max |split - compute|: k=4 %.4f  k=8 %.4f  k=16 %.5f\n", test.name,
+                measured[0].maxError, measured[1].maxError, measured[2].maxError);
+  }
+}
+
+// Half floats round each texel to 11 significant bits: the error stops
+// falling with density near 1e-3 (|noise| < 2).
+TEST(SplitsGpu, HalfFloatTexturesStayNearTheFloatError) {
+  const Spec spec = parsed("d3-corner-mod61-quintic-factorized");
+  Spec compute = spec;
+  compute.split = Split::compute;
+  const auto points = randomPoints(3, 20000, 1000, 8);
+  const auto exact = evaluate(compute, {}, points);
+  for (int k : {4, 16}) {
+    SplitOptions single;
+    single.texelsPerUnit = k;
+    SplitOptions half = single;
+    half.format = TextureFormat::float16;
+    const double singleError = maxDifference(evaluate(spec, single, points), exact);
+    const double halfError = maxDifference(evaluate(spec, half, points), exact);
+    EXPECT_LE(halfError, singleError + 4e-3) << k;
+    std::printf("d3 factorized k=%d: float32 %.5f, float16 %.5f\n", k, singleError, halfError);
+  }
+}
+
+// 'One 2D texture for both 1D and 2D': 1D reads row 0 of the 2D texture.
+TEST(SplitsGpu, OneDimensionalTextureIsRowZeroOfTheTwoDimensional) {
+  const Spec line = parsed("d1-corner-mod61-quintic-texture-s4");
+  Spec plane = line;
+  plane.dim = 2;
+  auto points = randomPoints(1, 5000, 10000, 9);
+  const auto a = evaluate(line, {}, points);
+  const auto b = evaluate(plane, {}, points);  // y = 0: cell 0, fraction 0
+  ASSERT_EQ(a.size(), points.size());
+  EXPECT_EQ(a, b);
+}
+
+// A lattice point samples a texel centre, but the normalized coordinate
+// (x k + 0.5) / N is rounded to float, so the filter may blend in up to about
+// N 2^-24 of the neighbour (N up to 4624 here): near 0, not exactly 0.
+TEST(SplitsGpu, NearZeroAtLatticePoints) {
+  std::vector<ref::LatticePoint> lattice;
+  for (int i = -30; i <= 30; ++i) lattice.push_back({glm::ivec4(i, 5 - i, i * 7, -i), glm::dvec4(0.0)});
+  for (const Spec& spec : allVariants()) {
+    if (info(spec.split).exact) continue;
+    for (float value : evaluate(spec, {}, lattice)) ASSERT_LE(std::abs(value), 1e-4f) << canonicalName(spec);
+  }
+}
+
+// The render path binds the same textures: a factorized render against the
+// compute render of the same plane.
+TEST(SplitsGpu, FactorizedRenderIsWithinTheBoundOfTheComputeRender) {
+  const Spec spec = parsed("d3-corner-mod61-quintic-factorized");
+  Spec compute = spec;
+  compute.split = Split::compute;
+  Plane plane;
+  plane.width = 200;
+  plane.height = 100;
+  plane.origin = {-1e6 + 0.3, 12.5, 7.25, 0.0};
+  plane.scale = 1.0 / 37.0;
+  std::vector<std::vector<float>> images;
+  for (const Spec& variant : {spec, compute}) {
+    SplitOptions options;
+    options.texelsPerUnit = 8;
+    auto renderer = Renderer::create(vulkan(), variant, {}, options);
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    std::vector<float> values;
+    ASSERT_TRUE(renderer->render(plane, [&](int, int, std::span<const float> band) {
+      values.insert(values.end(), band.begin(), band.end());
+      return okStatus();
+    }).ok());
+    if (variant.split != Split::compute) {
+      EXPECT_GT(renderer->timings().bakeMs, 0.0);
+    }
+    images.push_back(std::move(values));
+  }
+  const double error = maxDifference(images[0], images[1]);
+  EXPECT_LE(error, 4.0 / 64.0);
+  EXPECT_GT(error, 0.0);  // it does read the texture
+}
+
+}  // namespace
+}  // namespace noisegen
