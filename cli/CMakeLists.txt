@@ -8,6 +8,7 @@ add_executable(noisegen
   eval_command.cpp
   list_command.cpp
   render_command.cpp
-  split_options.cpp)
+  split_options.cpp
+  bake_command.cpp)
 target_include_directories(noisegen PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(noisegen PRIVATE noisegen::core noisegen_warnings CLI11::CLI11)

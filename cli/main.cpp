@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/bake_command.h"
 #include "cli/bench_command.h"
 #include "cli/common.h"
 #include "cli/compare_command.h"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   registerCompare(app, action);
   registerEmit(app, action);
   registerBench(app, action);
+  registerBake(app, action);
   // CLI11 reports an unknown command word only as "A subcommand is required".
   const CLI::App& commands = app;
   std::string known;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include <glm/common.hpp>
@@ -10,6 +11,7 @@
 #include "cli/progress.h"
 #include "cli/split_options.h"
 #include "io/image_writer.h"
+#include "run/bake.h"
 #include "run/renderer.h"
 #include "vk/context.h"
 
@@ -29,6 +31,7 @@ struct RenderOptions {
   std::int64_t maxPixels = std::int64_t{1} << 30;
   std::vector<std::string> outputs;
   std::string device;
+  std::string lookup;
   bool optimize = false;
   bool timings = false;
 };
@@ -87,6 +90,15 @@ int runRender(const RenderOptions& options) {
   auto split = resolveSplitOptions(options.split);
   if (!split) return reportError(split.error());
   if (auto lookups = lookupsFor(*spec, *split); !lookups) return reportError(lookups.error());
+  if (!options.lookup.empty()) {
+    std::error_code error;
+    if (spec->split == Split::compute) {
+      return reportError(usageError("--lookup: split compute reads no lookup textures"));
+    }
+    if (!std::filesystem::is_regular_file(options.lookup, error)) {
+      return reportError(usageError("--lookup '" + options.lookup + "': no such file"));
+    }
+  }
   for (const std::string& output : options.outputs) {
     if (!io::formatFromPath(output)) {
       return reportError(usageError("-o '" + output + "': unknown extension (allowed: .exr, .png, .npy)"));
@@ -97,7 +109,16 @@ int runRender(const RenderOptions& options) {
 
   auto context = vk::Context::create({options.device, false});
   if (!context) return reportError(context.error());
-  auto renderer = Renderer::create(**context, *spec, {TargetEnv::vulkan1_0, options.optimize}, *split);
+  std::unique_ptr<LookupTextures> lookups;
+  if (!options.lookup.empty()) {
+    auto baked = readBake(options.lookup, *spec);
+    if (!baked) return reportError(baked.error());
+    auto uploaded = LookupTextures::upload(**context, baked->lookups);
+    if (!uploaded) return reportError(uploaded.error());
+    lookups = std::move(*uploaded);
+  }
+  auto renderer = Renderer::create(**context, *spec, {TargetEnv::vulkan1_0, options.optimize}, *split,
+                                   std::move(lookups));
   if (!renderer) return reportError(renderer.error());
 
   // Every writer holds a temporary file until finish(); any failure before
@@ -161,6 +182,9 @@ void registerRender(CLI::App& app, Action& action) {
       ->required();
   command->add_option("--device", options->device,
                       "Vulkan device: index or name substring (default: lavapipe when present)");
+  command->add_option("--lookup", options->lookup,
+                      "Texture-based splits: read the lookup textures from this `noisegen bake` EXR "
+                      "instead of baking them");
   command->add_flag("-O,--optimize", options->optimize, "Run the SPIRV-Tools optimizer");
   command->add_flag("--timings", options->timings,
                     "Print generate/compile/pipeline times, GPU time (timestamps) and wall time");

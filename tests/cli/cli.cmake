@@ -13,3 +13,8 @@ add_dependencies(emit_test noisegen)
 
 add_test(NAME reliability COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/reliability_test.sh $<TARGET_FILE:noisegen>)
 set_tests_properties(reliability PROPERTIES LABELS cli TIMEOUT 300)
+
+noisegen_add_test(bake_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/bake_test.cpp LABELS cli)
+target_compile_definitions(bake_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
+target_link_libraries(bake_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(bake_test noisegen)

@@ -7,11 +7,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <random>
 
 #include "gpu/vulkan_fixture.h"
 #include "ref/factorized.h"
 #include "ref/reference.h"
+#include "run/bake.h"
 #include "run/evaluator.h"
 #include "run/lookup_textures.h"
 #include "run/renderer.h"
@@ -212,6 +214,65 @@ TEST(SplitsGpu, FactorizedRenderIsWithinTheBoundOfTheComputeRender) {
   const double error = maxDifference(images[0], images[1]);
   EXPECT_LE(error, 4.0 / 64.0);
   EXPECT_GT(error, 0.0);  // it does read the texture
+}
+
+// bake output round-trips: the EXR read back holds the GPU buffer's words bit
+// for bit (float32 and float16, odd widths with a padded pitch included), and
+// rendering from it equals rendering from textures baked in place.
+TEST(SplitsGpu, BakedExrReadsBackBitExactly) {
+  const auto folder = std::filesystem::path(::testing::TempDir()) / "ng-bake-roundtrip";
+  std::filesystem::create_directories(folder);
+  for (const char* name : {"d3-corner-mod61-quintic-factorized", "d4-edge-mod289-cubic-factorized-s2",
+                           "d1-edge-mod61-quintic-texture", "d2-corner-perm-quintic-texture-s8"}) {
+    for (TextureFormat format : {TextureFormat::float32, TextureFormat::float16}) {
+      const Spec spec = parsed(name);
+      SplitOptions options;
+      options.texelsPerUnit = 3;
+      options.format = format;
+      auto baked = bakeLookups(vulkan(), spec, options);
+      ASSERT_TRUE(baked.ok()) << baked.error().message;
+      const auto path = folder / (std::string(name) + "-" + std::string(textureFormatName(format)) + ".exr");
+      const Status written = writeBake(path, spec, options, *baked);
+      ASSERT_TRUE(written.ok()) << written.error().message;
+      EXPECT_TRUE(std::filesystem::exists(sidecarPath(path)));
+      auto back = readBake(path, spec);
+      ASSERT_TRUE(back.ok()) << back.error().message;
+      EXPECT_EQ(back->variant, canonicalName(spec));
+      EXPECT_EQ(back->options.texelsPerUnit, 3);
+      EXPECT_EQ(back->options.format, format);
+      ASSERT_EQ(back->lookups.size(), baked->size());
+      for (std::size_t i = 0; i < baked->size(); ++i) {
+        EXPECT_EQ(back->lookups[i].words, (*baked)[i].words) << name << " " << textureFormatName(format);
+      }
+
+      auto uploaded = LookupTextures::upload(vulkan(), back->lookups);
+      ASSERT_TRUE(uploaded.ok()) << uploaded.error().message;
+      auto fromFile = Renderer::create(vulkan(), spec, {}, options, std::move(*uploaded));
+      auto inPlace = Renderer::create(vulkan(), spec, {}, options);
+      ASSERT_TRUE(fromFile.ok() && inPlace.ok());
+      Plane plane;
+      plane.width = 64;
+      plane.height = 48;
+      plane.origin = {3.3, -7.1, 2.6, 1.2};
+      plane.scale = 0.11;
+      std::vector<float> a;
+      std::vector<float> b;
+      for (auto [renderer, out] : {std::pair{&*fromFile, &a}, std::pair{&*inPlace, &b}}) {
+        ASSERT_TRUE(renderer->render(plane, [&, out = out](int, int, std::span<const float> band) {
+          out->insert(out->end(), band.begin(), band.end());
+          return okStatus();
+        }).ok());
+      }
+      EXPECT_EQ(a, b) << name;
+    }
+  }
+  // A variant the file does not hold is refused, naming both.
+  const auto path = folder / "d3-corner-mod61-quintic-factorized-float32.exr";
+  auto other = readBake(path, parsed("d3-corner-mod289-quintic-factorized"));
+  ASSERT_FALSE(other.ok());
+  EXPECT_NE(other.error().message.find("d3-corner-mod61-quintic-factorized"), std::string::npos);
+  // Factorized textures do not depend on the seed.
+  EXPECT_TRUE(readBake(path, parsed("d3-corner-mod61-quintic-factorized-s77")).ok());
 }
 
 }  // namespace

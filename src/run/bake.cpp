@@ -1,0 +1,265 @@
+#include "run/bake.h"
+
+#include <OpenEXR/Iex.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIO.h>
+#include <OpenEXR/ImfInputPart.h>
+#include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfMultiPartInputFile.h>
+#include <OpenEXR/ImfMultiPartOutputFile.h>
+#include <OpenEXR/ImfOutputPart.h>
+#include <OpenEXR/ImfPartType.h>
+#include <OpenEXR/ImfStringAttribute.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <nlohmann/json.hpp>
+
+#include "gen/generate.h"
+#include "io/atomic_file.h"
+#include "spec/registry.h"
+#include "vk/image.h"
+
+namespace noisegen {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+constexpr const char* kVariantAttribute = "noisegenVariant";
+constexpr const char* kDensityAttribute = "noisegenTexelsPerUnit";
+
+// OpenEXR writes through our FILE*, so every write error is seen here and not
+// swallowed by ~MultiPartOutputFile (the habit of io/exr_writer.cpp).
+class FileOStream final : public Imf::OStream {
+ public:
+  FileOStream(std::FILE* file, const std::string& name) : Imf::OStream(name.c_str()), file_(file) {}
+  void write(const char c[], int n) override {
+    const auto size = static_cast<std::size_t>(n);
+    if (std::fwrite(c, 1, size, file_) != size) fail();
+    position_ += size;
+  }
+  std::uint64_t tellp() override { return position_; }
+  void seekp(std::uint64_t pos) override {
+    if (::fseeko(file_, static_cast<off_t>(pos), SEEK_SET) != 0) fail();
+    position_ = pos;
+  }
+  int error() const { return error_; }
+
+ private:
+  [[noreturn]] void fail() {
+    const int error = errno != 0 ? errno : EIO;
+    if (error_ == 0) error_ = error;
+    throw Iex::IoExc(std::strerror(error));
+  }
+  std::FILE* file_;
+  std::uint64_t position_ = 0;
+  int error_ = 0;
+};
+
+Imf::PixelType pixelType(TextureFormat format) {
+  return format == TextureFormat::float16 ? Imf::HALF : Imf::FLOAT;
+}
+
+int componentBytes(TextureFormat format) { return format == TextureFormat::float16 ? 2 : 4; }
+
+// Slices of the named channels over the bake buffer layout (rows of pitch()
+// texels, `channels` components each).
+Imf::FrameBuffer frameBuffer(const LookupDesc& desc, char* base) {
+  Imf::FrameBuffer frame;
+  const std::size_t xStride = std::size_t(desc.bytesPerTexel());
+  const std::size_t yStride = xStride * std::size_t(desc.pitch());
+  for (std::size_t c = 0; c < desc.named.size(); ++c) {
+    frame.insert(desc.named[c].name, Imf::Slice(pixelType(desc.format),
+                                                base + c * std::size_t(componentBytes(desc.format)),
+                                                xStride, yStride));
+  }
+  return frame;
+}
+
+int readsPerEvaluation(const Spec& spec) {
+  switch (spec.split) {
+    case Split::texture:
+      return 1;
+    case Split::factorized:
+      return spec.dim == 3 ? 2 : 4;
+    case Split::table:
+    case Split::compute:
+      break;
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::filesystem::path sidecarPath(const std::filesystem::path& exr) {
+  std::filesystem::path out = exr;
+  out.replace_extension(".json");
+  return out;
+}
+
+std::string bakeSidecar(const Spec& spec, const SplitOptions& options,
+                        const std::vector<LookupData>& data) {
+  Json out;
+  out["noisegen_version"] = NOISEGEN_VERSION;
+  out["variant"] = canonicalName(spec);
+  out["split"] = std::string(info(spec.split).name);
+  out["dim"] = spec.dim;
+  out["period"] = info(spec.hash).period;
+  out["texels_per_unit"] = options.texelsPerUnit;
+  out["format"] = std::string(textureFormatName(options.format));
+  out["texture_reads_per_evaluation"] = readsPerEvaluation(spec);
+  out["seed_dependent"] = spec.split != Split::factorized;
+  out["library_glsl"] = "noisegen emit --spec " + canonicalName(spec) + " --as library";
+  GlslOptions shader;
+  GlslOptions library;
+  library.form = ShaderForm::library;
+  Json textures = Json::array();
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const LookupDesc& desc = data[i].desc;
+    Json texture;
+    texture["name"] = desc.name;
+    texture["exr_part"] = i;
+    texture["width"] = desc.width;
+    texture["height"] = desc.height;
+    texture["vk_format"] = vk::formatName(desc.vkFormat());
+    texture["bytes"] = desc.imageBytes();
+    texture["binding"] = {{"set", 0},
+                          {"shader", lookupBinding(shader) + int(i)},
+                          {"library", lookupBinding(library) + int(i)}};
+    Json channels = Json::array();
+    for (const LookupChannel& channel : desc.named) {
+      channels.push_back({{"name", channel.name}, {"meaning", channel.meaning}});
+    }
+    if (desc.channels > int(desc.named.size())) {
+      channels.push_back({{"name", "(padding)"},
+                          {"meaning", "the format's remaining channel(s), 0, not stored in the EXR"}});
+    }
+    texture["channels"] = channels;
+    const char* filter = desc.linear ? "linear" : "nearest";
+    texture["sampler"] = {{"mag_filter", filter},
+                          {"min_filter", filter},
+                          {"mipmaps", "none: one level, lod 0"},
+                          {"address_mode_u", "repeat"},
+                          {"address_mode_v", "repeat"},
+                          {"normalized_coordinates", true}};
+    texture["texel_centers"] =
+        "texel (i, j) holds the value at lattice point (i / k, j / k); a point p (reduced mod the period P) "
+        "samples at (p * k + 0.5) / (P * k)";
+    textures.push_back(texture);
+  }
+  out["textures"] = textures;
+  return out.dump(2) + "\n";
+}
+
+Status writeBake(const std::filesystem::path& exr, const Spec& spec, const SplitOptions& options,
+                 const std::vector<LookupData>& data) {
+  if (data.empty()) return usageError("variant " + canonicalName(spec) + " reads no lookup textures");
+  auto sidecar = io::AtomicFile::create(sidecarPath(exr));
+  if (!sidecar) return sidecar.error();
+  NG_TRY(sidecar->write(bakeSidecar(spec, options, data)));
+  auto file = io::AtomicFile::create(exr);
+  if (!file) return file.error();
+  {
+    FileOStream stream(file->stream(), exr.string());
+    try {
+      std::vector<Imf::Header> headers;
+      const LookupDesc& first = data.front().desc;
+      for (const LookupData& lookup : data) {
+        const LookupDesc& desc = lookup.desc;
+        // Fixed attributes only: equal input gives equal bytes.
+        Imf::Header header(desc.width, desc.height);
+        header.displayWindow() = Imath::Box2i({0, 0}, {first.width - 1, first.height - 1});
+        header.compression() = Imf::NO_COMPRESSION;
+        header.setName(desc.name);
+        header.setType(Imf::SCANLINEIMAGE);
+        header.insert(kVariantAttribute, Imf::StringAttribute(canonicalName(spec)));
+        header.insert(kDensityAttribute, Imf::IntAttribute(options.texelsPerUnit));
+        for (const LookupChannel& channel : desc.named) {
+          header.channels().insert(channel.name, Imf::Channel(pixelType(desc.format)));
+        }
+        headers.push_back(header);
+      }
+      Imf::MultiPartOutputFile output(stream, headers.data(), int(headers.size()));
+      for (std::size_t i = 0; i < data.size(); ++i) {
+        Imf::OutputPart part(output, int(i));
+        auto* base = reinterpret_cast<char*>(const_cast<std::uint32_t*>(data[i].words.data()));
+        part.setFrameBuffer(frameBuffer(data[i].desc, base));
+        part.writePixels(data[i].desc.height);
+      }
+    } catch (const std::exception& e) {
+      return runtimeError("cannot write '" + exr.string() + "': " + e.what());
+    }
+    if (stream.error() != 0) {
+      return runtimeError("cannot write '" + exr.string() + "': " + std::strerror(stream.error()));
+    }
+  }
+  NG_TRY(file->commit());
+  return sidecar->commit();
+}
+
+Result<BakedFile> readBake(const std::filesystem::path& exr, const Spec& spec) {
+  const std::string where = "--lookup '" + exr.string() + "'";
+  BakedFile out;
+  try {
+    Imf::MultiPartInputFile input(exr.c_str());
+    if (input.parts() < 1) return usageError(where + ": no parts");
+    const Imf::Header& first = input.header(0);
+    const auto* variant = first.findTypedAttribute<Imf::StringAttribute>(kVariantAttribute);
+    const auto* density = first.findTypedAttribute<Imf::IntAttribute>(kDensityAttribute);
+    if (variant == nullptr || density == nullptr) {
+      return usageError(where + ": not written by noisegen bake (no " + kVariantAttribute + " attribute)");
+    }
+    out.variant = variant->value();
+    auto baked = parseSpec(out.variant);
+    if (!baked) return usageError(where + ": names an unknown variant '" + out.variant + "'");
+    Spec a = *baked;
+    Spec b = spec;
+    if (spec.split == Split::factorized) a.seed = b.seed = 0;
+    if (!(a == b)) {
+      return usageError(where + ": holds the textures of " + out.variant + ", not of " + canonicalName(spec));
+    }
+    const bool half = first.channels().begin() != first.channels().end() &&
+                      first.channels().begin().channel().type == Imf::HALF;
+    out.options.texelsPerUnit = density->value();
+    out.options.format = half ? TextureFormat::float16 : TextureFormat::float32;
+    auto descs = lookupsFor(spec, out.options);
+    if (!descs) return usageError(where + ": " + descs.error().message);
+    if (std::size_t(input.parts()) != descs->size()) {
+      return usageError(where + ": " + std::to_string(input.parts()) + " parts, expected " +
+                        std::to_string(descs->size()));
+    }
+    for (std::size_t i = 0; i < descs->size(); ++i) {
+      const LookupDesc& desc = (*descs)[i];
+      const Imf::Header& header = input.header(int(i));
+      const Imath::Box2i window = header.dataWindow();
+      if (header.name() != desc.name || window.min.x != 0 || window.min.y != 0 ||
+          window.max.x != desc.width - 1 || window.max.y != desc.height - 1) {
+        return usageError(where + ": part " + std::to_string(i) + " is not the " + std::to_string(desc.width) +
+                          "x" + std::to_string(desc.height) + " texture '" + desc.name + "'");
+      }
+      for (const LookupChannel& channel : desc.named) {
+        const Imf::Channel* found = header.channels().findChannel(channel.name);
+        if (found == nullptr || found->type != pixelType(desc.format)) {
+          return usageError(where + ": texture '" + desc.name + "' lacks channel '" + channel.name + "' as " +
+                            std::string(textureFormatName(desc.format)));
+        }
+      }
+      LookupData data;
+      data.desc = desc;
+      data.words.assign(desc.bufferBytes() / 4, 0u);
+      Imf::InputPart part(input, int(i));
+      part.setFrameBuffer(frameBuffer(desc, reinterpret_cast<char*>(data.words.data())));
+      part.readPixels(0, desc.height - 1);
+      out.lookups.push_back(std::move(data));
+    }
+  } catch (const std::exception& e) {
+    return runtimeError("cannot read '" + exr.string() + "': " + e.what());
+  }
+  return out;
+}
+
+}  // namespace noisegen

@@ -1,0 +1,106 @@
+// `noisegen bake` and the split options of `render`: the files written, and
+// bad usage (exit 2, one line naming the option, nothing written).
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_fixture.h"
+
+namespace noisegen::test {
+namespace {
+
+using BakeTest = CliTest;
+
+TEST_F(BakeTest, WritesTheExrAndItsSidecar) {
+  const auto r = run({"bake", "--spec", "d4-corner-mod61-quintic-factorized", "--texels-per-unit", "2",
+                      "--texture-format", "float16", "-o", "lut.exr"});
+  ASSERT_EQ(r.exitStatus, 0) << describe(r);
+  EXPECT_EQ(workEntries(), (std::vector<std::string>{"lut.exr", "lut.json"}));
+  const std::string exr = read("lut.exr");
+  ASSERT_GE(exr.size(), 4u);
+  EXPECT_EQ(exr.compare(0, 4, "\x76\x2f\x31\x01"), 0);  // the EXR magic number
+  const auto json = nlohmann::json::parse(read("lut.json"));
+  EXPECT_EQ(json["variant"], "d4-corner-mod61-quintic-factorized");
+  EXPECT_EQ(json["period"], 61);
+  EXPECT_EQ(json["texels_per_unit"], 2);
+  EXPECT_EQ(json["format"], "float16");
+  EXPECT_EQ(json["texture_reads_per_evaluation"], 4);
+  const auto& texture = json["textures"][0];
+  EXPECT_EQ(texture["width"], 122);
+  EXPECT_EQ(texture["vk_format"], "VK_FORMAT_R16G16B16A16_SFLOAT");
+  EXPECT_EQ(texture["sampler"]["address_mode_u"], "repeat");
+  EXPECT_EQ(texture["channels"][2]["name"], "wgrad");
+}
+
+TEST_F(BakeTest, RenderFromTheBakedFileEqualsRenderThatBakes) {
+  ASSERT_EQ(run({"bake", "--split", "texture", "--dim", "2", "-o", "t.exr"}).exitStatus, 0);
+  const auto fromFile = run({"render", "--split", "texture", "--dim", "2", "--lookup", "t.exr", "--size",
+                             "64x32", "-o", "a.npy"});
+  ASSERT_EQ(fromFile.exitStatus, 0) << describe(fromFile);
+  const auto baked = run({"render", "--split", "texture", "--dim", "2", "--size", "64x32", "-o", "b.npy"});
+  ASSERT_EQ(baked.exitStatus, 0) << describe(baked);
+  EXPECT_EQ(read("a.npy"), read("b.npy"));
+}
+
+struct BadBake {
+  std::string name;
+  std::vector<std::string> args;
+  std::vector<std::string> mentions;
+  std::vector<std::string> setup;  // a bake run first, its files then belong to the folder
+};
+
+void PrintTo(const BadBake& bad, std::ostream* os) { *os << bad.name; }
+
+class BakeBadUsage : public CliTest, public testing::WithParamInterface<BadBake> {};
+
+TEST_P(BakeBadUsage, ExitsTwoWithOneLineAndWritesNothing) {
+  std::vector<std::string> before;
+  if (!GetParam().setup.empty()) {
+    ASSERT_EQ(run(GetParam().setup).exitStatus, 0);
+    before = workEntries();
+  }
+  const ProcessResult r = run(GetParam().args);
+  EXPECT_EQ(r.exitStatus, 2) << describe(r);
+  expectOneErrorLine(r, GetParam().mentions);
+  EXPECT_EQ(workEntries(), before) << describe(r);
+}
+
+const std::vector<std::string> kFactorized{"bake", "--split", "factorized", "-o", "lut.exr"};
+
+std::vector<std::string> with(std::vector<std::string> base, const std::vector<std::string>& extra) {
+  base.insert(base.end(), extra.begin(), extra.end());
+  return base;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Options, BakeBadUsage,
+    testing::Values(
+        BadBake{"compute_split", {"bake", "-o", "lut.exr"}, {"--split", "compute"}, {}},
+        BadBake{"density_0", with(kFactorized, {"--texels-per-unit", "0"}), {"--texels-per-unit", "1 to 32"}, {}},
+        BadBake{"density_33", with(kFactorized, {"--texels-per-unit", "33"}), {"--texels-per-unit", "1 to 32"}, {}},
+        BadBake{"density_text", with(kFactorized, {"--texels-per-unit", "many"}), {"--texels-per-unit"}, {}},
+        BadBake{"density_over_memory",
+                {"bake", "--spec", "d4-corner-mod289-quintic-factorized", "--texels-per-unit", "32", "-o", "l.exr"},
+                {"--texels-per-unit", "MiB limit"}, {}},
+        BadBake{"format_nope", with(kFactorized, {"--texture-format", "rgb8"}), {"--texture-format", "float16"}, {}},
+        BadBake{"factorized_pcg", with(kFactorized, {"--hash", "pcg"}), {"--split", "nested"}, {}},
+        BadBake{"factorized_perm", with(kFactorized, {"--hash", "perm"}), {"--split", "nested"}, {}},
+        BadBake{"factorized_2d", with(kFactorized, {"--dim", "2"}), {"--split", "dim 3 and 4"}, {}},
+        BadBake{"texture_pcg", {"bake", "--split", "texture", "--dim", "2", "--hash", "pcg", "-o", "l.exr"},
+                {"--split", "period"}, {}},
+        BadBake{"output_png", {"bake", "--split", "factorized", "-o", "lut.png"}, {"-o", ".exr"}, {}},
+        BadBake{"output_missing_folder", {"bake", "--split", "factorized", "-o", "nope/lut.exr"}, {"-o", "nope"}, {}},
+        BadBake{"output_missing", {"bake", "--split", "factorized"}, {"--output"}, {}},
+        BadBake{"render_density_0", {"render", "--split", "factorized", "--texels-per-unit", "0", "-o", "a.npy"},
+                {"--texels-per-unit"}, {}},
+        BadBake{"render_format_nope", {"render", "--split", "texture", "--dim", "1", "--texture-format", "x", "-o", "a.npy"},
+                {"--texture-format"}, {}},
+        BadBake{"render_lookup_missing", {"render", "--split", "factorized", "--lookup", "none.exr", "-o", "a.npy"},
+                {"--lookup", "none.exr"}, {}},
+        BadBake{"render_lookup_compute", {"render", "--lookup", "lut.exr", "-o", "a.npy"}, {"--lookup"},
+                kFactorized},
+        BadBake{"render_lookup_other_variant",
+                {"render", "--split", "factorized", "--dim", "4", "--lookup", "lut.exr", "-o", "a.npy"},
+                {"--lookup", "d3-corner-mod61-quintic-factorized"}, kFactorized}),
+    [](const testing::TestParamInfo<BadBake>& param) { return param.param.name; });
+
+}  // namespace
+}  // namespace noisegen::test
