@@ -12,6 +12,11 @@ void addSplitOptions(CLI::App& command, SplitCliOptions& options) {
       .add_option("--texture-format", options.format,
                   "Lookup texture format: float32 (R32F/RG32F/RGBA32F) or float16 (R16F/RG16F/RGBA16F)")
       ->capture_default_str();
+  command
+      .add_option("--table-layout", options.tableLayout,
+                  "Split table: gems (GPU Gems 2 ch. 26: 2D permutation texture + combined "
+                  "permutation-gradient table) or plain (permutation + gradient tables)")
+      ->capture_default_str();
 }
 
 Result<SplitOptions> resolveSplitOptions(const SplitCliOptions& options) {
@@ -26,6 +31,11 @@ Result<SplitOptions> resolveSplitOptions(const SplitCliOptions& options) {
     return usageError("--texture-format '" + options.format + "': unknown format (allowed: float32, float16)");
   }
   out.format = *format;
+  const auto layout = findTableLayout(options.tableLayout);
+  if (!layout) {
+    return usageError("--table-layout '" + options.tableLayout + "': unknown layout (allowed: gems, plain)");
+  }
+  out.tableLayout = *layout;
   return out;
 }
 

@@ -14,6 +14,7 @@ namespace noisegen::cli {
 struct SplitCliOptions {
   int texelsPerUnit = kDefaultTexelsPerUnit;
   std::string format = "float32";
+  std::string tableLayout = "gems";
 };
 
 void addSplitOptions(CLI::App& command, SplitCliOptions& options);

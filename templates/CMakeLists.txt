@@ -23,6 +23,8 @@ list(APPEND NOISEGEN_TEMPLATE_FILES
   split/texture_bake.glsl
   split/factorized.glsl
   split/factorized_bake.glsl
+  split/table.glsl
+  split/table_bake.glsl
   main/bake.comp)
 list(TRANSFORM NOISEGEN_TEMPLATE_FILES PREPEND "templates/" OUTPUT_VARIABLE template_names)
 list(TRANSFORM NOISEGEN_TEMPLATE_FILES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/" OUTPUT_VARIABLE template_paths)

@@ -84,7 +84,7 @@ std::string definePreamble(const Spec& spec, const GlslOptions& options) {
   out += "#define NG_USES_TABLES " + std::string(usesTables(spec) ? "1" : "0") + "\n";
   out += "#define NG_TABLES_SET " + std::to_string(options.tablesSet) + "\n";
   out += "#define NG_TABLES_BINDING " + std::to_string(binding) + "\n";
-  out += splitDefines(spec, lookupBinding(options));
+  out += splitDefines(spec, options);
   if (isLibrary(options)) {
     out += "#define NG_ENTRY " + options.prefix + "noise" + std::to_string(spec.dim) + "\n";
     out += "#define NG_ENTRY_CELL " + options.prefix + "noise" + std::to_string(spec.dim) + "_cell\n";

@@ -25,6 +25,11 @@ enum class ShaderForm {
   library,    // includable GLSL functions, e.g. float ng_noise3(vec3 p)
 };
 
+// Layout of split `table`'s textures (templates/split/table.glsl): GPU Gems 2
+// ch. 26's optimized layout (2D permutation texture + combined
+// permutation-gradient table) or the plain permutation + gradient tables.
+enum class TableLayout { gems, plain };
+
 struct GlslOptions {
   ShaderForm form = ShaderForm::shader;
   // Library form: public functions are <prefix>noise<dim> and
@@ -37,6 +42,7 @@ struct GlslOptions {
   // Texture-based splits: the first lookup texture's binding in set
   // tablesSet; -1 picks the tables binding + 1 (lookupBinding()).
   int lookupBinding = -1;
+  TableLayout tableLayout = TableLayout::gems;
 };
 
 struct GeneratedGlsl {

@@ -21,13 +21,16 @@ std::string noiseCoreTemplate(const Spec& spec) {
   return "templates/noise/noise" + std::to_string(spec.dim) + ".glsl";
 }
 
-std::string splitDefines(const Spec& spec, int lookupBinding) {
+std::string splitDefines(const Spec& spec, const GlslOptions& options) {
   if (spec.split == Split::compute) return {};
   std::string out;
   const int period = info(spec.hash).period;
   out += "#define NG_PERIOD " + std::to_string(period) + "\n";
   out += "#define NG_LOOKUP_SET NG_TABLES_SET\n";
-  out += "#define NG_LOOKUP_BINDING " + std::to_string(lookupBinding) + "\n";
+  out += "#define NG_LOOKUP_BINDING " + std::to_string(lookupBinding(options)) + "\n";
+  if (spec.split == Split::table) {
+    out += "#define NG_TABLE_GEMS " + std::string(options.tableLayout == TableLayout::gems ? "1" : "0") + "\n";
+  }
   return out;
 }
 
@@ -44,6 +47,8 @@ Result<GeneratedGlsl> generateBakeGlsl(const BakeShader& shader, const TemplateS
   };
   if (spec.split == Split::factorized) {
     templates.push_back("templates/split/factorized_bake.glsl");
+  } else if (spec.split == Split::table) {
+    templates.push_back("templates/split/table_bake.glsl");
   } else {
     templates.push_back(noiseCoreTemplate(core));
     templates.push_back("templates/split/texture_bake.glsl");
@@ -60,6 +65,7 @@ Result<GeneratedGlsl> generateBakeGlsl(const BakeShader& shader, const TemplateS
   out.source += definePreamble(core, options);
   out.source += "#define NG_BAKE_CHANNELS " + std::to_string(shader.channels) + "\n";
   out.source += "#define NG_BAKE_HALF " + std::string(shader.half ? "1" : "0") + "\n";
+  if (shader.table >= 0) out.source += "#define NG_BAKE_TABLE " + std::to_string(shader.table) + "\n";
   for (const std::string& name : templates) {
     auto text = source.read(name);
     if (!text) return text.error();

@@ -18,7 +18,7 @@ std::string noiseCoreTemplate(const Spec& spec);
 
 // NG_PERIOD, NG_LOOKUP_SET and NG_LOOKUP_BINDING for texture-based splits;
 // empty for compute, so its output does not change.
-std::string splitDefines(const Spec& spec, int lookupBinding);
+std::string splitDefines(const Spec& spec, const GlslOptions& options);
 
 // The bake shader for one lookup texture of `spec`'s split: `bakeSpec` is the
 // variant whose ng_bake_texel() is evaluated (for `texture`, the compute
@@ -28,6 +28,8 @@ struct BakeShader {
   Spec bakeSpec;
   int channels = 1;
   bool half = false;
+  // Split table: which table (NG_BAKE_TABLE of templates/split/table_bake.glsl).
+  int table = -1;
 };
 Result<GeneratedGlsl> generateBakeGlsl(const BakeShader& shader,
                                        const TemplateSource& source = TemplateSource::embedded());

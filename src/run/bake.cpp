@@ -80,7 +80,12 @@ Imf::FrameBuffer frameBuffer(const LookupDesc& desc, char* base) {
   return frame;
 }
 
-int readsPerEvaluation(const Spec& spec) {
+int readsPerEvaluation(const Spec& spec, const SplitOptions& options) {
+  if (spec.split == Split::table) {
+    static const int kGems[] = {2, 5, 9, 21};
+    static const int kPlain[] = {4, 10, 22, 46};
+    return (options.tableLayout == TableLayout::gems ? kGems : kPlain)[spec.dim - 1];
+  }
   switch (spec.split) {
     case Split::texture:
       return 1;
@@ -111,7 +116,8 @@ std::string bakeSidecar(const Spec& spec, const SplitOptions& options,
   out["period"] = info(spec.hash).period;
   out["texels_per_unit"] = options.texelsPerUnit;
   out["format"] = std::string(textureFormatName(options.format));
-  out["texture_reads_per_evaluation"] = readsPerEvaluation(spec);
+  out["texture_reads_per_evaluation"] = readsPerEvaluation(spec, options);
+  if (spec.split == Split::table) out["table_layout"] = std::string(tableLayoutName(options.tableLayout));
   out["seed_dependent"] = spec.split != Split::factorized;
   out["library_glsl"] = "noisegen emit --spec " + canonicalName(spec) + " --as library";
   GlslOptions shader;
@@ -147,8 +153,9 @@ std::string bakeSidecar(const Spec& spec, const SplitOptions& options,
                           {"address_mode_v", "repeat"},
                           {"normalized_coordinates", true}};
     texture["texel_centers"] =
-        "texel (i, j) holds the value at lattice point (i / k, j / k); a point p (reduced mod the period P) "
-        "samples at (p * k + 0.5) / (P * k)";
+        desc.linear ? "texel (i, j) holds the value at lattice point (i / k, j / k); a point p (reduced mod the "
+                      "period P) samples at (p * k + 0.5) / (P * k)"
+                    : "read with texelFetch at (i & 255, j & 255), lod 0: no filtering, no coordinates";
     textures.push_back(texture);
   }
   out["textures"] = textures;

@@ -21,7 +21,7 @@ static_assert(sizeof(GpuPoint) == 32);
 
 Result<Evaluator> Evaluator::create(const vk::Context& context, const Spec& spec,
                                     ShaderForm form, const SplitOptions& split) {
-  auto glsl = generateGlsl(spec, form);
+  auto glsl = generateGlsl(spec, glslOptionsFor(form, split));
   if (!glsl) return glsl.error();
   auto spirv = compileCompute(glsl->source, glsl->name);
   if (!spirv) return spirv.error();

@@ -77,8 +77,60 @@ LookupDesc factorLookup(const Spec& spec, const SplitOptions& options) {
 // `sink(firstRow, rows, buffer)` before the next is dispatched.
 using BandSink = std::function<Status(int firstRow, int rows, const vk::Buffer& texels)>;
 
+// Split table: 256-entry tables, nearest texels (read with texelFetch).
+LookupDesc tableLookup(const Spec& spec, const SplitOptions& options, int table) {
+  static const char* const kNames[] = {"perm2d", "permgrad", "grad", "perm"};
+  LookupDesc desc;
+  desc.name = kNames[table];
+  desc.table = table;
+  desc.period = 256;
+  desc.texelsPerUnit = 1;
+  desc.format = options.format;
+  desc.width = 256;
+  desc.height = table == 0 ? 256 : 1;
+  desc.channels = table == 3 ? 1 : 4;
+  desc.linear = false;
+  desc.bakeSpec = spec;
+  const std::string gradient = "gradient component of the final hash (the seed's outer lookup folded in) ";
+  switch (table) {
+    case 0:
+      desc.named = {{"AA", "p[p[X] + Y] at texel (X, Y), indices & 255"},
+                    {"AB", "p[p[X] + Y + 1]"},
+                    {"BA", "p[p[X + 1] + Y]"},
+                    {"BB", "p[p[X + 1] + Y + 1]"}};
+      break;
+    case 1:
+    case 2: {
+      const std::string of = table == 1 ? "of chain value p[i] at texel i" : "of chain value v at texel v";
+      desc.named = {{"gx", "x " + gradient + of}, {"gy", "y " + gradient + of}, {"gz", "z " + gradient + of},
+                    {"gw", "w " + gradient + of}};
+      desc.named.resize(std::size_t(spec.dim));
+      break;
+    }
+    default:
+      desc.named = {{"p", "Perlin's permutation p[i] at texel i"}};
+      break;
+  }
+  return desc;
+}
+
+// Which tables each dimension reads, in binding order (templates/split/table.glsl).
+std::vector<int> tablesRead(const Spec& spec, TableLayout layout) {
+  if (layout == TableLayout::plain) return {3, 2};
+  switch (spec.dim) {
+    case 1:
+      return {1};
+    case 3:
+      return {0, 1};
+    default:
+      break;
+  }
+  return {0, 2};
+}
+
 Status bakeInBands(const vk::Context& context, const LookupDesc& desc, const BandSink& sink) {
   BakeShader shader;
+  shader.table = desc.table;
   shader.bakeSpec = desc.bakeSpec;
   shader.channels = desc.channels;
   shader.half = desc.format == TextureFormat::float16;
@@ -124,6 +176,23 @@ Status bakeInBands(const vk::Context& context, const LookupDesc& desc, const Ban
 }
 
 }  // namespace
+
+std::string_view tableLayoutName(TableLayout layout) {
+  return layout == TableLayout::plain ? "plain" : "gems";
+}
+
+std::optional<TableLayout> findTableLayout(std::string_view name) {
+  if (name == "gems") return TableLayout::gems;
+  if (name == "plain") return TableLayout::plain;
+  return std::nullopt;
+}
+
+GlslOptions glslOptionsFor(ShaderForm form, const SplitOptions& options) {
+  GlslOptions out;
+  out.form = form;
+  out.tableLayout = options.tableLayout;
+  return out;
+}
 
 std::string_view textureFormatName(TextureFormat format) {
   return format == TextureFormat::float16 ? "float16" : "float32";
@@ -173,6 +242,8 @@ Result<std::vector<LookupDesc>> lookupsFor(const Spec& spec, const SplitOptions&
       out.push_back(factorLookup(spec, options));
       break;
     case Split::table:
+      for (int table : tablesRead(spec, options.tableLayout)) out.push_back(tableLookup(spec, options, table));
+      break;
     case Split::compute:
       break;
   }

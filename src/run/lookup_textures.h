@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gen/generate.h"
 #include "spec/spec.h"
 #include "util/result.h"
 #include "vk/compute.h"
@@ -34,7 +35,14 @@ inline constexpr std::uint64_t kMaxLookupBytes = std::uint64_t{1} << 30;
 struct SplitOptions {
   int texelsPerUnit = kDefaultTexelsPerUnit;
   TextureFormat format = TextureFormat::float32;
+  TableLayout tableLayout = TableLayout::gems;  // split table only
 };
+
+std::string_view tableLayoutName(TableLayout layout);  // "gems", "plain"
+std::optional<TableLayout> findTableLayout(std::string_view name);
+
+// The GLSL options that read these lookups (the table layout).
+GlslOptions glslOptionsFor(ShaderForm form, const SplitOptions& options);
 
 struct LookupChannel {
   std::string name;     // EXR channel name, e.g. "zconst"
@@ -42,7 +50,7 @@ struct LookupChannel {
 };
 
 struct LookupDesc {
-  std::string name;  // "noise" or "factor"
+  std::string name;  // "noise", "factor", or a table: "perm2d", "permgrad", "grad", "perm"
   int width = 0;
   int height = 0;
   int channels = 1;  // stored per texel: 1, 2 or 4
@@ -53,6 +61,8 @@ struct LookupDesc {
   TextureFormat format = TextureFormat::float32;
   // The variant whose ng_bake_texel() fills it (templates/main/bake.comp).
   Spec bakeSpec;
+  // Split table: NG_BAKE_TABLE of templates/split/table_bake.glsl; -1 otherwise.
+  int table = -1;
 
   // Texels per row of the bake buffer: the width rounded up to even.
   int pitch() const { return width + (width & 1); }

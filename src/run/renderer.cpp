@@ -32,7 +32,7 @@ Result<Renderer> Renderer::create(const vk::Context& context, const Spec& spec,
                                   const CompileOptions& options, const SplitOptions& split,
                                   std::unique_ptr<LookupTextures> lookups) {
   auto start = Clock::now();
-  auto glsl = generateGlsl(spec, ShaderForm::shader);
+  auto glsl = generateGlsl(spec, glslOptionsFor(ShaderForm::shader, split));
   if (!glsl) return glsl.error();
   const double generateMs = millisecondsSince(start);
 

@@ -110,7 +110,7 @@ Status validate(const Spec& spec) {
       if (spec.hash != Hash::perm) {
         return usageError("split 'table' reads permutation tables and needs hash 'perm'");
       }
-      break;
+      return okStatus();
     case Split::texture:
       if (spec.dim > 2) {
         return usageError("split 'texture' bakes 1D/2D noise and needs dim 1 or 2");
@@ -130,10 +130,7 @@ Status validate(const Spec& spec) {
       }
       return okStatus();
   }
-  // Supported in principle (design.md section 4) but not built yet: refuse
-  // rather than render something else under this name.
-  return usageError("split '" + std::string(info(spec.split).name) +
-                    "' is not implemented yet; use 'compute'");
+  return usageError("unknown split");
 }
 
 }  // namespace noisegen

@@ -7,6 +7,16 @@ const uint NG_HASH_RANGE_LOG2 = 8u;
 
 uint ng_perm(uint i) { return ng_table_perm(i); }
 
+// The seed's outer lookup (identity at seed 0); the table split folds it
+// into its gradient tables.
+uint ng_perm_seeded(uint v) {
+#if NG_SEEDED
+  return ng_perm(v + 1u + (NG_SEED - 1u) % 255u);
+#else
+  return v;
+#endif
+}
+
 uint ng_hash(ivec4 q) {
   uvec4 u = uvec4(q);
   uint v = ng_perm(u.x);
@@ -19,10 +29,7 @@ uint ng_hash(ivec4 q) {
 #if NG_DIM >= 4
   v = ng_perm(v + u.w);
 #endif
-#if NG_SEEDED
-  v = ng_perm(v + 1u + (NG_SEED - 1u) % 255u);
-#endif
-  return v;
+  return ng_perm_seeded(v);
 }
 
 // floor(v * 2^k / 256): the leading k of the 8 bits.

@@ -30,6 +30,25 @@ TEST_F(BakeTest, WritesTheExrAndItsSidecar) {
   EXPECT_EQ(texture["channels"][2]["name"], "wgrad");
 }
 
+TEST_F(BakeTest, TableSplitWritesOnePartPerTable) {
+  const auto r = run({"bake", "--preset", "improved", "--split", "table", "-o", "perm.exr"});
+  ASSERT_EQ(r.exitStatus, 0) << describe(r);
+  const auto json = nlohmann::json::parse(read("perm.json"));
+  EXPECT_EQ(json["table_layout"], "gems");
+  EXPECT_EQ(json["texture_reads_per_evaluation"], 9);
+  ASSERT_EQ(json["textures"].size(), 2u);
+  EXPECT_EQ(json["textures"][0]["name"], "perm2d");
+  EXPECT_EQ(json["textures"][0]["height"], 256);
+  EXPECT_EQ(json["textures"][1]["name"], "permgrad");
+  EXPECT_EQ(json["textures"][1]["sampler"]["mag_filter"], "nearest");
+  const auto fromFile = run({"render", "--preset", "improved", "--split", "table", "--lookup", "perm.exr",
+                             "--size", "32x16", "-o", "a.npy"});
+  ASSERT_EQ(fromFile.exitStatus, 0) << describe(fromFile);
+  const auto compute = run({"render", "--preset", "improved", "--size", "32x16", "-o", "b.npy"});
+  ASSERT_EQ(compute.exitStatus, 0) << describe(compute);
+  EXPECT_EQ(read("a.npy"), read("b.npy"));  // table equals compute exactly
+}
+
 TEST_F(BakeTest, RenderFromTheBakedFileEqualsRenderThatBakes) {
   ASSERT_EQ(run({"bake", "--split", "texture", "--dim", "2", "-o", "t.exr"}).exitStatus, 0);
   const auto fromFile = run({"render", "--split", "texture", "--dim", "2", "--lookup", "t.exr", "--size",
@@ -81,6 +100,10 @@ INSTANTIATE_TEST_SUITE_P(
                 {"bake", "--spec", "d4-corner-mod289-quintic-factorized", "--texels-per-unit", "32", "-o", "l.exr"},
                 {"--texels-per-unit", "MiB limit"}, {}},
         BadBake{"format_nope", with(kFactorized, {"--texture-format", "rgb8"}), {"--texture-format", "float16"}, {}},
+        BadBake{"table_layout_nope",
+                {"bake", "--preset", "improved", "--split", "table", "--table-layout", "fancy", "-o", "l.exr"},
+                {"--table-layout", "gems, plain"}, {}},
+        BadBake{"table_mod61", {"bake", "--split", "table", "-o", "l.exr"}, {"--split", "perm"}, {}},
         BadBake{"factorized_pcg", with(kFactorized, {"--hash", "pcg"}), {"--split", "nested"}, {}},
         BadBake{"factorized_perm", with(kFactorized, {"--hash", "perm"}), {"--split", "nested"}, {}},
         BadBake{"factorized_2d", with(kFactorized, {"--dim", "2"}), {"--split", "dim 3 and 4"}, {}},

@@ -216,6 +216,41 @@ TEST(SplitsGpu, FactorizedRenderIsWithinTheBoundOfTheComputeRender) {
   EXPECT_GT(error, 0.0);  // it does read the texture
 }
 
+// Split table reads Perlin's permutation and the gradients from textures but
+// evaluates the compute split's float arithmetic: equal values, both layouts,
+// every perm variant, seeds included. float16 holds the tables exactly for
+// corner and edge gradients (0 to 255 and +-1), not for sphere gradients.
+TEST(SplitsGpu, TableEqualsComputeExactly) {
+  int compared = 0;
+  for (const Spec& base : allVariants()) {
+    if (base.split != Split::table) continue;
+    const auto points = randomPoints(base.dim, 4096, 10000, 12);
+    for (std::uint32_t seed : {0u, 5u}) {
+      Spec spec = base;
+      spec.seed = seed;
+      Spec compute = spec;
+      compute.split = Split::compute;
+      const auto expected = evaluate(compute, {}, points);
+      for (TableLayout layout : {TableLayout::gems, TableLayout::plain}) {
+        for (TextureFormat format : {TextureFormat::float32, TextureFormat::float16}) {
+          if (format == TextureFormat::float16 && spec.gradient == Gradient::sphere) continue;
+          SplitOptions options;
+          options.tableLayout = layout;
+          options.format = format;
+          const auto values = evaluate(spec, options, points);
+          ASSERT_EQ(values.size(), expected.size());
+          int mismatches = 0;
+          for (std::size_t i = 0; i < values.size(); ++i) mismatches += values[i] != expected[i];
+          EXPECT_EQ(mismatches, 0) << canonicalName(spec) << " " << tableLayoutName(layout) << " "
+                                   << textureFormatName(format);
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 4 * 2 * 2 * (2 * 2 + 1) * 2);  // dims, fades, seeds, (corner+edge) x 2 formats + sphere, layouts
+}
+
 // bake output round-trips: the EXR read back holds the GPU buffer's words bit
 // for bit (float32 and float16, odd widths with a padded pitch included), and
 // rendering from it equals rendering from textures baked in place.
@@ -223,7 +258,8 @@ TEST(SplitsGpu, BakedExrReadsBackBitExactly) {
   const auto folder = std::filesystem::path(::testing::TempDir()) / "ng-bake-roundtrip";
   std::filesystem::create_directories(folder);
   for (const char* name : {"d3-corner-mod61-quintic-factorized", "d4-edge-mod289-cubic-factorized-s2",
-                           "d1-edge-mod61-quintic-texture", "d2-corner-perm-quintic-texture-s8"}) {
+                           "d1-edge-mod61-quintic-texture", "d2-corner-perm-quintic-texture-s8",
+                           "d3-edge-perm-quintic-table-s4", "d2-sphere-perm-cubic-table"}) {
     for (TextureFormat format : {TextureFormat::float32, TextureFormat::float16}) {
       const Spec spec = parsed(name);
       SplitOptions options;
