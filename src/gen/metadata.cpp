@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gen/split_glsl.h"
 #include "spec/registry.h"
 
 namespace noisegen {
@@ -81,6 +82,16 @@ std::string bindingMetadata(const Spec& spec, const GlslOptions& options, Target
                       "originCell + originFrac + (i + firstColumn) * stepX + (j + firstRow) * stepY";
   }
   if (usesTables(spec)) bindings.push_back(tablesBinding(options));
+  const auto lookups = lookupTextureNames(spec, options.tableLayout);
+  for (std::size_t i = 0; i < lookups.size(); ++i) {
+    bindings.push_back(binding(options.tablesSet, lookupBinding(options) + int(i), "combined_image_sampler",
+                               "sampler2D",
+                               "lookup texture '" + lookups[i] + "' of split " +
+                                   std::string(info(spec.split).name) + ": noisegen bake --spec " +
+                                   canonicalName(spec) +
+                                   " writes it; its .json sidecar gives size, format and sampler"));
+  }
+  if (!lookups.empty()) out["lookup_textures"] = lookups;
   out["descriptor_bindings"] = bindings;
   return out.dump(2) + "\n";
 }

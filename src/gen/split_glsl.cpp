@@ -21,6 +21,23 @@ std::string noiseCoreTemplate(const Spec& spec) {
   return "templates/noise/noise" + std::to_string(spec.dim) + ".glsl";
 }
 
+std::vector<std::string> lookupTextureNames(const Spec& spec, TableLayout layout) {
+  switch (spec.split) {
+    case Split::texture:
+      return {"noise"};
+    case Split::factorized:
+      return {"factor"};
+    case Split::table:
+      if (layout == TableLayout::plain) return {"perm", "grad"};
+      if (spec.dim == 1) return {"permgrad"};
+      if (spec.dim == 3) return {"perm2d", "permgrad"};
+      return {"perm2d", "grad"};
+    case Split::compute:
+      break;
+  }
+  return {};
+}
+
 std::string splitDefines(const Spec& spec, const GlslOptions& options) {
   if (spec.split == Split::compute) return {};
   std::string out;

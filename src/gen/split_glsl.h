@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "gen/generate.h"
 #include "gen/template_source.h"
@@ -19,6 +20,11 @@ std::string noiseCoreTemplate(const Spec& spec);
 // NG_PERIOD, NG_LOOKUP_SET and NG_LOOKUP_BINDING for texture-based splits;
 // empty for compute, so its output does not change.
 std::string splitDefines(const Spec& spec, const GlslOptions& options);
+
+// The lookup textures the split's shader samples, in binding order from
+// lookupBinding(): "noise" (texture), "factor" (factorized), tables of split
+// table ("perm2d", "permgrad", "grad", "perm" by dimension and layout).
+std::vector<std::string> lookupTextureNames(const Spec& spec, TableLayout layout);
 
 // The bake shader for one lookup texture of `spec`'s split: `bakeSpec` is the
 // variant whose ng_bake_texel() is evaluated (for `texture`, the compute

@@ -116,16 +116,14 @@ LookupDesc tableLookup(const Spec& spec, const SplitOptions& options, int table)
 
 // Which tables each dimension reads, in binding order (templates/split/table.glsl).
 std::vector<int> tablesRead(const Spec& spec, TableLayout layout) {
-  if (layout == TableLayout::plain) return {3, 2};
-  switch (spec.dim) {
-    case 1:
-      return {1};
-    case 3:
-      return {0, 1};
-    default:
-      break;
+  static const char* const kNames[] = {"perm2d", "permgrad", "grad", "perm"};
+  std::vector<int> out;
+  for (const std::string& name : lookupTextureNames(spec, layout)) {
+    for (int table = 0; table < 4; ++table) {
+      if (name == kNames[table]) out.push_back(table);
+    }
   }
-  return {0, 2};
+  return out;
 }
 
 Status bakeInBands(const vk::Context& context, const LookupDesc& desc, const BandSink& sink) {
