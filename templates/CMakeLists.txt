@@ -9,6 +9,7 @@ set(NOISEGEN_TEMPLATE_FILES
   gradient/corner.glsl
   gradient/edge.glsl
   gradient/sphere.glsl
+  lattice.glsl
   noise/noise1.glsl
   noise/noise2.glsl
   noise/noise3.glsl

@@ -150,6 +150,16 @@ Result<Row> benchVariant(const vk::Context& context, const Spec& spec,
   return row;
 }
 
+namespace {
+
+// GLSL for rowStride(width) of run/renderer.h.
+std::string rowStrideGlsl() {
+  const std::string mask = std::to_string(kColumnsPerInvocation - 1);
+  return "((ng_params.width + " + mask + "u) & ~" + mask + "u)";
+}
+
+}  // namespace
+
 Result<std::string> generateCustomGlsl(const CustomFunction& function) {
   if (!isIdentifier(function.entry) || function.entry == "main" ||
       function.entry.rfind("gl_", 0) == 0) {
@@ -181,15 +191,28 @@ Result<std::string> generateCustomGlsl(const CustomFunction& function) {
       "  uint firstRow;\n"
       "  uint firstColumn;\n"
       "} ng_params;\n"
-      "layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { float ng_values[]; };\n"
+      "layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]; };\n"
+      "vec4 ng_position(uint column, uint row) {\n"
+      "  return vec4(ng_params.originCell) + ng_params.originFrac +\n"
+      "         ng_params.stepX * float(column + ng_params.firstColumn) +\n"
+      "         ng_params.stepY * float(row + ng_params.firstRow);\n"
+      "}\n"
+      "float ng_custom(vec4 p) { return " + function.entry + "(" + positionSwizzle(function.dim) + "); }\n"
+      // The output layout of templates/main/render.comp: kColumnsPerInvocation
+      // pixels per invocation, stored as vec4s, rows padded to whole runs.
       "void main() {\n"
-      "  uvec2 id = gl_GlobalInvocationID.xy;\n"
-      "  if (id.x >= ng_params.width || id.y >= ng_params.rows) return;\n"
-      "  vec4 p = vec4(ng_params.originCell) + ng_params.originFrac +\n"
-      "           ng_params.stepX * float(id.x + ng_params.firstColumn) +\n"
-      "           ng_params.stepY * float(id.y + ng_params.firstRow);\n";
-  out += "  ng_values[id.y * ng_params.width + id.x] = " + function.entry + "(" +
-         positionSwizzle(function.dim) + ");\n";
+      "  uint row = gl_GlobalInvocationID.y;\n"
+      "  uint first = gl_GlobalInvocationID.x * " + std::to_string(kColumnsPerInvocation) + "u;\n"
+      "  if (row >= ng_params.rows || first >= ng_params.width) return;\n"
+      "  uint quad = (row * " + rowStrideGlsl() + " + first) >> 2u;\n";
+  for (int q = 0; q < kColumnsPerInvocation / 4; ++q) {
+    out += "  ng_quads[quad + " + std::to_string(q) + "u] = vec4(";
+    for (int k = 0; k < 4; ++k) {
+      out += std::string(k ? ", " : "") + "ng_custom(ng_position(first + " +
+             std::to_string(4 * q + k) + "u, row))";
+    }
+    out += ");\n";
+  }
   out += "}\n";
   return out;
 }

@@ -60,6 +60,7 @@ std::vector<std::string> templatesFor(const Spec& spec, ShaderForm form) {
       "templates/tables.glsl",
       "templates/hash/" + std::string(info(spec.hash).name) + ".glsl",
       "templates/gradient/" + std::string(info(spec.gradient).name) + ".glsl",
+      "templates/lattice.glsl",
       "templates/noise/noise" + std::to_string(spec.dim) + ".glsl",
       mainTemplate(form),
   };
@@ -85,6 +86,7 @@ std::string definePreamble(const Spec& spec, const GlslOptions& options) {
     out += "#define NG_LOCAL_SIZE_X " + std::to_string(kLocalSizeX) + "\n";
     out += "#define NG_LOCAL_SIZE_Y " + std::to_string(kLocalSizeY) + "\n";
     out += "#define NG_EVAL_LOCAL_SIZE " + std::to_string(kEvalLocalSize) + "\n";
+    out += "#define NG_COLUMNS_PER_INVOCATION " + std::to_string(kColumnsPerInvocation) + "\n";
   }
   return out;
 }

@@ -17,6 +17,10 @@ namespace noisegen {
 inline constexpr int kLocalSizeX = 16;
 inline constexpr int kLocalSizeY = 16;
 inline constexpr int kEvalLocalSize = 64;
+// Neighbouring pixels of one row that one render invocation computes
+// (templates/main/render.comp, which assumes 16): a workgroup covers
+// kLocalSizeX * kColumnsPerInvocation columns.
+inline constexpr int kColumnsPerInvocation = 16;
 
 enum class ShaderForm {
   shader,     // a compute shader that fills a buffer with one value per pixel

@@ -65,7 +65,9 @@ std::string bindingMetadata(const Spec& spec, const GlslOptions& options, Target
     out["entry_point"] = "main";
     out["local_size"] = Json::array({kLocalSizeX, kLocalSizeY, 1});
     bindings.push_back(binding(0, 0, "storage_buffer", "NgOutput",
-                               "output: one float per pixel, row-major, width floats per row"));
+                               "output: one float per pixel, row-major; row j starts at float "
+                               "j * row_stride"));
+    out["row_stride"] = "width rounded up to a multiple of " + std::to_string(kColumnsPerInvocation) + " floats";
     out["push_constants"] = Json::array({
         pushConstant("originCell", 0, "ivec4"),
         pushConstant("originFrac", 16, "vec4"),
@@ -77,7 +79,12 @@ std::string bindingMetadata(const Spec& spec, const GlslOptions& options, Target
         pushConstant("firstColumn", 76, "uint"),
     });
     out["push_constant_bytes"] = 80;
-    out["dispatch"] = "ceil(width / 16) x ceil(rows / 16) workgroups; pixel (i, j) samples "
+    out["columns_per_invocation"] = kColumnsPerInvocation;
+    out["dispatch"] = "ceil(width / " + std::to_string(kLocalSizeX * kColumnsPerInvocation) +
+                      ") x ceil(rows / " + std::to_string(kLocalSizeY) +
+                      ") workgroups (each invocation renders " +
+                      std::to_string(kColumnsPerInvocation) +
+                      " neighbouring pixels of a row); pixel (i, j) samples "
                       "originCell + originFrac + (i + firstColumn) * stepX + (j + firstRow) * stepY";
   }
   if (usesTables(spec)) bindings.push_back(tablesBinding(options));

@@ -22,8 +22,10 @@ std::uint32_t groupsFor(std::uint32_t items, int localSize) {
 
 }  // namespace
 
+int rowStride(int width) { return (width + kColumnsPerInvocation - 1) / kColumnsPerInvocation * kColumnsPerInvocation; }
+
 int bandRows(int width, int height) {
-  const std::size_t rows = Renderer::kMaxBandValues / static_cast<std::size_t>(std::max(width, 1));
+  const std::size_t rows = Renderer::kMaxBandValues / static_cast<std::size_t>(std::max(rowStride(width), 1));
   return static_cast<int>(std::clamp<std::size_t>(rows, 1, static_cast<std::size_t>(height)));
 }
 
@@ -82,7 +84,9 @@ Status Renderer::ensureBuffer(std::size_t values) {
 
 Status Renderer::render(const Plane& plane, const BandSink& sink) {
   const int rowsPerBand = bandRows(plane.width, plane.height);
-  NG_TRY(ensureBuffer(static_cast<std::size_t>(rowsPerBand) * static_cast<std::size_t>(plane.width)));
+  const auto width = static_cast<std::size_t>(plane.width);
+  const auto stride = static_cast<std::size_t>(rowStride(plane.width));
+  NG_TRY(ensureBuffer(static_cast<std::size_t>(rowsPerBand) * stride));
   PlaneParams params = planeParams(plane, spec_.dim);
   for (int y = 0; y < plane.height; y += rowsPerBand) {
     const int rows = std::min(rowsPerBand, plane.height - y);
@@ -91,14 +95,25 @@ Status Renderer::render(const Plane& plane, const BandSink& sink) {
     std::byte push[sizeof(PlaneParams)];
     std::memcpy(push, &params, sizeof params);
     const auto start = Clock::now();
-    auto timing = dispatcher_->run(*kernel_, groupsFor(params.width, kLocalSizeX),
+    auto timing = dispatcher_->run(*kernel_, groupsFor(params.width, kLocalSizeX * kColumnsPerInvocation),
                                    groupsFor(params.rows, kLocalSizeY), push);
     if (!timing) return timing.error();
     timings_.dispatchWallMs += millisecondsSince(start);
     timings_.gpuMs += timing->gpuNs * 1e-6;
     NG_TRY(buffer_->invalidate());
     const auto* values = static_cast<const float*>(buffer_->data());
-    NG_TRY(sink(y, rows, std::span<const float>(values, std::size_t(rows) * std::size_t(plane.width))));
+    const std::size_t count = static_cast<std::size_t>(rows) * width;
+    if (stride == width) {
+      NG_TRY(sink(y, rows, std::span<const float>(values, count)));
+      continue;
+    }
+    // Drop the padding at the end of each row (render.comp pads rows to
+    // whole runs of kColumnsPerInvocation pixels).
+    packed_.resize(count);
+    for (std::size_t row = 0; row < static_cast<std::size_t>(rows); ++row) {
+      std::memcpy(packed_.data() + row * width, values + row * stride, width * sizeof(float));
+    }
+    NG_TRY(sink(y, rows, std::span<const float>(packed_)));
   }
   return okStatus();
 }

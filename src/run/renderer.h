@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <span>
+#include <vector>
 
 #include "compile/compile.h"
 #include "run/plane.h"
@@ -58,8 +59,13 @@ class Renderer {
   std::unique_ptr<vk::Dispatcher> dispatcher_;
   std::unique_ptr<vk::Buffer> tables_;
   std::unique_ptr<vk::Buffer> buffer_;
+  std::vector<float> packed_;  // a band without its row padding
   RenderTimings timings_;
 };
+
+// Floats from one row of a band to the next in the output buffer: the
+// width rounded up to whole runs of kColumnsPerInvocation pixels.
+int rowStride(int width);
 
 // Rows per band for an image `width` wide.
 int bandRows(int width, int height);

@@ -4,18 +4,22 @@
 // coordinate is n-dimensional noise exactly.
 // Needs: NG_DIM, ng_hash_top() from the hash.
 
-float ng_signed(uint digit, float x) { return (digit & 1u) != 0u ? -x : x; }
+// The gradient of hash value v; components past NG_DIM are 0. One division
+// gives all the digits: floor(v 2^k / M) = floor(v 2^NG_DIM / M) >> (NG_DIM - k),
+// so axis i reads bit NG_DIM - 1 - i of t = ng_hash_top(v, NG_DIM).
+float ng_sign_of_bit(uint t, uint bit) { return ((t >> bit) & 1u) != 0u ? -1.0 : 1.0; }
 
-float ng_grad(uint v, vec4 f) {
-  float r = ng_signed(ng_hash_top(v, 1u), f.x);
+vec4 ng_grad_vector(uint v) {
+  uint t = ng_hash_top(v, uint(NG_DIM));
+  vec4 g = vec4(ng_sign_of_bit(t, uint(NG_DIM - 1)), 0.0, 0.0, 0.0);
 #if NG_DIM >= 2
-  r += ng_signed(ng_hash_top(v, 2u), f.y);
+  g.y = ng_sign_of_bit(t, uint(NG_DIM - 2));
 #endif
 #if NG_DIM >= 3
-  r += ng_signed(ng_hash_top(v, 3u), f.z);
+  g.z = ng_sign_of_bit(t, uint(NG_DIM - 3));
 #endif
 #if NG_DIM >= 4
-  r += ng_signed(ng_hash_top(v, 4u), f.w);
+  g.w = ng_sign_of_bit(t, 0u);
 #endif
-  return r;
+  return g;
 }

@@ -5,20 +5,24 @@
 // Needs: NG_DIM, ng_hash_index() from the hash.
 
 #if NG_DIM <= 3
-// Perlin's grad(h, x, y, z) on h = index(v, 4), decoded with selects rather
-// than a table (lavapipe pessimizes dynamically indexed constant arrays; see
-// templates/tables.glsl). The components of f past NG_DIM are 0, so 2D and 1D
-// read the leading components of the 3D vectors.
-float ng_grad(uint v, vec4 f) {
+// Perlin's grad(h, x, y, z) on h = index(v, 4) as a vector, decoded with
+// selects rather than a table (lavapipe pessimizes dynamically indexed
+// constant arrays; see templates/tables.glsl): his u term (x below 8, else y)
+// carries the sign of bit 0, his v term (y below 4, x for 12 and 14, else z)
+// the sign of bit 1. The two terms never share an axis.
+vec4 ng_grad_vector(uint v) {
   uint h = ng_hash_index(v, 4u);
-  float u = h < 8u ? f.x : f.y;
-  float w = h < 4u ? f.y : (h == 12u || h == 14u ? f.x : f.z);
-  return ((h & 1u) != 0u ? -u : u) + ((h & 2u) != 0u ? -w : w);
+  float su = (h & 1u) != 0u ? -1.0 : 1.0;
+  float sv = (h & 2u) != 0u ? -1.0 : 1.0;
+  vec4 g = vec4(0.0);
+  if (h < 8u) g.x = su; else g.y = su;
+  if (h < 4u) g.y = sv; else if (h == 12u || h == 14u) g.x = sv; else g.z = sv;
+  return g;
 }
 #else
 // k = 8a + b: axis a is zero, the other three axes (in increasing order) take
 // -1 where bits 0, 1, 2 of b are set.
-float ng_grad(uint v, vec4 f) {
+vec4 ng_grad_vector(uint v) {
   uint k = ng_hash_index(v, 5u);
   uint zeroAxis = k >> 3u;
   vec4 g = vec4(0.0);
@@ -28,6 +32,6 @@ float ng_grad(uint v, vec4 f) {
     g[axis] = ((k >> bit) & 1u) != 0u ? -1.0 : 1.0;
     ++bit;
   }
-  return g.x * f.x + g.y * f.y + g.z * f.z + g.w * f.w;
+  return g;
 }
 #endif

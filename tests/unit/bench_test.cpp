@@ -249,8 +249,7 @@ TEST(BenchGpu, CustomGlslFunctionIsTimedOnTheSameGrid) {
   ASSERT_TRUE(glsl.ok());
   EXPECT_EQ(glsl->rfind("#version 450\n", 0), 0u);
   EXPECT_NE(glsl->find("// #version 450"), std::string::npos);  // the user's line, disabled
-  EXPECT_NE(glsl->find("ng_values[id.y * ng_params.width + id.x] = wave(p.xyz);"),
-            std::string::npos);
+  EXPECT_NE(glsl->find("float ng_custom(vec4 p) { return wave(p.xyz); }"), std::string::npos);
 
   auto row = benchCustom(vulkan(), function, tinyOptions());
   ASSERT_TRUE(row.ok()) << row.error().message;

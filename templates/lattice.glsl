@@ -1,0 +1,39 @@
+// What every noise template shares: a corner's gradient and its dot product
+// with the offset from that corner. The dot product runs over the variant's
+// NG_DIM components only, summed in axis order, so an n-dimensional variant
+// never reads the unused components of its vec4 arguments.
+// Needs: NG_DIM, ng_hash, ng_grad_vector.
+
+// Every caller passes 0 in the components past NG_DIM (render's plane, eval's
+// points, the library's entry points). Writing the zeros as constants lets
+// the compiler fold the nested hash's levels for the missing dimensions.
+ivec4 ng_in_dimensions(ivec4 q) {
+#if NG_DIM < 4
+  q.w = 0;
+#endif
+#if NG_DIM < 3
+  q.z = 0;
+#endif
+#if NG_DIM < 2
+  q.y = 0;
+#endif
+  return q;
+}
+
+vec4 ng_corner_grad(ivec4 cell, ivec4 corner) {
+  return ng_grad_vector(ng_hash(ng_in_dimensions(cell + corner)));
+}
+
+float ng_dot(vec4 g, vec4 f) {
+  float r = g.x * f.x;
+#if NG_DIM >= 2
+  r += g.y * f.y;
+#endif
+#if NG_DIM >= 3
+  r += g.z * f.z;
+#endif
+#if NG_DIM >= 4
+  r += g.w * f.w;
+#endif
+  return r;
+}

@@ -1,0 +1,83 @@
+// render.comp computes runs of 16 pixels per invocation and hashes a lattice
+// cell once per run; these planes make the runs cross cells at every offset
+// (several cells per run, a cell per pixel, several pixels per cell), end
+// mid-run (widths that are not multiples of 16), and start inside a larger
+// image (regions), for every registry variant.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "gpu/tolerance.h"
+#include "gpu/vulkan_fixture.h"
+#include "ref/reference.h"
+#include "run/renderer.h"
+#include "spec/registry.h"
+
+namespace noisegen {
+namespace {
+
+using testing::toleranceFor;
+using testing::vulkan;
+
+struct PlaneCase {
+  const char* name;
+  int width;
+  int height;
+  double scale;
+  int regionX;
+  int regionY;
+};
+
+constexpr PlaneCase kPlanes[] = {
+    {"2.7 pixels per cell, width 37", 37, 3, 0.37, 0, 0},
+    {"0.6 pixels per cell, region", 21, 2, 1.7, 5, 2},
+    {"64 pixels per cell, width 70, region", 70, 2, 1.0 / 64.0, 3, 1},
+};
+
+// The largest |gpu - cpu| over every pixel of the plane.
+double maxErrorOfRender(Renderer& renderer, const Spec& spec, const Plane& plane) {
+  const PlaneParams params = planeParams(plane, spec.dim);
+  double maxError = 0;
+  int rowsSeen = 0;
+  const Status status = renderer.render(plane, [&](int y, int rows, std::span<const float> values) {
+    EXPECT_EQ(values.size(), std::size_t(rows) * std::size_t(plane.width));
+    for (int j = 0; j < rows; ++j) {
+      for (int i = 0; i < plane.width; ++i) {
+        const double expected = ref::noise(spec, samplePoint(params, i, y + j));
+        const double actual = values[std::size_t(j) * std::size_t(plane.width) + std::size_t(i)];
+        maxError = std::max(maxError, std::abs(actual - expected));
+      }
+    }
+    rowsSeen += rows;
+    return okStatus();
+  });
+  EXPECT_TRUE(status.ok()) << status.error().message;
+  EXPECT_EQ(rowsSeen, plane.height);
+  return maxError;
+}
+
+TEST(RenderRuns, EveryPixelMatchesTheReferenceWhereRunsCrossCells) {
+  double worst = 0;
+  for (const Spec& spec : allVariants()) {
+    auto renderer = Renderer::create(vulkan(), spec);
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    for (const PlaneCase& planeCase : kPlanes) {
+      Plane plane;
+      plane.width = planeCase.width;
+      plane.height = planeCase.height;
+      plane.origin = {-2.2, 5.1, 0.3, 0.7};
+      plane.scale = planeCase.scale;
+      plane.regionX = planeCase.regionX;
+      plane.regionY = planeCase.regionY;
+      const double error = maxErrorOfRender(*renderer, spec, plane);
+      EXPECT_LE(error, toleranceFor(spec.dim)) << canonicalName(spec) << ", " << planeCase.name;
+      worst = std::max(worst, error);
+    }
+  }
+  std::printf("runs crossing cells, every variant: max |gpu - cpu| = %.3g\n", worst);
+}
+
+}  // namespace
+}  // namespace noisegen
