@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/cpu_time.h"
 #include "ref/reference.h"
 
 #if NOISEGEN_HAVE_STB_PERLIN
@@ -137,7 +138,11 @@ Result<Row> benchCpuPeer(const CpuPeer& peer, int threads, const BenchOptions& o
   row.threads = threads;
   row.timer = "wall";
   for (int i = 0; i < options.warmup; ++i) runOnce();
-  for (int i = 0; i < options.repeat; ++i) row.runMs.push_back(runOnce());
+  for (int i = 0; i < options.repeat; ++i) {
+    const double cpuStart = processCpuMilliseconds();
+    row.runMs.push_back(runOnce());
+    row.cpuRunMs.push_back(processCpuMilliseconds() - cpuStart);
+  }
   summarizeRow(row, double(plane.width) * double(plane.height));
   double checksum = 0;
   for (float value : image) checksum += value;

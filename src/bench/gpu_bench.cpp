@@ -5,6 +5,7 @@
 #include <cstring>
 #include <memory>
 
+#include "bench/cpu_time.h"
 #include "gen/generate.h"
 #include "run/renderer.h"
 #include "vk/buffer.h"
@@ -90,9 +91,12 @@ Status timeRuns(Row& row, const BenchOptions& options, RunOnce runOnce) {
     if (!ms) return ms.error();
   }
   row.runMs.clear();
+  row.cpuRunMs.clear();
   for (int i = 0; i < options.repeat; ++i) {
+    const double cpuStart = processCpuMilliseconds();
     auto ms = runOnce(i + 1 == options.repeat);
     if (!ms) return ms.error();
+    row.cpuRunMs.push_back(processCpuMilliseconds() - cpuStart);
     row.runMs.push_back(*ms);
   }
   summarizeRow(row, samplesOf(options));

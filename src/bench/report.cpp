@@ -75,12 +75,22 @@ Stats summarize(std::span<const double> values) {
   return {median, sorted.front(), sorted.back()};
 }
 
+namespace {
+
+Stats ratesOf(std::span<const double> milliseconds, double samples) {
+  std::vector<double> rates;
+  rates.reserve(milliseconds.size());
+  for (double ms : milliseconds) rates.push_back(ms > 0 ? samples / (ms * 1e-3) : 0.0);
+  return summarize(rates);
+}
+
+}  // namespace
+
 void summarizeRow(Row& row, double samples) {
   row.timeMs = summarize(row.runMs);
-  std::vector<double> rates;
-  rates.reserve(row.runMs.size());
-  for (double ms : row.runMs) rates.push_back(ms > 0 ? samples / (ms * 1e-3) : 0.0);
-  row.samplesPerSecond = summarize(rates);
+  row.samplesPerSecond = ratesOf(row.runMs, samples);
+  row.cpuMs = summarize(row.cpuRunMs);
+  row.samplesPerCpuSecond = ratesOf(row.cpuRunMs, samples);
 }
 
 std::string formatTable(const Report& report) {
@@ -98,7 +108,8 @@ std::string formatTable(const Report& report) {
 
   std::vector<std::vector<std::string>> lines;
   lines.push_back(
-      {"variant", "backend", "build ms", "pipeline ms", "time ms", "M samples/s", "min", "max"});
+      {"variant", "backend", "build ms", "pipeline ms", "time ms", "M samples/s", "min", "max",
+       "cpu ms", "M/cpu-s"});
   for (const Row& row : report.rows) {
     const bool gpu = row.backend == Backend::gpu;
     lines.push_back(
@@ -106,12 +117,15 @@ std::string formatTable(const Report& report) {
          backendName(row.backend) + std::string(row.timer == "wall" && gpu ? " (wall)" : ""),
          gpu ? fixed(row.generateCompileMs, 1) : "-", gpu ? fixed(row.pipelineMs, 1) : "-",
          fixed(row.timeMs.median, 2), fixed(row.samplesPerSecond.median * 1e-6, 1),
-         fixed(row.samplesPerSecond.min * 1e-6, 1), fixed(row.samplesPerSecond.max * 1e-6, 1)});
+         fixed(row.samplesPerSecond.min * 1e-6, 1), fixed(row.samplesPerSecond.max * 1e-6, 1),
+         fixed(row.cpuMs.median, 2), fixed(row.samplesPerCpuSecond.median * 1e-6, 1)});
   }
   out += alignColumns(lines);
   out +=
       "\nbuild ms: generate + compile to SPIR-V; time ms: median per render (GPU: "
-      "timestamp queries, CPU: wall clock); M samples/s: median, min, max over the repeats\n";
+      "timestamp queries, CPU: wall clock); M samples/s: median, min, max over the repeats;\n"
+      "cpu ms: median CPU time of this process per render (every thread; lavapipe's work), "
+      "M/cpu-s: samples per CPU-second\n";
   return out;
 }
 
@@ -151,6 +165,13 @@ std::string toJson(const Report& report) {
     entry["samples_per_second"] = {{"median", row.samplesPerSecond.median},
                                    {"min", row.samplesPerSecond.min},
                                    {"max", row.samplesPerSecond.max}};
+    entry["cpu_ms"] = {{"median", row.cpuMs.median},
+                       {"min", row.cpuMs.min},
+                       {"max", row.cpuMs.max},
+                       {"runs", row.cpuRunMs}};
+    entry["samples_per_cpu_second"] = {{"median", row.samplesPerCpuSecond.median},
+                                       {"min", row.samplesPerCpuSecond.min},
+                                       {"max", row.samplesPerCpuSecond.max}};
     entry["checksum"] =
         row.checksum ? nlohmann::ordered_json(*row.checksum) : nlohmann::ordered_json(nullptr);
     rows.push_back(std::move(entry));
@@ -165,7 +186,8 @@ std::string toCsv(const Report& report) {
       "lp_num_threads,load_average,width,height,warmup,repeat,optimize,name,backend,dim,threads,"
       "timer,"
       "generate_compile_ms,pipeline_ms,time_ms_median,time_ms_min,time_ms_max,"
-      "samples_per_second_median,samples_per_second_min,samples_per_second_max,checksum\n";
+      "samples_per_second_median,samples_per_second_min,samples_per_second_max,checksum,"
+      "cpu_ms_median,samples_per_cpu_second_median\n";
   const std::string machine =
       csvField(report.noisegenVersion) + "," + csvField(report.deviceName) + "," +
       csvField(report.driverName) + "," + csvField(report.driverInfo) + "," +
@@ -182,7 +204,7 @@ std::string toCsv(const Report& report) {
            exact(row.timeMs.median) + "," + exact(row.timeMs.min) + "," + exact(row.timeMs.max) +
            "," + exact(row.samplesPerSecond.median) + "," + exact(row.samplesPerSecond.min) + "," +
            exact(row.samplesPerSecond.max) + "," + (row.checksum ? exact(*row.checksum) : "") +
-           "\n";
+           "," + exact(row.cpuMs.median) + "," + exact(row.samplesPerCpuSecond.median) + "\n";
   }
   return out;
 }

@@ -94,6 +94,17 @@ TEST(BenchStats, SamplesPerSecondFromRunTimes) {
   EXPECT_DOUBLE_EQ(row.samplesPerSecond.max, 1000000.0);    // the fastest run
 }
 
+TEST(BenchStats, SamplesPerCpuSecondFromCpuTimes) {
+  Row row;
+  row.runMs = {1.0, 1.0, 1.0};
+  row.cpuRunMs = {4.0, 2.0, 3.0};
+  summarizeRow(row, 1000.0);
+  EXPECT_EQ(row.cpuMs.median, 3.0);
+  EXPECT_EQ(row.cpuMs.min, 2.0);
+  EXPECT_DOUBLE_EQ(row.samplesPerCpuSecond.median, 1000.0 / 3e-3);
+  EXPECT_DOUBLE_EQ(row.samplesPerCpuSecond.max, 500000.0);
+}
+
 TEST(BenchReport, TableIsAlignedAndNamesTheMachine) {
   const std::string table = formatTable(sampleReport());
   EXPECT_NE(table.find("noisegen 9.9.9"), std::string::npos);
@@ -225,6 +236,10 @@ TEST(BenchGpu, TinyRunOfTheDefaultVariantOnLavapipe) {
   EXPECT_GT(row->samplesPerSecond.min, 0.0);
   EXPECT_GE(row->samplesPerSecond.max, row->samplesPerSecond.median);
   EXPECT_GT(row->generateCompileMs, 0.0);
+  // CPU time per repeat (lavapipe's threads run in this process); the
+  // kernel may account it in ticks, so a tiny render can read 0.
+  ASSERT_EQ(row->cpuRunMs.size(), 2u);
+  for (double ms : row->cpuRunMs) EXPECT_GE(ms, 0.0);
   ASSERT_TRUE(row->checksum.has_value());
   EXPECT_TRUE(std::isfinite(*row->checksum));
 
