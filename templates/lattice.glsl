@@ -20,6 +20,19 @@ ivec4 ng_in_dimensions(ivec4 q) {
   return q;
 }
 
+vec4 ng_in_dimensions(vec4 p) {
+#if NG_DIM < 4
+  p.w = 0.0;
+#endif
+#if NG_DIM < 3
+  p.z = 0.0;
+#endif
+#if NG_DIM < 2
+  p.y = 0.0;
+#endif
+  return p;
+}
+
 vec4 ng_corner_grad(ivec4 cell, ivec4 corner) {
   return ng_grad_vector(ng_hash(ng_in_dimensions(cell + corner)));
 }

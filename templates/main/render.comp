@@ -16,7 +16,7 @@
 // leave in four vec4 stores; rows are padded to a multiple of 16 floats to
 // keep those stores aligned. docs/performance.md has the measurements.
 // Needs: NG_LOCAL_SIZE_X, NG_LOCAL_SIZE_Y, NG_COLUMNS_PER_INVOCATION,
-// ng_cell_setup(), ng_cell_eval().
+// ng_in_dimensions(), ng_cell_setup(), ng_cell_eval().
 
 #if NG_COLUMNS_PER_INVOCATION != 16
 #error "render.comp passes each run through four vec4s"
@@ -40,9 +40,11 @@ layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]
 
 uint ng_row_stride() { return (ng_params.width + 15u) & ~15u; }
 
+// Components past NG_DIM are 0 in the push constants; the constant zeros
+// of ng_in_dimensions() spare the per-pixel floor and cell test there.
 vec4 ng_position(uint column, vec4 rowOffset) {
-  return ng_params.originFrac + ng_params.stepX * float(column + ng_params.firstColumn) +
-         rowOffset;
+  return ng_in_dimensions(ng_params.originFrac +
+                          ng_params.stepX * float(column + ng_params.firstColumn) + rowOffset);
 }
 
 void main() {
@@ -50,6 +52,7 @@ void main() {
   uint first = gl_GlobalInvocationID.x * 16u;
   if (row >= ng_params.rows || first >= ng_params.width) return;
   vec4 rowOffset = ng_params.stepY * float(row + ng_params.firstRow);
+  ivec4 originCell = ng_in_dimensions(ng_params.originCell);
   // The run's values pass through q0..q3 as a shift register: each new value
   // enters at q3.w, so after 16 samples the first is at q0.x. (Writing each
   // value to its component by a select on the column costs twice as much.)
@@ -58,7 +61,7 @@ void main() {
   vec4 p = ng_position(column, rowOffset);
   vec4 whole = floor(p);
   while (column < first + 16u) {
-    ivec4 cell = ng_params.originCell + ivec4(whole);
+    ivec4 cell = originCell + ivec4(whole);
     NgCell corners = ng_cell_setup(cell);
     do {
       float value = ng_cell_eval(corners, p - whole);
@@ -69,7 +72,7 @@ void main() {
       ++column;
       p = ng_position(column, rowOffset);
       whole = floor(p);
-    } while (column < first + 16u && ng_params.originCell + ivec4(whole) == cell);
+    } while (column < first + 16u && originCell + ivec4(whole) == cell);
   }
   uint quad = (row * ng_row_stride() + first) >> 2u;
   ng_quads[quad] = q0;
