@@ -113,6 +113,9 @@ TEST_F(EmitTest, JsonMetadataDescribesBindings) {
   EXPECT_EQ(json["variant"], "d3-edge-perm-quintic-compute");
   EXPECT_EQ(json["entry_point"], "main");
   EXPECT_EQ(json["local_size"], nlohmann::json::array({16, 16, 1}));
+  EXPECT_EQ(json["columns_per_invocation"], 16);  // so a workgroup covers 256 columns
+  EXPECT_NE(json["dispatch"].get<std::string>().find("ceil(width / 256)"), std::string::npos);
+  EXPECT_NE(json["row_stride"].get<std::string>().find("multiple of 16"), std::string::npos);
   EXPECT_EQ(json["period"], 256);
   EXPECT_EQ(json["noisegen_version"], "0.1.0");
   ASSERT_EQ(json["descriptor_bindings"].size(), 2u);
