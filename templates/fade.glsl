@@ -12,3 +12,4 @@ float ng_fade(float t) { return t * t * (3.0 - 2.0 * t); }
 
 // lerp(t, a, b) = a + t (b - a), Perlin's form, so that t = 0 returns a exactly.
 float ng_lerp(float t, float a, float b) { return a + t * (b - a); }
+vec4 ng_lerp(float t, vec4 a, vec4 b) { return a + t * (b - a); }

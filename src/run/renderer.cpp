@@ -83,15 +83,20 @@ Status Renderer::ensureBuffer(std::size_t values) {
 }
 
 Status Renderer::render(const Plane& plane, const BandSink& sink) {
-  const int rowsPerBand = bandRows(plane.width, plane.height);
+  return render(planeParams(plane, spec_.dim), plane.height, sink);
+}
+
+Status Renderer::render(const PlaneParams& plane, int height, const BandSink& sink) {
+  const int widthPixels = static_cast<int>(plane.width);
+  const int rowsPerBand = bandRows(widthPixels, height);
   const auto width = static_cast<std::size_t>(plane.width);
-  const auto stride = static_cast<std::size_t>(rowStride(plane.width));
+  const auto stride = static_cast<std::size_t>(rowStride(widthPixels));
   NG_TRY(ensureBuffer(static_cast<std::size_t>(rowsPerBand) * stride));
-  PlaneParams params = planeParams(plane, spec_.dim);
-  for (int y = 0; y < plane.height; y += rowsPerBand) {
-    const int rows = std::min(rowsPerBand, plane.height - y);
+  PlaneParams params = plane;
+  for (int y = 0; y < height; y += rowsPerBand) {
+    const int rows = std::min(rowsPerBand, height - y);
     params.rows = static_cast<std::uint32_t>(rows);
-    params.firstRow = static_cast<std::uint32_t>(plane.regionY + y);
+    params.firstRow = plane.firstRow + static_cast<std::uint32_t>(y);
     std::byte push[sizeof(PlaneParams)];
     std::memcpy(push, &params, sizeof params);
     const auto start = Clock::now();

@@ -45,6 +45,11 @@ class Renderer {
 
   Status render(const Plane& plane, const BandSink& sink);
 
+  // Any plane the shader's push constants can describe, e.g. one whose rows
+  // run obliquely through the lattice (stepX with y, z or w components),
+  // `height` rows from params.firstRow on; params.rows is set per band.
+  Status render(const PlaneParams& params, int height, const BandSink& sink);
+
   // Timings of creation plus every render so far.
   const RenderTimings& timings() const { return timings_; }
   const Spec& spec() const { return spec_; }

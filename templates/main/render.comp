@@ -16,7 +16,7 @@
 // leave in four vec4 stores; rows are padded to a multiple of 16 floats to
 // keep those stores aligned. docs/performance.md has the measurements.
 // Needs: NG_LOCAL_SIZE_X, NG_LOCAL_SIZE_Y, NG_COLUMNS_PER_INVOCATION,
-// ng_in_dimensions(), ng_cell_setup(), ng_cell_eval().
+// ng_in_dimensions(), ng_cell_setup(), ng_cell_row(), ng_row_value().
 
 #if NG_COLUMNS_PER_INVOCATION != 16
 #error "render.comp passes each run through four vec4s"
@@ -58,21 +58,26 @@ void main() {
   // value to its component by a select on the column costs twice as much.)
   vec4 q0 = vec4(0.0), q1 = vec4(0.0), q2 = vec4(0.0), q3 = vec4(0.0);
   uint column = first;
-  vec4 p = ng_position(column, rowOffset);
-  vec4 whole = floor(p);
+  bool alongX = all(equal(ng_in_dimensions(ng_params.stepX).yzw, vec3(0.0)));
   while (column < first + 16u) {
+    vec4 p = ng_position(column, rowOffset);
+    vec4 whole = floor(p);
     ivec4 cell = originCell + ivec4(whole);
-    NgCell corners = ng_cell_setup(cell);
+    vec4 rowInCell = ng_cell_row(ng_cell_setup(cell), p - whole);
+    // Only x changes along the row: the inner loop carries x alone (lavapipe
+    // pays a select per carried value per pass).
+    float x = p.x;
+    float wholeX = whole.x;
     do {
-      float value = ng_cell_eval(corners, p - whole);
+      float value = ng_row_value(rowInCell, x - wholeX);
       q0 = vec4(q0.yzw, q1.x);
       q1 = vec4(q1.yzw, q2.x);
       q2 = vec4(q2.yzw, q3.x);
       q3 = vec4(q3.yzw, value);
       ++column;
-      p = ng_position(column, rowOffset);
-      whole = floor(p);
-    } while (column < first + 16u && originCell + ivec4(whole) == cell);
+      x = ng_position(column, rowOffset).x;
+      wholeX = floor(x);
+    } while (alongX && column < first + 16u && originCell.x + int(wholeX) == cell.x);
   }
   uint quad = (row * ng_row_stride() + first) >> 2u;
   ng_quads[quad] = q0;

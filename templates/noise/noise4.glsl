@@ -1,7 +1,7 @@
 // 4D gradient noise on a lattice cell: sixteen corner terms, interpolated
 // along x, then y, then z, then w. ng_cell_setup hashes the corners once per
 // cell, ng_cell_eval blends them for one point (see noise1.glsl).
-// Needs: ng_corner_grad, ng_dot, ng_fade, ng_lerp.
+// Needs: ng_corner_grad, ng_dot, ng_row_pair, ng_fade, ng_lerp.
 
 // The eight corners of one w face of the cell.
 struct NgCellFace {
@@ -53,6 +53,23 @@ float ng_cell_eval(NgCell c, vec4 f) {
   float w0 = ng_face_eval(c.w0, f, uvw);
   float w1 = ng_face_eval(c.w1, f - vec4(0, 0, 0, 1), uvw);
   return ng_lerp(ng_fade(f.w), w0, w1);
+}
+
+// One w face's share of a row (f relative to the face's corner).
+vec4 ng_face_row(NgCellFace c, vec4 f, float v, float w) {
+  vec4 z0 = ng_lerp(v, ng_row_pair(c.g000, c.g100, f),
+                    ng_row_pair(c.g010, c.g110, f - vec4(0, 1, 0, 0)));
+  vec4 z1 = ng_lerp(v, ng_row_pair(c.g001, c.g101, f - vec4(0, 0, 1, 0)),
+                    ng_row_pair(c.g011, c.g111, f - vec4(0, 1, 1, 0)));
+  return ng_lerp(w, z0, z1);
+}
+
+// Noise along a row through the cell (see ng_row_value in lattice.glsl).
+vec4 ng_cell_row(NgCell c, vec4 f) {
+  float v = ng_fade(f.y);
+  float w = ng_fade(f.z);
+  return ng_lerp(ng_fade(f.w), ng_face_row(c.w0, f, v, w),
+                 ng_face_row(c.w1, f - vec4(0, 0, 0, 1), v, w));
 }
 
 float ng_noise_lattice(ivec4 cell, vec4 f) { return ng_cell_eval(ng_cell_setup(cell), f); }

@@ -37,16 +37,17 @@ constexpr PlaneCase kPlanes[] = {
 };
 
 // The largest |gpu - cpu| over every pixel of the plane.
-double maxErrorOfRender(Renderer& renderer, const Spec& spec, const Plane& plane) {
-  const PlaneParams params = planeParams(plane, spec.dim);
+double maxErrorOfRender(Renderer& renderer, const Spec& spec, const PlaneParams& params,
+                        int height) {
   double maxError = 0;
   int rowsSeen = 0;
-  const Status status = renderer.render(plane, [&](int y, int rows, std::span<const float> values) {
-    EXPECT_EQ(values.size(), std::size_t(rows) * std::size_t(plane.width));
+  const auto width = static_cast<int>(params.width);
+  const Status status = renderer.render(params, height, [&](int y, int rows, std::span<const float> values) {
+    EXPECT_EQ(values.size(), std::size_t(rows) * std::size_t(width));
     for (int j = 0; j < rows; ++j) {
-      for (int i = 0; i < plane.width; ++i) {
+      for (int i = 0; i < width; ++i) {
         const double expected = ref::noise(spec, samplePoint(params, i, y + j));
-        const double actual = values[std::size_t(j) * std::size_t(plane.width) + std::size_t(i)];
+        const double actual = values[std::size_t(j) * std::size_t(width) + std::size_t(i)];
         maxError = std::max(maxError, std::abs(actual - expected));
       }
     }
@@ -54,7 +55,7 @@ double maxErrorOfRender(Renderer& renderer, const Spec& spec, const Plane& plane
     return okStatus();
   });
   EXPECT_TRUE(status.ok()) << status.error().message;
-  EXPECT_EQ(rowsSeen, plane.height);
+  EXPECT_EQ(rowsSeen, height);
   return maxError;
 }
 
@@ -71,12 +72,38 @@ TEST(RenderRuns, EveryPixelMatchesTheReferenceWhereRunsCrossCells) {
       plane.scale = planeCase.scale;
       plane.regionX = planeCase.regionX;
       plane.regionY = planeCase.regionY;
-      const double error = maxErrorOfRender(*renderer, spec, plane);
+      const double error =
+          maxErrorOfRender(*renderer, spec, planeParams(plane, spec.dim), plane.height);
       EXPECT_LE(error, toleranceFor(spec.dim)) << canonicalName(spec) << ", " << planeCase.name;
       worst = std::max(worst, error);
     }
   }
   std::printf("runs crossing cells, every variant: max |gpu - cpu| = %.3g\n", worst);
+}
+
+// Rows that run obliquely through the lattice (render.comp then computes each
+// pixel's cell coefficients afresh) and a row along x that starts mid-cell.
+TEST(RenderRuns, ObliqueRowsMatchTheReference) {
+  double worst = 0;
+  for (const Spec& spec : allVariants()) {
+    auto renderer = Renderer::create(vulkan(), spec);
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    Plane plane;
+    plane.width = 40;
+    plane.height = 3;
+    plane.origin = {1.3, -0.6, 2.2, -1.1};
+    PlaneParams params = planeParams(plane, spec.dim);
+    const glm::vec4 oblique(0.11f, 0.07f, -0.05f, 0.03f);
+    const glm::vec4 across(-0.02f, 0.13f, 0.09f, 0.05f);
+    for (int axis = 0; axis < spec.dim; ++axis) {
+      params.stepX[axis] = oblique[axis];
+      params.stepY[axis] = across[axis];
+    }
+    const double error = maxErrorOfRender(*renderer, spec, params, plane.height);
+    EXPECT_LE(error, toleranceFor(spec.dim)) << canonicalName(spec);
+    worst = std::max(worst, error);
+  }
+  std::printf("oblique rows, every variant: max |gpu - cpu| = %.3g\n", worst);
 }
 
 }  // namespace
