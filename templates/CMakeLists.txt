@@ -9,6 +9,7 @@ set(NOISEGEN_TEMPLATE_FILES
   gradient/corner.glsl
   gradient/edge.glsl
   gradient/sphere.glsl
+  lattice.glsl
   noise/noise1.glsl
   noise/noise2.glsl
   noise/noise3.glsl
@@ -25,6 +26,7 @@ list(APPEND NOISEGEN_TEMPLATE_FILES
   split/factorized_bake.glsl
   split/table.glsl
   split/table_bake.glsl
+  split/render.comp
   main/bake.comp)
 list(TRANSFORM NOISEGEN_TEMPLATE_FILES PREPEND "templates/" OUTPUT_VARIABLE template_names)
 list(TRANSFORM NOISEGEN_TEMPLATE_FILES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/" OUTPUT_VARIABLE template_paths)

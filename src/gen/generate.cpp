@@ -61,14 +61,19 @@ bool usesTables(const Spec& spec) {
 }
 
 std::vector<std::string> templatesFor(const Spec& spec, ShaderForm form) {
-  return {
+  std::vector<std::string> out{
       "templates/fade.glsl",
       "templates/tables.glsl",
       "templates/hash/" + std::string(info(spec.hash).name) + ".glsl",
       "templates/gradient/" + std::string(info(spec.gradient).name) + ".glsl",
-      noiseCoreTemplate(spec),
-      mainTemplate(form),
   };
+  // Split table supplies the corners' gradients, before lattice.glsl.
+  if (const std::string prelude = splitLatticeTemplate(spec); !prelude.empty()) out.push_back(prelude);
+  out.push_back("templates/lattice.glsl");
+  out.push_back(noiseCoreTemplate(spec));
+  out.push_back(form == ShaderForm::shader && splitRendersPerPixel(spec) ? "templates/split/render.comp"
+                                                                         : mainTemplate(form));
+  return out;
 }
 
 std::string definePreamble(const Spec& spec, const GlslOptions& options) {
@@ -92,6 +97,7 @@ std::string definePreamble(const Spec& spec, const GlslOptions& options) {
     out += "#define NG_LOCAL_SIZE_X " + std::to_string(kLocalSizeX) + "\n";
     out += "#define NG_LOCAL_SIZE_Y " + std::to_string(kLocalSizeY) + "\n";
     out += "#define NG_EVAL_LOCAL_SIZE " + std::to_string(kEvalLocalSize) + "\n";
+    out += "#define NG_COLUMNS_PER_INVOCATION " + std::to_string(kColumnsPerInvocation) + "\n";
   }
   return out;
 }

@@ -14,11 +14,18 @@ std::string noiseCoreTemplate(const Spec& spec) {
     case Split::factorized:
       return "templates/split/factorized.glsl";
     case Split::table:
-      return "templates/split/table.glsl";
     case Split::compute:
       break;
   }
   return "templates/noise/noise" + std::to_string(spec.dim) + ".glsl";
+}
+
+std::string splitLatticeTemplate(const Spec& spec) {
+  return spec.split == Split::table ? "templates/split/table.glsl" : std::string();
+}
+
+bool splitRendersPerPixel(const Spec& spec) {
+  return spec.split == Split::texture || spec.split == Split::factorized;
 }
 
 std::vector<std::string> lookupTextureNames(const Spec& spec, TableLayout layout) {
@@ -62,6 +69,7 @@ Result<GeneratedGlsl> generateBakeGlsl(const BakeShader& shader, const TemplateS
       "templates/hash/" + std::string(info(spec.hash).name) + ".glsl",
       "templates/gradient/" + std::string(info(spec.gradient).name) + ".glsl",
   };
+  templates.push_back("templates/lattice.glsl");
   if (spec.split == Split::factorized) {
     templates.push_back("templates/split/factorized_bake.glsl");
   } else if (spec.split == Split::table) {

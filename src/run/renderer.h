@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <span>
+#include <vector>
 
 #include "compile/compile.h"
 #include "run/lookup_textures.h"
@@ -51,6 +52,11 @@ class Renderer {
 
   Status render(const Plane& plane, const BandSink& sink);
 
+  // Any plane the shader's push constants can describe, e.g. one whose rows
+  // run obliquely through the lattice (stepX with y, z or w components),
+  // `height` rows from params.firstRow on; params.rows is set per band.
+  Status render(const PlaneParams& params, int height, const BandSink& sink);
+
   // Timings of creation plus every render so far.
   const RenderTimings& timings() const { return timings_; }
   const Spec& spec() const { return spec_; }
@@ -66,8 +72,13 @@ class Renderer {
   std::unique_ptr<vk::Buffer> tables_;
   std::unique_ptr<LookupTextures> lookups_;
   std::unique_ptr<vk::Buffer> buffer_;
+  std::vector<float> packed_;  // a band without its row padding
   RenderTimings timings_;
 };
+
+// Floats from one row of a band to the next in the output buffer: the
+// width rounded up to whole runs of kColumnsPerInvocation pixels.
+int rowStride(int width);
 
 // Rows per band for an image `width` wide.
 int bandRows(int width, int height);

@@ -6,13 +6,12 @@
 //   zgrad  = blend of g.z
 //   wgrad  = blend of g.w                            (4D only; 0 in 3D)
 // Compiled with NG_SEED 0: the seed enters the render as a y offset.
-// Needs: ng_hash, ng_grad, ng_fade, ng_lerp.
+// Needs: ng_hash, ng_grad_vector, ng_fade, ng_lerp.
 
 vec4 ng_factor_corner(ivec2 cell, ivec2 c, vec2 f) {
-  uint v = ng_hash(ivec4(cell + c, 0, 0));
+  vec4 g = ng_grad_vector(ng_hash(ivec4(cell + c, 0, 0)));
   vec2 d = f - vec2(c);
-  return vec4(ng_grad(v, vec4(d, 0.0, 0.0)), ng_grad(v, vec4(0.0, 0.0, 1.0, 0.0)),
-              ng_grad(v, vec4(0.0, 0.0, 0.0, 1.0)), 0.0);
+  return vec4(g.x * d.x + g.y * d.y, g.z, g.w, 0.0);
 }
 
 vec4 ng_bake_texel(ivec2 cell, vec2 f) {
