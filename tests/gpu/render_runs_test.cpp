@@ -62,6 +62,8 @@ double maxErrorOfRender(Renderer& renderer, const Spec& spec, const PlaneParams&
 TEST(RenderRuns, EveryPixelMatchesTheReferenceWhereRunsCrossCells) {
   double worst = 0;
   for (const Spec& spec : allVariants()) {
+    // Filtered-texture splits render per pixel; tests/gpu/splits_test.cpp checks them.
+    if (!info(spec.split).exact) continue;
     auto renderer = Renderer::create(vulkan(), spec);
     ASSERT_TRUE(renderer.ok()) << renderer.error().message;
     for (const PlaneCase& planeCase : kPlanes) {
@@ -86,6 +88,7 @@ TEST(RenderRuns, EveryPixelMatchesTheReferenceWhereRunsCrossCells) {
 TEST(RenderRuns, ObliqueRowsMatchTheReference) {
   double worst = 0;
   for (const Spec& spec : allVariants()) {
+    if (!info(spec.split).exact) continue;  // as above
     auto renderer = Renderer::create(vulkan(), spec);
     ASSERT_TRUE(renderer.ok()) << renderer.error().message;
     Plane plane;

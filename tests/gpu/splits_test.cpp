@@ -216,6 +216,58 @@ TEST(SplitsGpu, FactorizedRenderIsWithinTheBoundOfTheComputeRender) {
   EXPECT_GT(error, 0.0);  // it does read the texture
 }
 
+// templates/split/render.comp (per pixel, 16 columns per invocation, rows
+// padded to 16) evaluates each pixel as eval does: widths that are not a
+// multiple of 16, regions and oblique rows give the evaluator's values at
+// the same points.
+TEST(SplitsGpu, PerPixelRenderEqualsTheEvaluatorAtThePixels) {
+  for (const char* name : {"d1-edge-perm-quintic-texture", "d2-corner-mod61-quintic-texture-s3",
+                           "d3-corner-mod289-cubic-factorized", "d4-sphere-mod61-quintic-factorized-s2"}) {
+    const Spec spec = parsed(name);
+    auto renderer = Renderer::create(vulkan(), spec);
+    auto evaluator = Evaluator::create(vulkan(), spec);
+    ASSERT_TRUE(renderer.ok() && evaluator.ok()) << name;
+    for (int shape = 0; shape < 3; ++shape) {
+      Plane plane;
+      plane.width = shape == 0 ? 37 : 40;
+      plane.height = 5;
+      plane.origin = {-2.2, 5.1, 0.3, 0.7};
+      plane.scale = shape == 0 ? 1.0 / 2.7 : 0.13;
+      if (shape == 1) {
+        plane.regionX = 3;
+        plane.regionY = 2;
+      }
+      PlaneParams params = planeParams(plane, spec.dim);
+      if (shape == 2) {
+        const glm::vec4 oblique(0.11f, 0.07f, -0.05f, 0.03f);
+        const glm::vec4 across(-0.02f, 0.13f, 0.09f, 0.05f);
+        for (int axis = 0; axis < spec.dim; ++axis) {
+          params.stepX[axis] = oblique[axis];
+          params.stepY[axis] = across[axis];
+        }
+      }
+      std::vector<float> rendered;
+      const Status status = renderer->render(params, plane.height, [&](int, int, std::span<const float> band) {
+        rendered.insert(rendered.end(), band.begin(), band.end());
+        return okStatus();
+      });
+      ASSERT_TRUE(status.ok()) << status.error().message;
+      std::vector<ref::LatticePoint> points;
+      for (int j = 0; j < plane.height; ++j) {
+        for (int i = 0; i < plane.width; ++i) points.push_back(samplePoint(params, i, j));
+      }
+      auto values = evaluator->evaluate(points);
+      ASSERT_TRUE(values.ok());
+      ASSERT_EQ(values->size(), rendered.size());
+      double worst = 0;
+      for (std::size_t i = 0; i < rendered.size(); ++i) {
+        worst = std::max(worst, std::abs(double(rendered[i]) - double((*values)[i])));
+      }
+      EXPECT_LE(worst, 1e-6) << name << " shape " << shape;
+    }
+  }
+}
+
 // Split table reads Perlin's permutation and the gradients from textures but
 // evaluates the compute split's float arithmetic: equal values, both layouts,
 // every perm variant, seeds included. float16 holds the tables exactly for
