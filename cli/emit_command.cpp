@@ -8,6 +8,7 @@
 
 #include "cli/progress.h"
 #include "compile/outputs.h"
+#include "run/lookup_textures.h"
 #include "io/atomic_file.h"
 #include "run/emit.h"
 
@@ -30,6 +31,7 @@ struct EmitOptions {
   std::string manifest;
   int tablesSet = 0;
   int tablesBinding = -1;
+  std::string tableLayout = "gems";
   bool timings = false;
 };
 
@@ -77,6 +79,11 @@ Result<EmitRequest> requestFromOptions(const EmitOptions& options) {
   request.glsl.prefix = options.prefix;
   request.glsl.tablesSet = options.tablesSet;
   request.glsl.tablesBinding = options.tablesBinding;
+  const auto layout = findTableLayout(options.tableLayout);
+  if (!layout) {
+    return usageError("--table-layout '" + options.tableLayout + "': unknown layout (allowed: gems, plain)");
+  }
+  request.glsl.tableLayout = *layout;
   std::optional<EmitFormat> format;
   if (!options.format.empty()) {
     format = findEmitFormat(options.format);
@@ -214,6 +221,10 @@ void registerEmit(CLI::App& app, Action& action) {
                       "(so depfiles can list them)");
   command->add_option("--manifest", options->manifest, "JSON manifest of many outputs (docs/build-integration.md)");
   command->add_option("--tables-set", options->tablesSet, "Descriptor set of the tables uniform buffer")
+      ->capture_default_str();
+  command->add_option("--table-layout", options->tableLayout,
+                      "Split table: gems (2D permutation texture + combined permutation-gradient "
+                      "table) or plain (permutation + gradient tables)")
       ->capture_default_str();
   command->add_option("--tables-binding", options->tablesBinding,
                       "Binding of the tables uniform buffer (default: 1 for shader, 0 for library)");

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/split_options.h"
 #include "io/points.h"
 #include "ref/reference.h"
 #include "run/evaluator.h"
@@ -15,6 +16,7 @@ namespace {
 
 struct EvalOptions {
   VariantOptions variant;
+  SplitCliOptions split;
   std::string input = "-";
   std::string backend = "vulkan";
   std::string device;
@@ -33,7 +35,9 @@ Result<std::vector<double>> evaluate(const EvalOptions& options, const Spec& spe
   }
   auto context = vk::Context::create({options.device, false});
   if (!context) return context.error();
-  auto evaluator = Evaluator::create(**context, spec);
+  auto splitOptions = resolveSplitOptions(options.split);
+  if (!splitOptions) return splitOptions.error();
+  auto evaluator = Evaluator::create(**context, spec, ShaderForm::evaluator, *splitOptions);
   if (!evaluator) return evaluator.error();
   auto gpu = evaluator->evaluate(split);
   if (!gpu) return gpu.error();
@@ -44,6 +48,9 @@ Result<std::vector<double>> evaluate(const EvalOptions& options, const Spec& spe
 int runEval(const EvalOptions& options) {
   auto spec = resolveSpec(options.variant);
   if (!spec) return reportError(spec.error());
+  if (auto splitOptions = resolveSplitOptions(options.split); !splitOptions) {
+    return reportError(splitOptions.error());
+  }
   Result<std::vector<glm::dvec4>> points = std::vector<glm::dvec4>{};
   if (options.input == "-") {
     points = io::parsePoints(std::cin, spec->dim, "stdin");
@@ -67,6 +74,7 @@ void registerEval(CLI::App& app, Action& action) {
   CLI::App* command = app.add_subcommand(
       "eval", "Noise values at points (one per line, dim numbers separated by spaces or commas)");
   addVariantOptions(*command, options->variant);
+  addSplitOptions(*command, options->split);
   command->add_option("-i,--input", options->input, "Points file, or - for stdin")
       ->capture_default_str();
   command->add_option("--backend", options->backend, "cpu (double-precision reference) or vulkan")

@@ -108,6 +108,7 @@ std::string reproduceCommand(const Spec& spec, const GlslOptions& options) {
   if (isLibrary(options) && options.prefix != "ng_") command += " --prefix " + options.prefix;
   if (options.tablesSet != 0) command += " --tables-set " + std::to_string(options.tablesSet);
   if (options.tablesBinding >= 0) command += " --tables-binding " + std::to_string(options.tablesBinding);
+  if (spec.split == Split::table && options.tableLayout == TableLayout::plain) command += " --table-layout plain";
   return command;
 }
 

@@ -59,6 +59,27 @@ TEST_F(BakeTest, RenderFromTheBakedFileEqualsRenderThatBakes) {
   EXPECT_EQ(read("a.npy"), read("b.npy"));
 }
 
+TEST_F(BakeTest, EvalAndEmitTakeTheSplitOptions) {
+  const std::string points = "0.3 1.7 2.2\n-5.5 3.25 9.9\n";
+  const auto exact = run({"eval", "--dim", "3"}, points);
+  const auto factorized = run({"eval", "--dim", "3", "--split", "factorized", "--texels-per-unit", "16"}, points);
+  ASSERT_EQ(exact.exitStatus, 0) << describe(exact);
+  ASSERT_EQ(factorized.exitStatus, 0) << describe(factorized);
+  const auto a = splitLines(exact.out);
+  const auto b = splitLines(factorized.out);
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), 2u);
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(std::stod(a[i]), std::stod(b[i]), 4.0 / 256.0);
+  EXPECT_NE(a, b);  // it does read the texture
+
+  const auto plain = run({"emit", "--preset", "improved", "--split", "table", "--table-layout", "plain", "-o", "-"});
+  ASSERT_EQ(plain.exitStatus, 0) << describe(plain);
+  EXPECT_TRUE(contains(plain.out, "#define NG_TABLE_GEMS 0"));
+  EXPECT_TRUE(contains(plain.out, "--table-layout plain"));  // the command that reproduces it
+  const auto gems = run({"emit", "--preset", "improved", "--split", "table", "-o", "-"});
+  EXPECT_TRUE(contains(gems.out, "#define NG_TABLE_GEMS 1"));
+}
+
 struct BadBake {
   std::string name;
   std::vector<std::string> args;
@@ -112,6 +133,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadBake{"output_png", {"bake", "--split", "factorized", "-o", "lut.png"}, {"-o", ".exr"}, {}},
         BadBake{"output_missing_folder", {"bake", "--split", "factorized", "-o", "nope/lut.exr"}, {"-o", "nope"}, {}},
         BadBake{"output_missing", {"bake", "--split", "factorized"}, {"--output"}, {}},
+        BadBake{"eval_density_0", {"eval", "--split", "factorized", "--texels-per-unit", "0"},
+                {"--texels-per-unit"}, {}},
+        BadBake{"emit_table_layout_nope",
+                {"emit", "--preset", "improved", "--split", "table", "--table-layout", "x", "-o", "a.spv"},
+                {"--table-layout"}, {}},
         BadBake{"render_density_0", {"render", "--split", "factorized", "--texels-per-unit", "0", "-o", "a.npy"},
                 {"--texels-per-unit"}, {}},
         BadBake{"render_format_nope", {"render", "--split", "texture", "--dim", "1", "--texture-format", "x", "-o", "a.npy"},
