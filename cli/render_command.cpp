@@ -116,6 +116,7 @@ int runRender(const RenderOptions& options) {
     auto uploaded = LookupTextures::upload(**context, baked->lookups);
     if (!uploaded) return reportError(uploaded.error());
     lookups = std::move(*uploaded);
+    *split = baked->options;  // the shader reads the file's layout
   }
   auto renderer = Renderer::create(**context, *spec, {TargetEnv::vulkan1_0, options.optimize}, *split,
                                    std::move(lookups));

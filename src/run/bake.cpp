@@ -31,6 +31,7 @@ using Json = nlohmann::ordered_json;
 
 constexpr const char* kVariantAttribute = "noisegenVariant";
 constexpr const char* kDensityAttribute = "noisegenTexelsPerUnit";
+constexpr const char* kLayoutAttribute = "noisegenTableLayout";
 
 // OpenEXR writes through our FILE*, so every write error is seen here and not
 // swallowed by ~MultiPartOutputFile (the habit of io/exr_writer.cpp).
@@ -114,7 +115,8 @@ std::string bakeSidecar(const Spec& spec, const SplitOptions& options,
   out["split"] = std::string(info(spec.split).name);
   out["dim"] = spec.dim;
   out["period"] = info(spec.hash).period;
-  out["texels_per_unit"] = options.texelsPerUnit;
+  // The tables of split table are indexed, not sampled per lattice unit.
+  out["texels_per_unit"] = spec.split == Split::table ? Json(nullptr) : Json(options.texelsPerUnit);
   out["format"] = std::string(textureFormatName(options.format));
   out["texture_reads_per_evaluation"] = readsPerEvaluation(spec, options);
   if (spec.split == Split::table) out["table_layout"] = std::string(tableLayoutName(options.tableLayout));
@@ -185,6 +187,7 @@ Status writeBake(const std::filesystem::path& exr, const Spec& spec, const Split
         header.setType(Imf::SCANLINEIMAGE);
         header.insert(kVariantAttribute, Imf::StringAttribute(canonicalName(spec)));
         header.insert(kDensityAttribute, Imf::IntAttribute(options.texelsPerUnit));
+        header.insert(kLayoutAttribute, Imf::StringAttribute(std::string(tableLayoutName(options.tableLayout))));
         for (const LookupChannel& channel : desc.named) {
           header.channels().insert(channel.name, Imf::Channel(pixelType(desc.format)));
         }
@@ -233,6 +236,11 @@ Result<BakedFile> readBake(const std::filesystem::path& exr, const Spec& spec) {
                       first.channels().begin().channel().type == Imf::HALF;
     out.options.texelsPerUnit = density->value();
     out.options.format = half ? TextureFormat::float16 : TextureFormat::float32;
+    if (const auto* layout = first.findTypedAttribute<Imf::StringAttribute>(kLayoutAttribute)) {
+      const auto found = findTableLayout(layout->value());
+      if (!found) return usageError(where + ": unknown table layout '" + layout->value() + "'");
+      out.options.tableLayout = *found;
+    }
     auto descs = lookupsFor(spec, out.options);
     if (!descs) return usageError(where + ": " + descs.error().message);
     if (std::size_t(input.parts()) != descs->size()) {

@@ -47,6 +47,16 @@ TEST_F(BakeTest, TableSplitWritesOnePartPerTable) {
   const auto compute = run({"render", "--preset", "improved", "--size", "32x16", "-o", "b.npy"});
   ASSERT_EQ(compute.exitStatus, 0) << describe(compute);
   EXPECT_EQ(read("a.npy"), read("b.npy"));  // table equals compute exactly
+
+  // The plain layout's file carries its layout: render reads it from there.
+  ASSERT_EQ(run({"bake", "--preset", "improved", "--split", "table", "--table-layout", "plain", "-o", "plain.exr"})
+                .exitStatus,
+            0);
+  EXPECT_EQ(nlohmann::json::parse(read("plain.json"))["textures"][0]["name"], "perm");
+  const auto fromPlain = run({"render", "--preset", "improved", "--split", "table", "--lookup", "plain.exr",
+                              "--size", "32x16", "-o", "c.npy"});
+  ASSERT_EQ(fromPlain.exitStatus, 0) << describe(fromPlain);
+  EXPECT_EQ(read("c.npy"), read("b.npy"));
 }
 
 TEST_F(BakeTest, RenderFromTheBakedFileEqualsRenderThatBakes) {
