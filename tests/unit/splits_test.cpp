@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <random>
 
+#include "compile/compile.h"
+#include "gen/generate.h"
 #include "ref/factorized.h"
 #include "ref/reference.h"
 #include "run/lookup_textures.h"
@@ -183,6 +185,36 @@ TEST(Lookups, DensityOutsideTheRangeOrTheMemoryLimitIsBadUsage) {
   EXPECT_NE(big.error().message.find("MiB limit"), std::string::npos) << big.error().message;
   dense.format = TextureFormat::float16;  // 0.64 GiB
   EXPECT_TRUE(lookupsFor(spec, dense).ok());
+}
+
+// The library form of every texture-based split, included into a user's
+// compute shader, compiles and validates: its samplers sit at the bindings
+// after the tables (library form: 1, 2).
+TEST(Splits, LibraryFormCompilesInsideAUserShader) {
+  int compiled = 0;
+  for (const Spec& spec : allVariants()) {
+    if (spec.split == Split::compute) continue;
+    for (TableLayout layout : {TableLayout::gems, TableLayout::plain}) {
+      if (layout == TableLayout::plain && spec.split != Split::table) continue;
+      GlslOptions options;
+      options.form = ShaderForm::library;
+      options.tableLayout = layout;
+      auto library = generateGlsl(spec, options);
+      ASSERT_TRUE(library.ok()) << canonicalName(spec) << ": " << library.error().message;
+      EXPECT_NE(library->source.find("binding = NG_LOOKUP_BINDING"), std::string::npos);
+      const char* argument[] = {"", "0.25", "vec2(0.25, 1.5)", "vec3(0.25, 1.5, -2.0)", "vec4(0.25, 1.5, -2.0, 3.0)"};
+      const std::string user = "#version 450\n" + library->source +
+                               "layout(local_size_x = 1) in;\n"
+                               "layout(std430, set = 1, binding = 0) writeonly buffer Out { float value; } out_;\n"
+                               "void main() { out_.value = ng_noise" + std::to_string(spec.dim) + "(" +
+                               argument[spec.dim] + "); }\n";
+      auto spirv = compileCompute(user, canonicalName(spec) + " in a user shader");
+      ASSERT_TRUE(spirv.ok()) << canonicalName(spec) << ": " << spirv.error().message;
+      EXPECT_TRUE(validateSpirv(*spirv, TargetEnv::vulkan1_0).ok()) << canonicalName(spec);
+      ++compiled;
+    }
+  }
+  EXPECT_GE(compiled, 40);
 }
 
 TEST(Splits, CombinationsThatCannotFactorizeSayWhy) {
