@@ -16,7 +16,13 @@ set(NOISEGEN_TEMPLATE_FILES
   main/render.comp
   main/eval.comp
   main/hash_probe.comp
-  main/library.glsl)
+  main/library.glsl
+  using/lattice.glsl
+  using/fractal.glsl
+  using/pattern.glsl
+  main/render_shaped.comp
+  main/eval_shaped.comp
+  main/library_shaped.glsl)
 list(TRANSFORM NOISEGEN_TEMPLATE_FILES PREPEND "templates/" OUTPUT_VARIABLE template_names)
 list(TRANSFORM NOISEGEN_TEMPLATE_FILES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/" OUTPUT_VARIABLE template_paths)
 set(embedded "${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp")

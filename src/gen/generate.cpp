@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "gen/shaping_glsl.h"
 #include "spec/registry.h"
 
 namespace noisegen {
@@ -55,14 +56,14 @@ bool usesTables(const Spec& spec) {
 }
 
 std::vector<std::string> templatesFor(const Spec& spec, ShaderForm form) {
-  return {
+  return withShapingTemplates(spec, form, {
       "templates/fade.glsl",
       "templates/tables.glsl",
       "templates/hash/" + std::string(info(spec.hash).name) + ".glsl",
       "templates/gradient/" + std::string(info(spec.gradient).name) + ".glsl",
       "templates/noise/noise" + std::to_string(spec.dim) + ".glsl",
       mainTemplate(form),
-  };
+  });
 }
 
 std::string definePreamble(const Spec& spec, const GlslOptions& options) {
@@ -78,6 +79,7 @@ std::string definePreamble(const Spec& spec, const GlslOptions& options) {
   out += "#define NG_USES_TABLES " + std::string(usesTables(spec) ? "1" : "0") + "\n";
   out += "#define NG_TABLES_SET " + std::to_string(options.tablesSet) + "\n";
   out += "#define NG_TABLES_BINDING " + std::to_string(binding) + "\n";
+  out += shapingPreamble(spec, options);
   if (isLibrary(options)) {
     out += "#define NG_ENTRY " + options.prefix + "noise" + std::to_string(spec.dim) + "\n";
     out += "#define NG_ENTRY_CELL " + options.prefix + "noise" + std::to_string(spec.dim) + "_cell\n";

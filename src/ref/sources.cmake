@@ -1,2 +1,3 @@
 target_sources(noisegen_core PRIVATE
-  ${CMAKE_CURRENT_LIST_DIR}/reference.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/reference.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/shaped.cpp)

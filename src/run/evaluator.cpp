@@ -33,13 +33,16 @@ Result<Evaluator> Evaluator::create(const vk::Context& context, const Spec& spec
   if (!dispatcher) return dispatcher.error();
   auto points = vk::Buffer::create(context, kBatch * sizeof(GpuPoint), "eval points buffer");
   if (!points) return points.error();
-  auto values = vk::Buffer::create(context, kBatch * sizeof(float), "eval values buffer");
+  const int channels = form == ShaderForm::evaluator ? outputChannels(spec.shaping, spec.dim) : 1;
+  auto values = vk::Buffer::create(context, kBatch * sizeof(float) * static_cast<std::size_t>(channels),
+                                   "eval values buffer");
   if (!values) return values.error();
   auto tables = createTablesBuffer(context, spec);
   if (!tables) return tables.error();
 
   Evaluator out;
   out.dim_ = spec.dim;
+  out.channels_ = channels;
   out.kernel_ = std::make_unique<vk::ComputeKernel>(std::move(*kernel));
   out.dispatcher_ = std::make_unique<vk::Dispatcher>(std::move(*dispatcher));
   out.points_ = std::make_unique<vk::Buffer>(std::move(*points));
@@ -62,7 +65,8 @@ Result<std::vector<float>> Evaluator::evaluate(std::span<const ref::LatticePoint
 Result<std::vector<std::uint32_t>> Evaluator::evaluateWords(
     std::span<const ref::LatticePoint> points) {
   std::vector<std::uint32_t> out;
-  out.reserve(points.size());
+  const auto channels = static_cast<std::size_t>(channels_);
+  out.reserve(points.size() * channels);
   for (std::size_t start = 0; start < points.size(); start += kBatch) {
     const std::size_t count = std::min(kBatch, points.size() - start);
     auto* gpu = static_cast<GpuPoint*>(points_->data());
@@ -85,7 +89,7 @@ Result<std::vector<std::uint32_t>> Evaluator::evaluateWords(
     if (!timing) return timing.error();
     NG_TRY(values_->invalidate());
     const auto* values = static_cast<const std::uint32_t*>(values_->data());
-    out.insert(out.end(), values, values + count);
+    out.insert(out.end(), values, values + count * channels);
   }
   return out;
 }

@@ -26,9 +26,13 @@ class Evaluator {
   static Result<Evaluator> create(const vk::Context& context, const Spec& spec,
                                   ShaderForm form = ShaderForm::evaluator);
 
-  // One float per point, in order. The fraction is rounded to float, as the
-  // shader sees it.
+  // channels() floats per point (one for plain noise), in order. The
+  // fraction is rounded to float, as the shader sees it.
   Result<std::vector<float>> evaluate(std::span<const ref::LatticePoint> points);
+
+  // Values per point: outputChannels(spec.shaping, spec.dim) for the
+  // evaluator form, 1 for hashProbe.
+  int channels() const { return channels_; }
 
   // The raw 32-bit output words (hashes, for a hashProbe evaluator).
   Result<std::vector<std::uint32_t>> evaluateWords(std::span<const ref::LatticePoint> points);
@@ -37,6 +41,7 @@ class Evaluator {
   Evaluator() = default;
 
   int dim_ = 3;
+  int channels_ = 1;
   std::unique_ptr<vk::ComputeKernel> kernel_;
   std::unique_ptr<vk::Dispatcher> dispatcher_;
   std::unique_ptr<vk::Buffer> points_;

@@ -22,8 +22,9 @@ std::uint32_t groupsFor(std::uint32_t items, int localSize) {
 
 }  // namespace
 
-int bandRows(int width, int height) {
-  const std::size_t rows = Renderer::kMaxBandValues / static_cast<std::size_t>(std::max(width, 1));
+int bandRows(int width, int height, int channels) {
+  const std::size_t rows = Renderer::kMaxBandValues /
+                           (static_cast<std::size_t>(std::max(width, 1)) * static_cast<std::size_t>(std::max(channels, 1)));
   return static_cast<int>(std::clamp<std::size_t>(rows, 1, static_cast<std::size_t>(height)));
 }
 
@@ -52,6 +53,7 @@ Result<Renderer> Renderer::createFromSpirv(const vk::Context& context, const Spi
   Renderer out;
   out.context_ = &context;
   out.spec_ = spec;
+  out.channels_ = outputChannels(spec.shaping, spec.dim);
   const auto start = Clock::now();
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                                        VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
@@ -81,8 +83,9 @@ Status Renderer::ensureBuffer(std::size_t values) {
 }
 
 Status Renderer::render(const Plane& plane, const BandSink& sink) {
-  const int rowsPerBand = bandRows(plane.width, plane.height);
-  NG_TRY(ensureBuffer(static_cast<std::size_t>(rowsPerBand) * static_cast<std::size_t>(plane.width)));
+  const int rowsPerBand = bandRows(plane.width, plane.height, channels_);
+  const std::size_t rowValues = static_cast<std::size_t>(plane.width) * static_cast<std::size_t>(channels_);
+  NG_TRY(ensureBuffer(static_cast<std::size_t>(rowsPerBand) * rowValues));
   PlaneParams params = planeParams(plane, spec_.dim);
   for (int y = 0; y < plane.height; y += rowsPerBand) {
     const int rows = std::min(rowsPerBand, plane.height - y);
@@ -98,7 +101,7 @@ Status Renderer::render(const Plane& plane, const BandSink& sink) {
     timings_.gpuMs += timing->gpuNs * 1e-6;
     NG_TRY(buffer_->invalidate());
     const auto* values = static_cast<const float*>(buffer_->data());
-    NG_TRY(sink(y, rows, std::span<const float>(values, std::size_t(rows) * std::size_t(plane.width))));
+    NG_TRY(sink(y, rows, std::span<const float>(values, std::size_t(rows) * rowValues)));
   }
   return okStatus();
 }

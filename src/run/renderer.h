@@ -16,7 +16,8 @@
 
 namespace noisegen {
 
-// Receives rows [y, y + rows) of a render, `rows * width` floats.
+// Receives rows [y, y + rows) of a render, `rows * width * channels()` floats
+// (channels interleaved; one channel for plain noise).
 using BandSink = std::function<Status(int y, int rows, std::span<const float> values)>;
 
 struct RenderTimings {
@@ -47,6 +48,8 @@ class Renderer {
   // Timings of creation plus every render so far.
   const RenderTimings& timings() const { return timings_; }
   const Spec& spec() const { return spec_; }
+  // Values per pixel: outputChannels(spec.shaping, spec.dim).
+  int channels() const { return channels_; }
 
  private:
   Renderer() = default;
@@ -54,6 +57,7 @@ class Renderer {
 
   const vk::Context* context_ = nullptr;
   Spec spec_;
+  int channels_ = 1;
   std::unique_ptr<vk::ComputeKernel> kernel_;
   std::unique_ptr<vk::Dispatcher> dispatcher_;
   std::unique_ptr<vk::Buffer> tables_;
@@ -61,7 +65,7 @@ class Renderer {
   RenderTimings timings_;
 };
 
-// Rows per band for an image `width` wide.
-int bandRows(int width, int height);
+// Rows per band for an image `width` wide with `channels` values per pixel.
+int bandRows(int width, int height, int channels = 1);
 
 }  // namespace noisegen

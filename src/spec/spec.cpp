@@ -1,6 +1,7 @@
 #include "spec/spec.h"
 
 #include <charconv>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -45,15 +46,16 @@ std::string canonicalName(const Spec& spec) {
   name += '-';
   name += info(spec.split).name;
   if (spec.seed != 0) name += "-s" + std::to_string(spec.seed);
+  name += shapingSuffix(spec.shaping, spec.dim);
   return name;
 }
 
 Result<Spec> parseSpec(std::string_view name) {
   const std::string shown(name);
   const auto parts = splitOn(name, '-');
-  if (parts.size() != 5 && parts.size() != 6) {
+  if (parts.size() < 5) {
     return usageError("--spec '" + shown +
-                      "': expected d<dim>-<gradient>-<hash>-<fade>-<split>[-s<seed>], "
+                      "': expected d<dim>-<gradient>-<hash>-<fade>-<split>[-s<seed>][shaping], "
                       "e.g. d3-corner-mod61-quintic-compute");
   }
   Spec spec;
@@ -86,13 +88,18 @@ Result<Spec> parseSpec(std::string_view name) {
   spec.hash = *hash;
   spec.fade = *fade;
   spec.split = *split;
-  if (parts.size() == 6) {
-    const auto seedText = parts[5];
-    if (seedText.size() < 2 || seedText[0] != 's' ||
+  std::size_t next = 5;
+  if (parts.size() > next && !parts[next].empty() && parts[next][0] == 's') {
+    const auto seedText = parts[next++];
+    if (seedText.size() < 2 ||
         !parseCanonicalUnsigned(seedText.substr(1), spec.seed) || spec.seed == 0) {
       return usageError("--spec '" + shown +
                         "': seed suffix must be s1 to s4294967295 (seed 0 has no suffix)");
     }
+  }
+  const std::span<const std::string_view> rest(parts.data() + next, parts.size() - next);
+  if (const Status shaped = parseShapingSuffix(rest, spec.dim, spec.shaping); !shaped) {
+    return usageError("--spec '" + shown + "': " + shaped.error().message);
   }
   const Status status = validate(spec);
   if (!status) return usageError("--spec '" + shown + "': " + status.error().message);
@@ -103,6 +110,7 @@ Status validate(const Spec& spec) {
   if (spec.dim < kMinDim || spec.dim > kMaxDim) {
     return usageError("--dim " + std::to_string(spec.dim) + ": dimension must be 1 to 4");
   }
+  NG_TRY(validateShaping(spec));
   switch (spec.split) {
     case Split::compute:
       return okStatus();

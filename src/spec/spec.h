@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "spec/shaping.h"
 #include "util/result.h"
 
 namespace noisegen {
@@ -21,6 +22,8 @@ struct Spec {
   Fade fade = Fade::quintic;
   Split split = Split::compute;
   std::uint32_t seed = 0;
+  // Fractal, pattern, period, derivatives (spec/shaping.h); plain noise by default.
+  Shaping shaping{};
 
   bool operator==(const Spec&) const = default;
 };
@@ -28,7 +31,8 @@ struct Spec {
 inline constexpr int kMinDim = 1;
 inline constexpr int kMaxDim = 4;
 
-// d3-corner-mod61-quintic-compute, with "-s<seed>" appended when seed != 0.
+// d3-corner-mod61-quintic-compute, with "-s<seed>" appended when seed != 0
+// and the shaping suffix (spec/shaping.h) when the noise is shaped.
 std::string canonicalName(const Spec& spec);
 
 // Parses a canonical name back exactly; the error names what was wrong.

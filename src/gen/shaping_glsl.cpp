@@ -1,0 +1,101 @@
+#include "gen/shaping_glsl.h"
+
+#include <algorithm>
+#include <charconv>
+
+#include "ref/shaped.h"
+#include "spec/registry.h"
+
+namespace noisegen {
+namespace {
+
+std::string upper(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) c = static_cast<char>(c >= 'a' && c <= 'z' ? c - 'a' + 'A' : c);
+  return out;
+}
+
+std::string ivec4Literal(const std::array<int, 4>& v) {
+  return "ivec4(" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) +
+         ", " + std::to_string(v[3]) + ")";
+}
+
+std::string shapedMain(ShaderForm form) {
+  switch (form) {
+    case ShaderForm::shader:
+      return "templates/main/render_shaped.comp";
+    case ShaderForm::evaluator:
+      return "templates/main/eval_shaped.comp";
+    case ShaderForm::library:
+      return "templates/main/library_shaped.glsl";
+    case ShaderForm::hashProbe:
+      break;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string glslFloat(double value) {
+  char buffer[64];
+  const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, static_cast<float>(value));
+  std::string text = ec == std::errc() ? std::string(buffer, ptr) : "0";
+  if (text.find_first_of(".e") == std::string::npos) text += ".0";
+  return text;
+}
+
+std::vector<std::string> withShapingTemplates(const Spec& spec, ShaderForm form,
+                                              std::vector<std::string> templates) {
+  const std::string main = shapedMain(form);
+  if (!isShaped(spec.shaping) || main.empty() || templates.empty()) return templates;
+  templates.back() = main;
+  const std::vector<std::string> shaped = {"templates/using/lattice.glsl", "templates/using/fractal.glsl",
+                                           "templates/using/pattern.glsl"};
+  templates.insert(templates.end() - 1, shaped.begin(), shaped.end());
+  return templates;
+}
+
+std::string shapingPreamble(const Spec& spec, const GlslOptions& options) {
+  const Shaping& s = spec.shaping;
+  if (!isShaped(s)) return "";
+  std::string out;
+  const auto define = [&](const std::string& name, const std::string& value) {
+    out += "#define " + name + " " + value + "\n";
+  };
+  define("NG_SHAPED", "1");
+  define("NG_CHANNELS", std::to_string(outputChannels(s, spec.dim)));
+  define("NG_DERIVATIVES", s.derivatives ? "1" : "0");
+  define("NG_PERIODIC", hasPeriod(s) ? "1" : "0");
+  define("NG_PERIOD", ivec4Literal(s.period));
+  define("NG_FRACTAL_" + upper(fractalName(s.fractal)), "1");
+  if (s.fractal != Fractal::none) {
+    double norm = 0.0, amplitude = 1.0;
+    for (int k = 0; k < s.octaves; ++k, amplitude *= s.gain) norm += amplitude;
+    std::array<int, 4> modulus{0, 0, 0, 0};
+    for (int axis = 0; axis < spec.dim; ++axis) {
+      modulus[static_cast<std::size_t>(axis)] = hasPeriod(s) ? s.period[static_cast<std::size_t>(axis)]
+                                                             : info(spec.hash).period;
+    }
+    define("NG_OCTAVES", std::to_string(s.octaves));
+    define("NG_LACUNARITY", glslFloat(s.lacunarity));
+    define("NG_LACUNARITY_INT", std::to_string(integerLacunarity(s)));
+    define("NG_GAIN", glslFloat(s.gain));
+    define("NG_FRACTAL_NORM", glslFloat(norm));
+    define("NG_CELL_MODULUS", ivec4Literal(modulus));
+    define("NG_OCTAVE_SHIFT", glslFloat(ref::kOctaveShift));
+  }
+  define("NG_PATTERN", s.pattern != Pattern::none ? "1" : "0");
+  if (s.pattern != Pattern::none) {
+    define("NG_PATTERN_" + upper(patternName(s.pattern)), "1");
+    define("NG_PATTERN_FREQUENCY", glslFloat(s.frequency));
+    define("NG_PATTERN_STRENGTH", glslFloat(s.strength));
+  }
+  if (options.form == ShaderForm::library) {
+    const std::string dim = std::to_string(spec.dim);
+    define("NG_ENTRY_D", options.prefix + "noise" + dim + "d");
+    define("NG_ENTRY_PATTERN", options.prefix + "pattern" + dim);
+  }
+  return out;
+}
+
+}  // namespace noisegen

@@ -1,0 +1,56 @@
+// CPU reference of the shaped variants (docs/using.md): lattice noise with a
+// tiling period and its analytic gradient, fractal sums, wood and marble,
+// written from the page independently of templates/using/. Double precision.
+#pragma once
+
+#include <array>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "ref/reference.h"
+#include "spec/spec.h"
+
+namespace noisegen::ref {
+
+// A value and its gradient with respect to the point (lattice units);
+// components >= dim are 0.
+struct ValueGradient {
+  double value = 0.0;
+  glm::dvec4 gradient{0.0};
+};
+
+// The lattice noise of docs/variants.md, with every corner coordinate reduced
+// mod the --period (when the variant has one) before hashing, and its
+// analytic gradient.
+ValueGradient latticeNoise(const Spec& spec, const LatticePoint& point);
+
+// The fade's derivative: 6t - 6t^2 (cubic) or 30t^2 (t - 1)^2 (quintic).
+double fadeDerivative(Fade fade, double t);
+
+// Where octave k samples: the lattice point of L^k p + k * kOctaveShift * e_x,
+// computed so that a shift of the cell by the period changes nothing but the
+// (reduced) cell (docs/using.md "Octaves").
+LatticePoint octavePoint(const Spec& spec, const LatticePoint& point, int octave);
+
+// The fractal stage: noise (fractal none), fBm, turbulence or ridged, with
+// its gradient.
+ValueGradient fractal(const Spec& spec, const LatticePoint& point);
+
+// Wood or marble colour, each component in [0, 1].
+glm::dvec3 pattern(const Spec& spec, const LatticePoint& point);
+
+// What a render or eval writes for the point: outputChannels(spec.shaping,
+// spec.dim) values (Y; R, G, B; or Y, dY/dx, ...).
+struct Sample {
+  std::array<double, 5> channels{};
+  int count = 1;
+};
+Sample sample(const Spec& spec, const LatticePoint& point);
+
+// The x shift between successive octaves, in lattice units: 2531/4096, near
+// the golden ratio's fraction 0.618..., so octaves never line up; dyadic, so
+// k * shift is exact in float and the GPU adds the same number.
+inline constexpr double kOctaveShift = 2531.0 / 4096.0;
+
+}  // namespace noisegen::ref
