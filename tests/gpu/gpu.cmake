@@ -1,1 +1,2 @@
 noisegen_add_test(gpu_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/gpu_test.cpp LABELS gpu)
+noisegen_add_test(using_gpu_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/using_gpu_test.cpp LABELS gpu)
