@@ -7,6 +7,7 @@ add_executable(noisegen
   compare_command.cpp
   eval_command.cpp
   list_command.cpp
-  render_command.cpp)
+  render_command.cpp
+  shaping_options.cpp)
 target_include_directories(noisegen PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(noisegen PRIVATE noisegen::core noisegen_warnings CLI11::CLI11)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cli/shaping_options.h"
 #include "spec/registry.h"
 
 namespace noisegen::cli {
@@ -44,6 +45,7 @@ void addVariantOptions(CLI::App& command, VariantOptions& options) {
       ->capture_default_str();
   command.add_option("--seed", options.seed, "Seed, 0 to 4294967295 (0 is the reference)")
       ->capture_default_str();
+  addShapingOptions(command, options.shaping);
 }
 
 Result<Spec> resolveSpec(const VariantOptions& options) {
@@ -88,6 +90,7 @@ Result<Spec> resolveSpec(const VariantOptions& options) {
   }
   spec.split = *split;
   spec.seed = options.seed;
+  NG_TRY(applyShaping(options.shaping, spec));
   const Status status = validate(spec);
   if (!status) {
     return usageError("--split " + options.split + ": " + status.error().message + " (variant " +

@@ -10,6 +10,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
+#include "cli/shaping_options.h"
 #include "spec/spec.h"
 #include "util/result.h"
 
@@ -26,7 +27,8 @@ int reportError(const Error& error);
 // A subcommand registers its options and sets the action main() runs.
 using Action = std::function<int()>;
 
-// --preset, --dim, --spec, --gradient, --hash, --fade, --split, --seed.
+// --preset, --dim, --spec, --gradient, --hash, --fade, --split, --seed and
+// the shaping options (cli/shaping_options.h).
 struct VariantOptions {
   std::string preset = "modified";
   int dim = 3;
@@ -36,6 +38,7 @@ struct VariantOptions {
   std::string fade;
   std::string split = "compute";
   std::uint32_t seed = 0;
+  ShapingOptions shaping;  // --fractal, --pattern, --period, --derivatives, ...
   CLI::Option* dimOption = nullptr;
   CLI::Option* presetOption = nullptr;
 };

@@ -5,6 +5,7 @@
 
 #include "io/image_writer.h"
 #include "run/comparison.h"
+#include "run/using_figure.h"
 #include "vk/context.h"
 
 namespace noisegen::cli {
@@ -18,7 +19,23 @@ struct CompareOptions {
   std::string origin = "0,0,0.5";
   std::string scale = "0.03125";
   std::string device;
+  bool usingNoise = false;
 };
+
+// The "Using noise" figure (run/using_figure.h), RGB.
+int writeUsingFigure(const CompareOptions& options, const vk::Context& context,
+                     const ComparisonOptions& figureOptions) {
+  auto figure = renderUsingFigure(context, figureOptions);
+  if (!figure) return reportError(figure.error());
+  auto writer = io::openImageWriter(options.output, {figure->width, figure->height, {"R", "G", "B"}});
+  if (!writer) return reportError(writer.error());
+  Status status = (*writer)->writeRows(0, figure->height, figure->pixels.data());
+  if (status) status = (*writer)->finish();
+  if (!status) return reportError(status.error());
+  std::printf("noisegen: wrote %s (%dx%d: noise, turbulence, wood, marble; 3D at z = %g)\n",
+              options.output.c_str(), figure->width, figure->height, figureOptions.origin[2]);
+  return 0;
+}
 
 int runCompare(const CompareOptions& options) {
   if (!io::formatFromPath(options.output)) {
@@ -38,6 +55,7 @@ int runCompare(const CompareOptions& options) {
 
   auto context = vk::Context::create({options.device, false});
   if (!context) return reportError(context.error());
+  if (options.usingNoise) return writeUsingFigure(options, **context, {options.panel, *origin, *scale});
   auto figure = renderComparison(**context, {options.panel, *origin, *scale});
   if (!figure) return reportError(figure.error());
   auto writer = io::openImageWriter(options.output, {figure->width, figure->height, {"Y"}});
@@ -65,6 +83,8 @@ void registerCompare(CLI::App& app, Action& action) {
       ->capture_default_str();
   command->add_option("--device", options->device,
                       "Vulkan device: index or name substring (default: lavapipe when present)");
+  command->add_flag("--using", options->usingNoise,
+                    "Render the paper's 'Using noise' figure instead: 3D noise, 3D turbulence, wood, marble");
   command->callback([options, &action] { action = [options] { return runCompare(*options); }; });
 }
 

@@ -7,6 +7,7 @@
 
 #include "io/points.h"
 #include "ref/reference.h"
+#include "ref/shaped.h"
 #include "run/evaluator.h"
 #include "vk/context.h"
 
@@ -20,6 +21,7 @@ struct EvalOptions {
   std::string device;
 };
 
+// outputChannels(spec) values per point.
 Result<std::vector<double>> evaluate(const EvalOptions& options, const Spec& spec,
                                      const std::vector<glm::dvec4>& points) {
   std::vector<ref::LatticePoint> split;
@@ -28,7 +30,10 @@ Result<std::vector<double>> evaluate(const EvalOptions& options, const Spec& spe
   std::vector<double> values;
   values.reserve(points.size());
   if (options.backend == "cpu") {
-    for (const auto& point : split) values.push_back(ref::noise(spec, point));
+    for (const auto& point : split) {
+      const ref::Sample sample = ref::sample(spec, point);
+      values.insert(values.end(), sample.channels.begin(), sample.channels.begin() + sample.count);
+    }
     return values;
   }
   auto context = vk::Context::create({options.device, false});
@@ -56,7 +61,11 @@ int runEval(const EvalOptions& options) {
   // Everything is computed before anything is printed: a failure prints nothing.
   auto values = evaluate(options, *spec, *points);
   if (!values) return reportError(values.error());
-  for (double value : *values) std::printf("%.9g\n", value);
+  // One line per point: the value, or R G B, or the value then its gradient.
+  const auto channels = static_cast<std::size_t>(outputChannels(spec->shaping, spec->dim));
+  for (std::size_t i = 0; i < values->size(); ++i) {
+    std::printf(i % channels + 1 == channels ? "%.9g\n" : "%.9g ", (*values)[i]);
+  }
   return 0;
 }
 

@@ -9,6 +9,7 @@
 
 #include "cli/progress.h"
 #include "io/image_writer.h"
+#include "run/preview.h"
 #include "run/renderer.h"
 #include "vk/context.h"
 
@@ -97,15 +98,27 @@ int runRender(const RenderOptions& options) {
 
   // Every writer holds a temporary file until finish(); any failure before
   // then destroys the writers, which removes the temporaries.
+  // PNG gets the preview of shaped samples (run/preview.h); EXR and NPY
+  // every channel.
   std::vector<std::unique_ptr<io::ImageWriter>> writers;
+  std::vector<bool> previews;
+  const bool shaped = isShaped(spec->shaping);
   for (const std::string& output : options.outputs) {
-    auto writer = io::openImageWriter(output, {plane->width, plane->height, {"Y"}});
+    const bool preview = shaped && io::formatFromPath(output) == io::ImageFormat::png;
+    std::vector<std::string> channels = channelNames(spec->shaping, spec->dim);
+    if (preview) channels = previewChannels(*spec) == 3 ? std::vector<std::string>{"R", "G", "B"} : std::vector<std::string>{"Y"};
+    auto writer = io::openImageWriter(output, {plane->width, plane->height, channels});
     if (!writer) return reportError(writer.error());
     writers.push_back(std::move(*writer));
+    previews.push_back(preview);
   }
   Progress progress("render", "rows", plane->height, double(plane->width));
   const Status rendered = renderer->render(*plane, [&](int y, int rows, std::span<const float> values) -> Status {
-    for (auto& writer : writers) NG_TRY(writer->writeRows(y, rows, values.data()));
+    std::vector<float> preview;
+    for (std::size_t i = 0; i < writers.size(); ++i) {
+      if (previews[i] && preview.empty()) preview = previewPixels(*spec, values);
+      NG_TRY(writers[i]->writeRows(y, rows, previews[i] ? preview.data() : values.data()));
+    }
     progress.update(y + rows);
     return okStatus();
   });
@@ -149,8 +162,9 @@ void registerRender(CLI::App& app, Action& action) {
   command->add_option("--max-pixels", options->maxPixels,
                       "Refuse renders of more pixels than this, before allocating anything")
       ->capture_default_str();
-  command->add_option("-o,--output", options->outputs, "Output file: .exr (float32, channel Y), "
-                      ".png (8-bit, [-1,1] -> [0,255]) or .npy (float32); repeatable")
+  command->add_option("-o,--output", options->outputs, "Output file: .exr (float32, channel Y; R,G,B "
+                      "for a pattern; Y,dYdx,... with --derivatives), .png (8-bit preview, [-1,1] -> "
+                      "[0,255]) or .npy (float32, every channel); repeatable")
       ->required();
   command->add_option("--device", options->device,
                       "Vulkan device: index or name substring (default: lavapipe when present)");

@@ -4,4 +4,6 @@ target_sources(noisegen_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/renderer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/evaluator.cpp
   ${CMAKE_CURRENT_LIST_DIR}/comparison.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/emit.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/emit.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/preview.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/using_figure.cpp)

@@ -70,7 +70,7 @@ double defaultPatternFrequency(Pattern pattern) {
     case Pattern::wood:
       return 4.0;  // rings per lattice unit of distance from the z axis
     case Pattern::marble:
-      return 1.0;  // sin(2 pi (f x + a t)): one vein per lattice unit
+      return 0.75;  // sin(2 pi (f x + a t)): three veins per four lattice units
     case Pattern::none:
       break;
   }
@@ -82,7 +82,7 @@ double defaultPatternStrength(Pattern pattern) {
     case Pattern::wood:
       return 0.5;
     case Pattern::marble:
-      return 2.0;
+      return 0.75;
     case Pattern::none:
       break;
   }

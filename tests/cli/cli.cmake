@@ -13,3 +13,8 @@ add_dependencies(emit_test noisegen)
 
 add_test(NAME reliability COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/reliability_test.sh $<TARGET_FILE:noisegen>)
 set_tests_properties(reliability PROPERTIES LABELS cli TIMEOUT 300)
+
+# The shaping options: --fractal, --pattern, --period, --derivatives, compare --using.
+noisegen_add_test(using_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/using_cli_test.cpp LABELS cli)
+target_compile_definitions(using_cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
+add_dependencies(using_cli_test noisegen)
