@@ -59,13 +59,21 @@ std::string bindingMetadata(const Spec& spec, const GlslOptions& options, Target
     out["form"] = "library";
     const std::string entry = options.prefix + "noise" + std::to_string(spec.dim);
     out["functions"] = Json::array({entry, entry + "_cell"});
+    if (spec.shaping.derivatives) out["functions"].push_back(entry + "d");
+    if (spec.shaping.pattern != Pattern::none) {
+      out["functions"].push_back(options.prefix + "pattern" + std::to_string(spec.dim));
+    }
   } else {
     out["form"] = "shader";
     out["target_env"] = targetEnvName(target);
     out["entry_point"] = "main";
     out["local_size"] = Json::array({kLocalSizeX, kLocalSizeY, 1});
+    const int channels = outputChannels(spec.shaping, spec.dim);
     bindings.push_back(binding(0, 0, "storage_buffer", "NgOutput",
-                               "output: one float per pixel, row-major, width floats per row"));
+                               channels == 1 ? "output: one float per pixel, row-major, width floats per row"
+                                             : "output: " + std::to_string(channels) +
+                                                   " floats per pixel (channels), row-major"));
+    out["channels"] = channelNames(spec.shaping, spec.dim);
     out["push_constants"] = Json::array({
         pushConstant("originCell", 0, "ivec4"),
         pushConstant("originFrac", 16, "vec4"),
