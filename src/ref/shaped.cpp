@@ -133,7 +133,10 @@ LatticePoint octavePoint(const Spec& spec, const LatticePoint& point, int octave
     for (int axis = 0; axis < spec.dim; ++axis) {
       const double x = (static_cast<double>(point.cell[axis]) + point.frac[axis]) * scale;
       const double whole = std::floor(x);
-      out.cell[axis] = static_cast<int>(whole);
+      // Cells beyond 32 bits wrap, as integers do (no undefined conversion).
+      double wrapped = whole - 4294967296.0 * std::floor(whole / 4294967296.0);
+      if (!(wrapped >= 0.0 && wrapped < 4294967296.0)) wrapped = 0.0;
+      out.cell[axis] = static_cast<int>(static_cast<std::uint32_t>(wrapped));
       out.frac[axis] = x - whole;
     }
   }
