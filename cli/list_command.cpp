@@ -51,6 +51,12 @@ void printAxes() {
   for (const SplitInfo& split : splits()) {
     std::printf("  %-10s %s\n", std::string(split.name).c_str(), std::string(split.description).c_str());
   }
+  std::printf("using noise (docs/using.md; split compute):\n");
+  std::printf("  %-10s none, fbm, turbulence, ridged (--octaves 1-16, --lacunarity 1-16, --gain (0,1])\n",
+              "fractal");
+  std::printf("  %-10s none, wood, marble (--pattern-frequency, --pattern-strength)\n", "pattern");
+  std::printf("  %-10s --period P: repeats every P cells, P up to the hash's period (pcg: 65536)\n", "period");
+  std::printf("  %-10s --derivatives: value and analytic gradient\n", "derivs");
 }
 
 void printVariants() {
