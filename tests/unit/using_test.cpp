@@ -398,44 +398,51 @@ TEST(ShapedDerivatives, FractalGradientsMatchCentralDifferences) {
 
 // ------------------------------------------------------------- seeds
 
-// Pearson correlation of the same variant at seeds a and b over the same
-// 10^6 points.
-double seedCorrelation(const Spec& base, std::uint32_t a, std::uint32_t b, int samples) {
-  Spec first = base, second = base;
-  first.seed = a;
-  second.seed = b;
+// The variant at `seed` over the same 10^6 points every time.
+std::vector<double> seededField(const Spec& base, std::uint32_t seed, int samples) {
+  Spec spec = base;
+  spec.seed = seed;
   Sampler sampler(0xc0ffee);
+  std::vector<double> values(static_cast<std::size_t>(samples));
+  for (double& value : values) value = noise(spec, splitPoint(sampler.point(base.dim, 1e4)));
+  return values;
+}
+
+double correlation(const std::vector<double>& x, const std::vector<double>& y) {
   double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
-  for (int i = 0; i < samples; ++i) {
-    const LatticePoint point = splitPoint(sampler.point(base.dim, 1e4));
-    const double x = noise(first, point), y = noise(second, point);
-    sa += x;
-    sb += y;
-    saa += x * x;
-    sbb += y * y;
-    sab += x * y;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sa += x[i];
+    sb += y[i];
+    saa += x[i] * x[i];
+    sbb += y[i] * y[i];
+    sab += x[i] * y[i];
   }
-  const double n = samples;
+  const double n = static_cast<double>(x.size());
   const double covariance = sab / n - (sa / n) * (sb / n);
   return covariance / std::sqrt((saa / n - (sa / n) * (sa / n)) * (sbb / n - (sb / n) * (sb / n)));
 }
 
-// 10^6 samples give a sampling error of 1/sqrt(10^6) = 0.001 for truly
-// independent fields; the bound 0.01 is ten of those, met by mod289 and pcg.
-// perm and mod61 are held to 0.05, what they give: perm's seed is one more
-// lookup in the same 256-entry table, and mod61's seeds take 61 values, with
-// s and 61 - s coinciding below 4D. Measured: docs/using.md.
+// Pearson correlation of the same variant at two seeds over the same 10^6
+// points uniform in +-1e4. 10^6 samples give a sampling error of
+// 1/sqrt(10^6) = 0.001 for truly independent fields; the bound 0.01 is ten of
+// those, met by mod289 and pcg. perm and mod61 are held to 0.05, what they
+// give: perm's seed is one more lookup in the same 256-entry table, and
+// mod61's seeds take 61 values, with s and 61 - s coinciding below 4D.
+// Measured: docs/using.md.
 TEST(Seeds, DifferentSeedsAreUncorrelated) {
   constexpr int kSamples = 1000000;
   for (const HashInfo& hashInfo : hashes()) {
     const Spec base = makeSpec(3, Gradient::corner, hashInfo.value, Fade::quintic);
+    const std::vector<std::uint32_t> seeds{0, 1, 2, 12345};
+    std::vector<std::vector<double>> fields;
+    for (std::uint32_t seed : seeds) fields.push_back(seededField(base, seed, kSamples));
     double worst = 0.0;
-    for (const auto& [a, b] : {std::pair<std::uint32_t, std::uint32_t>{0, 1}, {0, 2}, {1, 12345}}) {
-      const double r = seedCorrelation(base, a, b, kSamples);
+    for (const auto& [a, b] : {std::pair<std::size_t, std::size_t>{0, 1}, {0, 2}, {1, 3}}) {
+      const double r = correlation(fields[a], fields[b]);
       worst = std::max(worst, std::abs(r));
       std::printf("[ seeds    ] %-7s seeds %u vs %u: r = %+.5f over %d samples\n",
-                  std::string(hashInfo.name).c_str(), a, b, r, kSamples);
-      RecordProperty(std::string(hashInfo.name) + "_r_" + std::to_string(a) + "_" + std::to_string(b),
+                  std::string(hashInfo.name).c_str(), seeds[a], seeds[b], r, kSamples);
+      RecordProperty(std::string(hashInfo.name) + "_r_" + std::to_string(seeds[a]) + "_" + std::to_string(seeds[b]),
                      std::to_string(r));
     }
     const bool weak = hashInfo.value == Hash::mod61 || hashInfo.value == Hash::perm;
