@@ -11,10 +11,20 @@
 // NG_GAIN, NG_FRACTAL_NORM, NG_CELL_MODULUS, NG_OCTAVE_SHIFT, ng_lattice_vg.
 
 #if !defined(NG_FRACTAL_NONE)
+// m is a compile-time constant at every call, so the select and the
+// division fold away.
 int ng_cell_mod(int x, int m) {
   if (m == 0) return x;
   int r = x - (x / m) * m;
   return r < 0 ? r + m : r;
+}
+
+// One octave step of one axis: L (C + F) = L C + floor(L F) + fract(L F).
+void ng_advance(inout int c, inout float f, int m) {
+  float t = f * float(NG_LACUNARITY_INT);
+  float whole = floor(t);
+  f = t - whole;
+  c = ng_cell_mod(c * NG_LACUNARITY_INT + int(whole), m);
 }
 #endif
 
@@ -22,8 +32,19 @@ NgValueGradient ng_fractal(ivec4 cell0, vec4 f0) {
 #if defined(NG_FRACTAL_NONE)
   return ng_lattice_vg(cell0, f0);
 #else
+  // Written out per axis (no dynamically indexed vectors: lavapipe keeps
+  // those in memory).
   ivec4 cell = cell0;
-  for (int a = 0; a < NG_DIM; ++a) cell[a] = ng_cell_mod(cell[a], NG_CELL_MODULUS[a]);
+  cell.x = ng_cell_mod(cell.x, NG_CELL_MODULUS.x);
+#if NG_DIM >= 2
+  cell.y = ng_cell_mod(cell.y, NG_CELL_MODULUS.y);
+#endif
+#if NG_DIM >= 3
+  cell.z = ng_cell_mod(cell.z, NG_CELL_MODULUS.z);
+#endif
+#if NG_DIM >= 4
+  cell.w = ng_cell_mod(cell.w, NG_CELL_MODULUS.w);
+#endif
   vec4 f = f0;
   float amplitude = 1.0;
   float frequency = 1.0;
@@ -35,14 +56,16 @@ NgValueGradient ng_fractal(ivec4 cell0, vec4 f0) {
     vec4 fk = f;
     if (k > 0) {
 #if NG_LACUNARITY_INT
-      for (int a = 0; a < NG_DIM; ++a) {
-        float t = f[a] * float(NG_LACUNARITY_INT);
-        float whole = floor(t);
-        f[a] = t - whole;
-        int m = NG_CELL_MODULUS[a];
-        int next = cell[a] * NG_LACUNARITY_INT + int(whole);
-        cell[a] = m == 0 ? next : next % m;
-      }
+      ng_advance(cell.x, f.x, NG_CELL_MODULUS.x);
+#if NG_DIM >= 2
+      ng_advance(cell.y, f.y, NG_CELL_MODULUS.y);
+#endif
+#if NG_DIM >= 3
+      ng_advance(cell.z, f.z, NG_CELL_MODULUS.z);
+#endif
+#if NG_DIM >= 4
+      ng_advance(cell.w, f.w, NG_CELL_MODULUS.w);
+#endif
       ck = cell;
       fk = f;
 #else

@@ -1,6 +1,7 @@
 // Lattice noise for the shaped variants (docs/using.md): the noise of
 // templates/noise/, with each corner coordinate reduced mod the tiling period
 // (NG_PERIODIC) before hashing, and its analytic gradient (NG_DERIVATIVES).
+// The cell is reduced once; a corner then only wraps P to 0.
 // The value is computed in the same order as templates/noise/noise<N>.glsl.
 // Gradient: a corner term dot(g, f - c) has gradient g, read back from
 // ng_grad() at the unit vectors (it is linear in f); a blend
@@ -30,6 +31,7 @@ int ng_period_mod(int x, int p) {
 }
 #endif
 
+// The cell reduced mod the period, once per evaluation.
 ivec4 ng_periodic(ivec4 q) {
 #if NG_PERIODIC
   q.x = ng_period_mod(q.x, NG_PERIOD.x);
@@ -46,8 +48,18 @@ ivec4 ng_periodic(ivec4 q) {
   return q;
 }
 
+// A corner of a reduced cell: cell + c is at most P on each axis, and P
+// wraps to 0.
+ivec4 ng_periodic_corner(ivec4 cell, ivec4 c) {
+  ivec4 q = cell + c;
+#if NG_PERIODIC
+  q = mix(q, ivec4(0), equal(q, NG_PERIOD));
+#endif
+  return q;
+}
+
 NgValueGradient ng_vg_corner(ivec4 cell, ivec4 c, vec4 f) {
-  uint h = ng_hash(ng_periodic(cell + c));
+  uint h = ng_hash(ng_periodic_corner(cell, c));
   NgValueGradient r;
   r.v = ng_grad(h, f - vec4(c));
 #if NG_DERIVATIVES
@@ -92,6 +104,7 @@ NgValueGradient ng_lattice_vg(ivec4 cell, vec4 f) {
   vec4 du = vec4(ng_fade_derivative(f.x), ng_fade_derivative(f.y), ng_fade_derivative(f.z),
                  ng_fade_derivative(f.w));
   ivec4 origin = ivec4(0);
+  cell = ng_periodic(cell);
 #if NG_DIM == 1
   NgValueGradient r = ng_vg_x(cell, f, origin, u, du);
   r.g.yzw = vec3(0.0);
