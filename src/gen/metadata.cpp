@@ -70,10 +70,15 @@ std::string bindingMetadata(const Spec& spec, const GlslOptions& options, Target
     out["local_size"] = Json::array({kLocalSizeX, kLocalSizeY, 1});
     const int channels = outputChannels(spec.shaping, spec.dim);
     bindings.push_back(binding(0, 0, "storage_buffer", "NgOutput",
-                               channels == 1 ? "output: one float per pixel, row-major, width floats per row"
+                               channels == 1 ? "output: one float per pixel, row-major; row j starts at float "
+                                               "j * row_stride"
                                              : "output: " + std::to_string(channels) +
-                                                   " floats per pixel (channels), row-major"));
+                                                   " floats per pixel (channels), row-major; row j starts at "
+                                                   "float j * row_stride"));
     out["channels"] = channelNames(spec.shaping, spec.dim);
+    out["row_stride"] = isShaped(spec.shaping)
+                            ? "width * " + std::to_string(channels) + " floats"
+                            : "width rounded up to a multiple of " + std::to_string(kColumnsPerInvocation) + " floats";
     out["push_constants"] = Json::array({
         pushConstant("originCell", 0, "ivec4"),
         pushConstant("originFrac", 16, "vec4"),
@@ -85,7 +90,14 @@ std::string bindingMetadata(const Spec& spec, const GlslOptions& options, Target
         pushConstant("firstColumn", 76, "uint"),
     });
     out["push_constant_bytes"] = 80;
-    out["dispatch"] = "ceil(width / 16) x ceil(rows / 16) workgroups; pixel (i, j) samples "
+    // Shaped variants (render_shaped.comp) render one pixel per invocation.
+    const int columns = isShaped(spec.shaping) ? 1 : kColumnsPerInvocation;
+    out["columns_per_invocation"] = columns;
+    out["dispatch"] = "ceil(width / " + std::to_string(kLocalSizeX * columns) +
+                      ") x ceil(rows / " + std::to_string(kLocalSizeY) +
+                      ") workgroups (each invocation renders " + std::to_string(columns) +
+                      (columns == 1 ? " pixel" : " neighbouring pixels of a row") +
+                      "); pixel (i, j) samples "
                       "originCell + originFrac + (i + firstColumn) * stepX + (j + firstRow) * stepY";
   }
   if (usesTables(spec)) bindings.push_back(tablesBinding(options));

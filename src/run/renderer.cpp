@@ -22,9 +22,12 @@ std::uint32_t groupsFor(std::uint32_t items, int localSize) {
 
 }  // namespace
 
+int rowStride(int width) { return (width + kColumnsPerInvocation - 1) / kColumnsPerInvocation * kColumnsPerInvocation; }
+
 int bandRows(int width, int height, int channels) {
   const std::size_t rows = Renderer::kMaxBandValues /
-                           (static_cast<std::size_t>(std::max(width, 1)) * static_cast<std::size_t>(std::max(channels, 1)));
+                           (static_cast<std::size_t>(std::max(rowStride(width), 1)) *
+                            static_cast<std::size_t>(std::max(channels, 1)));
   return static_cast<int>(std::clamp<std::size_t>(rows, 1, static_cast<std::size_t>(height)));
 }
 
@@ -54,6 +57,8 @@ Result<Renderer> Renderer::createFromSpirv(const vk::Context& context, const Spi
   out.context_ = &context;
   out.spec_ = spec;
   out.channels_ = outputChannels(spec.shaping, spec.dim);
+  // Shaped variants (render_shaped.comp) compute one pixel per invocation.
+  out.columnsPerInvocation_ = isShaped(spec.shaping) ? 1 : kColumnsPerInvocation;
   const auto start = Clock::now();
   const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                                        VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
@@ -84,8 +89,12 @@ Status Renderer::ensureBuffer(std::size_t values) {
 
 Status Renderer::render(const Plane& plane, const BandSink& sink) {
   const int rowsPerBand = bandRows(plane.width, plane.height, channels_);
+  // Values of one row as the sink sees them, and as the shader lays them out
+  // (plain noise pads rows to whole runs; shaped variants do not).
   const std::size_t rowValues = static_cast<std::size_t>(plane.width) * static_cast<std::size_t>(channels_);
-  NG_TRY(ensureBuffer(static_cast<std::size_t>(rowsPerBand) * rowValues));
+  const std::size_t stride =
+      columnsPerInvocation_ > 1 ? static_cast<std::size_t>(rowStride(plane.width)) : rowValues;
+  NG_TRY(ensureBuffer(static_cast<std::size_t>(rowsPerBand) * stride));
   PlaneParams params = planeParams(plane, spec_.dim);
   for (int y = 0; y < plane.height; y += rowsPerBand) {
     const int rows = std::min(rowsPerBand, plane.height - y);
@@ -94,14 +103,25 @@ Status Renderer::render(const Plane& plane, const BandSink& sink) {
     std::byte push[sizeof(PlaneParams)];
     std::memcpy(push, &params, sizeof params);
     const auto start = Clock::now();
-    auto timing = dispatcher_->run(*kernel_, groupsFor(params.width, kLocalSizeX),
+    auto timing = dispatcher_->run(*kernel_, groupsFor(params.width, kLocalSizeX * columnsPerInvocation_),
                                    groupsFor(params.rows, kLocalSizeY), push);
     if (!timing) return timing.error();
     timings_.dispatchWallMs += millisecondsSince(start);
     timings_.gpuMs += timing->gpuNs * 1e-6;
     NG_TRY(buffer_->invalidate());
     const auto* values = static_cast<const float*>(buffer_->data());
-    NG_TRY(sink(y, rows, std::span<const float>(values, std::size_t(rows) * rowValues)));
+    const std::size_t count = static_cast<std::size_t>(rows) * rowValues;
+    if (stride == rowValues) {
+      NG_TRY(sink(y, rows, std::span<const float>(values, count)));
+      continue;
+    }
+    // Drop the padding at the end of each row (render.comp pads rows to
+    // whole runs of kColumnsPerInvocation pixels).
+    packed_.resize(count);
+    for (std::size_t row = 0; row < static_cast<std::size_t>(rows); ++row) {
+      std::memcpy(packed_.data() + row * rowValues, values + row * stride, rowValues * sizeof(float));
+    }
+    NG_TRY(sink(y, rows, std::span<const float>(packed_)));
   }
   return okStatus();
 }

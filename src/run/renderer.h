@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <span>
+#include <vector>
 
 #include "compile/compile.h"
 #include "run/plane.h"
@@ -58,12 +59,19 @@ class Renderer {
   const vk::Context* context_ = nullptr;
   Spec spec_;
   int channels_ = 1;
+  int columnsPerInvocation_ = 1;  // kColumnsPerInvocation for render.comp's runs
   std::unique_ptr<vk::ComputeKernel> kernel_;
   std::unique_ptr<vk::Dispatcher> dispatcher_;
   std::unique_ptr<vk::Buffer> tables_;
   std::unique_ptr<vk::Buffer> buffer_;
+  std::vector<float> packed_;  // a band without its row padding
   RenderTimings timings_;
 };
+
+// Floats from one row of a band to the next in the output buffer of plain
+// noise: the width rounded up to whole runs of kColumnsPerInvocation pixels.
+// (Shaped variants write width * channels floats per row, unpadded.)
+int rowStride(int width);
 
 // Rows per band for an image `width` wide with `channels` values per pixel.
 int bandRows(int width, int height, int channels = 1);

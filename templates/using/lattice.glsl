@@ -3,10 +3,10 @@
 // (NG_PERIODIC) before hashing, and its analytic gradient (NG_DERIVATIVES).
 // The cell is reduced once; a corner then only wraps P to 0.
 // The value is computed in the same order as templates/noise/noise<N>.glsl.
-// Gradient: a corner term dot(g, f - c) has gradient g, read back from
-// ng_grad() at the unit vectors (it is linear in f); a blend
+// Gradient: a corner term dot(g, f - c) has gradient g, the gradient
+// template's vector (ng_grad_vector); a blend
 // a + u (b - a) along axis i has gradient ga + u (gb - ga) + u' (b - a) e_i.
-// Needs: NG_DIM, NG_PERIODIC, NG_PERIOD, NG_DERIVATIVES, ng_hash, ng_grad,
+// Needs: NG_DIM, NG_PERIODIC, NG_PERIOD, NG_DERIVATIVES, ng_hash, ng_grad_vector, ng_dot,
 // ng_fade, ng_lerp, and NG_FADE_QUINTIC or NG_FADE_CUBIC.
 
 struct NgValueGradient {
@@ -61,10 +61,10 @@ ivec4 ng_periodic_corner(ivec4 cell, ivec4 c) {
 NgValueGradient ng_vg_corner(ivec4 cell, ivec4 c, vec4 f) {
   uint h = ng_hash(ng_periodic_corner(cell, c));
   NgValueGradient r;
-  r.v = ng_grad(h, f - vec4(c));
+  vec4 g = ng_grad_vector(h);
+  r.v = ng_dot(g, f - vec4(c));
 #if NG_DERIVATIVES
-  r.g = vec4(ng_grad(h, vec4(1.0, 0.0, 0.0, 0.0)), ng_grad(h, vec4(0.0, 1.0, 0.0, 0.0)),
-             ng_grad(h, vec4(0.0, 0.0, 1.0, 0.0)), ng_grad(h, vec4(0.0, 0.0, 0.0, 1.0)));
+  r.g = g;  // components past NG_DIM are cleared by ng_lattice_vg
 #else
   r.g = vec4(0.0);
 #endif
