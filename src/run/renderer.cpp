@@ -88,18 +88,23 @@ Status Renderer::ensureBuffer(std::size_t values) {
 }
 
 Status Renderer::render(const Plane& plane, const BandSink& sink) {
-  const int rowsPerBand = bandRows(plane.width, plane.height, channels_);
+  return render(planeParams(plane, spec_.dim), plane.height, sink);
+}
+
+Status Renderer::render(const PlaneParams& plane, int height, const BandSink& sink) {
+  const int widthPixels = static_cast<int>(plane.width);
+  const int rowsPerBand = bandRows(widthPixels, height, channels_);
   // Values of one row as the sink sees them, and as the shader lays them out
   // (plain noise pads rows to whole runs; shaped variants do not).
   const std::size_t rowValues = static_cast<std::size_t>(plane.width) * static_cast<std::size_t>(channels_);
   const std::size_t stride =
-      columnsPerInvocation_ > 1 ? static_cast<std::size_t>(rowStride(plane.width)) : rowValues;
+      columnsPerInvocation_ > 1 ? static_cast<std::size_t>(rowStride(widthPixels)) : rowValues;
   NG_TRY(ensureBuffer(static_cast<std::size_t>(rowsPerBand) * stride));
-  PlaneParams params = planeParams(plane, spec_.dim);
-  for (int y = 0; y < plane.height; y += rowsPerBand) {
-    const int rows = std::min(rowsPerBand, plane.height - y);
+  PlaneParams params = plane;
+  for (int y = 0; y < height; y += rowsPerBand) {
+    const int rows = std::min(rowsPerBand, height - y);
     params.rows = static_cast<std::uint32_t>(rows);
-    params.firstRow = static_cast<std::uint32_t>(plane.regionY + y);
+    params.firstRow = plane.firstRow + static_cast<std::uint32_t>(y);
     std::byte push[sizeof(PlaneParams)];
     std::memcpy(push, &params, sizeof params);
     const auto start = Clock::now();
