@@ -137,6 +137,35 @@ TEST(GpuUsing, EvaluatorMatchesTheReference) {
   }
 }
 
+// Every compute variant, shaped (fBm with derivatives and a period), compiles
+// as a shader and as a library, and validates.
+TEST(GpuUsing, EveryVariantCompilesShaped) {
+  int compiled = 0;
+  for (Spec spec : allVariants()) {
+    if (spec.split != Split::compute) continue;
+    spec.shaping.fractal = Fractal::fbm;
+    spec.shaping.octaves = 3;
+    spec.shaping.derivatives = true;
+    for (int axis = 0; axis < spec.dim; ++axis) spec.shaping.period[std::size_t(axis)] = 2;
+    ASSERT_TRUE(validate(spec).ok()) << canonicalName(spec);
+    auto shader = generateGlsl(spec, ShaderForm::shader);
+    ASSERT_TRUE(shader.ok()) << shader.error().message;
+    auto spirv = compileCompute(shader->source, shader->name);
+    ASSERT_TRUE(spirv.ok()) << canonicalName(spec) << ": " << spirv.error().message;
+    EXPECT_TRUE(validateSpirv(*spirv, TargetEnv::vulkan1_0).ok()) << canonicalName(spec);
+    auto library = generateGlsl(spec, ShaderForm::library);
+    ASSERT_TRUE(library.ok());
+    auto user = compileCompute("#version 450\n" + library->source +
+                                   "layout(local_size_x = 1) in;\nlayout(std430, binding = 0) buffer O { float o[]; };\n"
+                                   "void main() { o[0] = ng_noise" + std::to_string(spec.dim) + "(" +
+                                   (spec.dim == 1 ? std::string("float") : "vec" + std::to_string(spec.dim)) + "(0.5)); }\n",
+                               "user shader");
+    EXPECT_TRUE(user.ok()) << canonicalName(spec) << ": " << (user.ok() ? "" : user.error().message);
+    ++compiled;
+  }
+  EXPECT_EQ(compiled, 96);
+}
+
 // The library form's entry points compile and run in a user's shader.
 TEST(GpuUsing, LibraryEntryPointsCompile) {
   for (int dim = 1; dim <= 4; ++dim) {
