@@ -17,7 +17,13 @@ set(NOISEGEN_TEMPLATE_FILES
   main/render.comp
   main/eval.comp
   main/hash_probe.comp
-  main/library.glsl)
+  main/library.glsl
+  using/lattice.glsl
+  using/fractal.glsl
+  using/pattern.glsl
+  main/render_shaped.comp
+  main/eval_shaped.comp
+  main/library_shaped.glsl)
 # Texture-based splits (docs/splits.md) and their bake shader.
 list(APPEND NOISEGEN_TEMPLATE_FILES
   split/texture.glsl

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "gen/shaping_glsl.h"
 #include "gen/split_glsl.h"
 #include "spec/registry.h"
 
@@ -73,7 +74,7 @@ std::vector<std::string> templatesFor(const Spec& spec, ShaderForm form) {
   out.push_back(noiseCoreTemplate(spec));
   out.push_back(form == ShaderForm::shader && splitRendersPerPixel(spec) ? "templates/split/render.comp"
                                                                          : mainTemplate(form));
-  return out;
+  return withShapingTemplates(spec, form, std::move(out));
 }
 
 std::string definePreamble(const Spec& spec, const GlslOptions& options) {
@@ -90,6 +91,7 @@ std::string definePreamble(const Spec& spec, const GlslOptions& options) {
   out += "#define NG_TABLES_SET " + std::to_string(options.tablesSet) + "\n";
   out += "#define NG_TABLES_BINDING " + std::to_string(binding) + "\n";
   out += splitDefines(spec, options);
+  out += shapingPreamble(spec, options);
   if (isLibrary(options)) {
     out += "#define NG_ENTRY " + options.prefix + "noise" + std::to_string(spec.dim) + "\n";
     out += "#define NG_ENTRY_CELL " + options.prefix + "noise" + std::to_string(spec.dim) + "_cell\n";

@@ -60,15 +60,26 @@ std::string bindingMetadata(const Spec& spec, const GlslOptions& options, Target
     out["form"] = "library";
     const std::string entry = options.prefix + "noise" + std::to_string(spec.dim);
     out["functions"] = Json::array({entry, entry + "_cell"});
+    if (spec.shaping.derivatives) out["functions"].push_back(entry + "d");
+    if (spec.shaping.pattern != Pattern::none) {
+      out["functions"].push_back(options.prefix + "pattern" + std::to_string(spec.dim));
+    }
   } else {
     out["form"] = "shader";
     out["target_env"] = targetEnvName(target);
     out["entry_point"] = "main";
     out["local_size"] = Json::array({kLocalSizeX, kLocalSizeY, 1});
+    const int channels = outputChannels(spec.shaping, spec.dim);
     bindings.push_back(binding(0, 0, "storage_buffer", "NgOutput",
-                               "output: one float per pixel, row-major; row j starts at float "
-                               "j * row_stride"));
-    out["row_stride"] = "width rounded up to a multiple of " + std::to_string(kColumnsPerInvocation) + " floats";
+                               channels == 1 ? "output: one float per pixel, row-major; row j starts at float "
+                                               "j * row_stride"
+                                             : "output: " + std::to_string(channels) +
+                                                   " floats per pixel (channels), row-major; row j starts at "
+                                                   "float j * row_stride"));
+    out["channels"] = channelNames(spec.shaping, spec.dim);
+    out["row_stride"] = isShaped(spec.shaping)
+                            ? "width * " + std::to_string(channels) + " floats"
+                            : "width rounded up to a multiple of " + std::to_string(kColumnsPerInvocation) + " floats";
     out["push_constants"] = Json::array({
         pushConstant("originCell", 0, "ivec4"),
         pushConstant("originFrac", 16, "vec4"),
@@ -80,12 +91,14 @@ std::string bindingMetadata(const Spec& spec, const GlslOptions& options, Target
         pushConstant("firstColumn", 76, "uint"),
     });
     out["push_constant_bytes"] = 80;
-    out["columns_per_invocation"] = kColumnsPerInvocation;
-    out["dispatch"] = "ceil(width / " + std::to_string(kLocalSizeX * kColumnsPerInvocation) +
+    // Shaped variants (render_shaped.comp) render one pixel per invocation.
+    const int columns = isShaped(spec.shaping) ? 1 : kColumnsPerInvocation;
+    out["columns_per_invocation"] = columns;
+    out["dispatch"] = "ceil(width / " + std::to_string(kLocalSizeX * columns) +
                       ") x ceil(rows / " + std::to_string(kLocalSizeY) +
-                      ") workgroups (each invocation renders " +
-                      std::to_string(kColumnsPerInvocation) +
-                      " neighbouring pixels of a row); pixel (i, j) samples "
+                      ") workgroups (each invocation renders " + std::to_string(columns) +
+                      (columns == 1 ? " pixel" : " neighbouring pixels of a row") +
+                      "); pixel (i, j) samples "
                       "originCell + originFrac + (i + firstColumn) * stepX + (j + firstRow) * stepY";
   }
   if (usesTables(spec)) bindings.push_back(tablesBinding(options));

@@ -49,7 +49,7 @@ std::string splitDefines(const Spec& spec, const GlslOptions& options) {
   if (spec.split == Split::compute) return {};
   std::string out;
   const int period = info(spec.hash).period;
-  out += "#define NG_PERIOD " + std::to_string(period) + "\n";
+  out += "#define NG_SPLIT_PERIOD " + std::to_string(period) + "\n";
   out += "#define NG_LOOKUP_SET NG_TABLES_SET\n";
   out += "#define NG_LOOKUP_BINDING " + std::to_string(lookupBinding(options)) + "\n";
   if (spec.split == Split::table) {

@@ -27,7 +27,7 @@ std::string splitLatticeTemplate(const Spec& spec);
 // their render shader is templates/split/render.comp.
 bool splitRendersPerPixel(const Spec& spec);
 
-// NG_PERIOD, NG_LOOKUP_SET and NG_LOOKUP_BINDING for texture-based splits;
+// NG_SPLIT_PERIOD, NG_LOOKUP_SET and NG_LOOKUP_BINDING for texture-based splits;
 // empty for compute, so its output does not change.
 std::string splitDefines(const Spec& spec, const GlslOptions& options);
 

@@ -1,3 +1,4 @@
 target_sources(noisegen_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/reference.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/factorized.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/factorized.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/shaped.cpp)

@@ -18,7 +18,8 @@
 
 namespace noisegen {
 
-// Receives rows [y, y + rows) of a render, `rows * width` floats.
+// Receives rows [y, y + rows) of a render, `rows * width * channels()` floats
+// (channels interleaved; one channel for plain noise).
 using BandSink = std::function<Status(int y, int rows, std::span<const float> values)>;
 
 struct RenderTimings {
@@ -60,6 +61,8 @@ class Renderer {
   // Timings of creation plus every render so far.
   const RenderTimings& timings() const { return timings_; }
   const Spec& spec() const { return spec_; }
+  // Values per pixel: outputChannels(spec.shaping, spec.dim).
+  int channels() const { return channels_; }
 
  private:
   Renderer() = default;
@@ -67,6 +70,8 @@ class Renderer {
 
   const vk::Context* context_ = nullptr;
   Spec spec_;
+  int channels_ = 1;
+  int columnsPerInvocation_ = 1;  // kColumnsPerInvocation for render.comp's runs
   std::unique_ptr<vk::ComputeKernel> kernel_;
   std::unique_ptr<vk::Dispatcher> dispatcher_;
   std::unique_ptr<vk::Buffer> tables_;
@@ -76,11 +81,12 @@ class Renderer {
   RenderTimings timings_;
 };
 
-// Floats from one row of a band to the next in the output buffer: the
-// width rounded up to whole runs of kColumnsPerInvocation pixels.
+// Floats from one row of a band to the next in the output buffer of plain
+// noise: the width rounded up to whole runs of kColumnsPerInvocation pixels.
+// (Shaped variants write width * channels floats per row, unpadded.)
 int rowStride(int width);
 
-// Rows per band for an image `width` wide.
-int bandRows(int width, int height);
+// Rows per band for an image `width` wide with `channels` values per pixel.
+int bandRows(int width, int height, int channels = 1);
 
 }  // namespace noisegen

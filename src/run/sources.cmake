@@ -6,4 +6,6 @@ target_sources(noisegen_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/comparison.cpp
   ${CMAKE_CURRENT_LIST_DIR}/emit.cpp
   ${CMAKE_CURRENT_LIST_DIR}/lookup_textures.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/bake.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/bake.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/preview.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/using_figure.cpp)

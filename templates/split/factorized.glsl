@@ -10,20 +10,20 @@
 // components. 3D reads the texture twice (Z0, Z1), 4D four times.
 // Sampled with linear filtering and repeat addressing at k texels per unit,
 // exactly as templates/split/texture.glsl.
-// Needs: NG_DIM, NG_PERIOD, NG_SEED, NG_LOOKUP_SET, NG_LOOKUP_BINDING,
+// Needs: NG_DIM, NG_SPLIT_PERIOD, NG_SEED, NG_LOOKUP_SET, NG_LOOKUP_BINDING,
 // ng_hash_nest() from the hash, ng_fade, ng_lerp.
 
 layout(set = NG_LOOKUP_SET, binding = NG_LOOKUP_BINDING) uniform sampler2D ng_factor_texture;
 
 float ng_wrap_cell(int x) {
-  int r = x - (x / NG_PERIOD) * NG_PERIOD;
-  return float(r < 0 ? r + NG_PERIOD : r);
+  int r = x - (x / NG_SPLIT_PERIOD) * NG_SPLIT_PERIOD;
+  return float(r < 0 ? r + NG_SPLIT_PERIOD : r);
 }
 
 // (zconst, zgrad, wgrad) at (X + x, Y + offset + y).
 vec3 ng_factor(ivec4 cell, vec4 f, uint offset) {
   vec2 size = vec2(textureSize(ng_factor_texture, 0));
-  float k = size.x / float(NG_PERIOD);
+  float k = size.x / float(NG_SPLIT_PERIOD);
   vec2 t;
   t.x = ((ng_wrap_cell(cell.x) + f.x) * k + 0.5) / size.x;
   t.y = ((ng_wrap_cell(cell.y + int(offset)) + f.y) * k + 0.5) / size.y;
@@ -31,7 +31,7 @@ vec3 ng_factor(ivec4 cell, vec4 f, uint offset) {
 }
 
 float ng_noise_lattice(ivec4 cell, vec4 f) {
-  uint seed = NG_SEED % uint(NG_PERIOD);
+  uint seed = NG_SEED % uint(NG_SPLIT_PERIOD);
 #if NG_DIM == 3
   uint inner = ng_hash_nest(0, seed);
   vec3 a = ng_factor(cell, f, ng_hash_nest(cell.z, inner));

@@ -7,20 +7,20 @@
 // noise1(x) == noise2(x, 0)), else of a one-row texture; the same arithmetic
 // serves both. k is read back from the texture size, so one shader serves
 // every density. One texture read per evaluation.
-// Needs: NG_DIM, NG_PERIOD, NG_LOOKUP_SET, NG_LOOKUP_BINDING.
+// Needs: NG_DIM, NG_SPLIT_PERIOD, NG_LOOKUP_SET, NG_LOOKUP_BINDING.
 
 layout(set = NG_LOOKUP_SET, binding = NG_LOOKUP_BINDING) uniform sampler2D ng_noise_texture;
 
 // The non-negative remainder of a lattice coordinate by the period, so the
 // texture coordinate stays small (and exact) at any cell.
 float ng_wrap_cell(int x) {
-  int r = x - (x / NG_PERIOD) * NG_PERIOD;
-  return float(r < 0 ? r + NG_PERIOD : r);
+  int r = x - (x / NG_SPLIT_PERIOD) * NG_SPLIT_PERIOD;
+  return float(r < 0 ? r + NG_SPLIT_PERIOD : r);
 }
 
 float ng_noise_lattice(ivec4 cell, vec4 f) {
   vec2 size = vec2(textureSize(ng_noise_texture, 0));
-  float k = size.x / float(NG_PERIOD);
+  float k = size.x / float(NG_SPLIT_PERIOD);
   vec2 t;
   t.x = ((ng_wrap_cell(cell.x) + f.x) * k + 0.5) / size.x;
 #if NG_DIM >= 2

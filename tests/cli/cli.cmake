@@ -18,3 +18,8 @@ noisegen_add_test(bake_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/bake_test.cpp LABE
 target_compile_definitions(bake_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
 target_link_libraries(bake_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(bake_test noisegen)
+
+# The shaping options: --fractal, --pattern, --period, --derivatives, compare --using.
+noisegen_add_test(using_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/using_cli_test.cpp LABELS cli)
+target_compile_definitions(using_cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
+add_dependencies(using_cli_test noisegen)
