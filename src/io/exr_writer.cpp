@@ -1,10 +1,8 @@
 // EXR through OpenEXR's C++ API, one writePixels() per band.
 //
-// OpenEXR writes through an Imf::OStream over the AtomicFile's FILE* rather
-// than opening the temporary path itself: ~OutputFile writes the line offset
-// table and swallows any error doing so, and its std::ofstream never reports
-// a failed final flush. Through our stream every failure is recorded here and
-// surfaces in finish(), and commit()'s fflush + fsync see the rest.
+// OpenEXR writes through io/exr_file_stream.h over the AtomicFile's FILE*
+// rather than opening the temporary path itself, so every failure surfaces in
+// finish() (the header says why).
 #include <OpenEXR/Iex.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -23,48 +21,17 @@
 
 #include "io/atomic_file.h"
 #include "io/band_writer.h"
+#include "io/exr_file_stream.h"
 
 namespace noisegen::io {
 namespace {
-
-class FileOStream final : public Imf::OStream {
- public:
-  FileOStream(std::FILE* file, const std::string& name) : Imf::OStream(name.c_str()), file_(file) {}
-
-  void write(const char c[], int n) override {
-    const auto size = static_cast<std::size_t>(n);
-    if (std::fwrite(c, 1, size, file_) != size) fail();
-    position_ += size;
-  }
-  // Never throws: ~OutputFile calls it outside its try block. The position is
-  // tracked here, so no system call can fail.
-  std::uint64_t tellp() override { return position_; }
-  void seekp(std::uint64_t pos) override {
-    if (::fseeko(file_, static_cast<off_t>(pos), SEEK_SET) != 0) fail();
-    position_ = pos;
-  }
-
-  // errno of the first failure, 0 if none.
-  int error() const { return error_; }
-
- private:
-  [[noreturn]] void fail() {
-    const int error = errno != 0 ? errno : EIO;
-    if (error_ == 0) error_ = error;
-    throw Iex::IoExc(std::strerror(error));
-  }
-
-  std::FILE* file_;
-  std::uint64_t position_ = 0;
-  int error_ = 0;
-};
 
 // Declared in creation order; destruction runs output, stream, file.
 struct ExrState {
   explicit ExrState(AtomicFile f)
       : file(std::move(f)), stream(file.stream(), file.destination().string()) {}
   AtomicFile file;
-  FileOStream stream;
+  ExrFileStream stream;
   std::unique_ptr<Imf::OutputFile> output;
 };
 

@@ -21,6 +21,7 @@
 
 #include "gen/generate.h"
 #include "io/atomic_file.h"
+#include "io/exr_file_stream.h"
 #include "spec/registry.h"
 #include "vk/image.h"
 
@@ -33,33 +34,6 @@ constexpr const char* kVariantAttribute = "noisegenVariant";
 constexpr const char* kDensityAttribute = "noisegenTexelsPerUnit";
 constexpr const char* kLayoutAttribute = "noisegenTableLayout";
 
-// OpenEXR writes through our FILE*, so every write error is seen here and not
-// swallowed by ~MultiPartOutputFile (the habit of io/exr_writer.cpp).
-class FileOStream final : public Imf::OStream {
- public:
-  FileOStream(std::FILE* file, const std::string& name) : Imf::OStream(name.c_str()), file_(file) {}
-  void write(const char c[], int n) override {
-    const auto size = static_cast<std::size_t>(n);
-    if (std::fwrite(c, 1, size, file_) != size) fail();
-    position_ += size;
-  }
-  std::uint64_t tellp() override { return position_; }
-  void seekp(std::uint64_t pos) override {
-    if (::fseeko(file_, static_cast<off_t>(pos), SEEK_SET) != 0) fail();
-    position_ = pos;
-  }
-  int error() const { return error_; }
-
- private:
-  [[noreturn]] void fail() {
-    const int error = errno != 0 ? errno : EIO;
-    if (error_ == 0) error_ = error;
-    throw Iex::IoExc(std::strerror(error));
-  }
-  std::FILE* file_;
-  std::uint64_t position_ = 0;
-  int error_ = 0;
-};
 
 Imf::PixelType pixelType(TextureFormat format) {
   return format == TextureFormat::float16 ? Imf::HALF : Imf::FLOAT;
@@ -173,7 +147,7 @@ Status writeBake(const std::filesystem::path& exr, const Spec& spec, const Split
   auto file = io::AtomicFile::create(exr);
   if (!file) return file.error();
   {
-    FileOStream stream(file->stream(), exr.string());
+    io::ExrFileStream stream(file->stream(), exr.string());
     try {
       std::vector<Imf::Header> headers;
       const LookupDesc& first = data.front().desc;
