@@ -26,3 +26,8 @@ include(unit/splits.cmake)
 include(gpu/splits.cmake)
 include(cli/cli.cmake)
 include(consumer/consumer.cmake)
+
+# Golden emitted GLSL (tests/golden/cases.txt); ./scripts/update-goldens
+# rewrites the files after a deliberate change.
+add_test(NAME golden_glsl COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/check.sh $<TARGET_FILE:noisegen>)
+set_tests_properties(golden_glsl PROPERTIES LABELS cli)
