@@ -13,10 +13,10 @@
 #include <utility>
 
 #include "bench/cpu_peers.h"
-#include "cli/progress.h"
 #include "bench/gpu_bench.h"
 #include "bench/matrix.h"
 #include "bench/report.h"
+#include "cli/progress.h"
 #include "io/atomic_file.h"
 #include "vk/context.h"
 
@@ -27,7 +27,7 @@ namespace {
 constexpr int kMaxSide = 16384;
 
 struct BenchCommandOptions {
-  std::vector<std::string> specs;
+  std::vector<std::string> variants;
   std::string matrix;
   std::string custom;
   std::string entry;
@@ -55,19 +55,19 @@ Status checkOutputPath(const std::string& path, const std::string& option) {
   return okStatus();
 }
 
-Result<std::vector<Spec>> resolveMatrix(const BenchCommandOptions& options) {
-  std::vector<Spec> out;
-  for (const std::string& name : options.specs) {
-    auto spec = parseSpec(name);
-    if (!spec) return spec.error();
-    const Status valid = validate(*spec);
+Result<std::vector<Variant>> resolveMatrix(const BenchCommandOptions& options) {
+  std::vector<Variant> out;
+  for (const std::string& name : options.variants) {
+    auto variant = parseVariant(name);
+    if (!variant) return variant.error();
+    const Status valid = validate(*variant);
     if (!valid) return usageError("--spec '" + name + "': " + valid.error().message);
-    out.push_back(*spec);
+    out.push_back(*variant);
   }
   if (!options.matrix.empty()) {
-    auto specs = bench::readMatrixFile(options.matrix);
-    if (!specs) return specs.error();
-    out.insert(out.end(), specs->begin(), specs->end());
+    auto variants = bench::readMatrixFile(options.matrix);
+    if (!variants) return variants.error();
+    out.insert(out.end(), variants->begin(), variants->end());
   }
   if (out.empty()) out = bench::defaultMatrix();
   return out;
@@ -125,8 +125,8 @@ int runBench(const BenchCommandOptions& options) {
     const Status usable = checkOutputPath(path, option);
     if (!usable) return reportError(usable.error());
   }
-  auto specs = resolveMatrix(options);
-  if (!specs) return reportError(specs.error());
+  auto variants = resolveMatrix(options);
+  if (!variants) return reportError(variants.error());
   auto custom = resolveCustom(options);
   if (!custom) return reportError(custom.error());
 
@@ -164,7 +164,7 @@ int runBench(const BenchCommandOptions& options) {
   const std::vector<int> threadCounts = report.hardwareThreads > 1
                                             ? std::vector<int>{1, report.hardwareThreads}
                                             : std::vector<int>{1};
-  const std::size_t total = specs->size() + (*custom ? 1 : 0) +
+  const std::size_t total = variants->size() + (*custom ? 1 : 0) +
                             (options.cpuPeers ? bench::cpuPeers().size() * threadCounts.size() : 0);
   Progress progress("bench", "rows", static_cast<std::int64_t>(total), 1.0);
   std::int64_t done = 0;
@@ -172,9 +172,9 @@ int runBench(const BenchCommandOptions& options) {
     progress.clear();
     return reportError(error);
   };
-  for (const Spec& spec : *specs) {
-    progress.update(done++, canonicalName(spec));
-    auto row = bench::benchVariant(**context, spec, benchOptions);
+  for (const Variant& variant : *variants) {
+    progress.update(done++, canonicalName(variant));
+    auto row = bench::benchVariant(**context, variant, benchOptions);
     if (!row) return fail(row.error());
     report.rows.push_back(std::move(*row));
   }
@@ -216,7 +216,7 @@ void registerBench(CLI::App& app, Action& action) {
       "bench",
       "Time variants on the chosen device: generate+compile time, GPU time per render "
       "(timestamp queries) and samples/s, median/min/max over the repeats");
-  command->add_option("--spec", bench->specs,
+  command->add_option("--spec", bench->variants,
                       "Canonical variant name to time; repeatable (default: every preset in "
                       "dims 1-4 and every valid split)");
   command->add_option("--matrix", bench->matrix,

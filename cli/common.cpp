@@ -3,12 +3,12 @@
 #include <unistd.h>
 
 #include <charconv>
-#include <filesystem>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "cli/shaping_options.h"
-#include "spec/registry.h"
+#include "variant/registry.h"
 
 namespace noisegen::cli {
 namespace {
@@ -33,9 +33,9 @@ void addVariantOptions(CLI::App& command, VariantOptions& options) {
   options.presetOption =
       command.add_option("--preset", options.preset, "Preset: " + joinedPresetNames())
           ->capture_default_str();
-  options.dimOption = command.add_option("--dim", options.dim, "Dimension, 1 to 4")
-                          ->capture_default_str();
-  command.add_option("--spec", options.spec,
+  options.dimOption =
+      command.add_option("--dim", options.dim, "Dimension, 1 to 4")->capture_default_str();
+  command.add_option("--spec", options.name,
                      "Canonical variant name, e.g. d3-corner-mod61-quintic-compute "
                      "(overrides the other variant options)");
   command.add_option("--gradient", options.gradient, "Gradient set: " + joinedGradientNames());
@@ -48,55 +48,55 @@ void addVariantOptions(CLI::App& command, VariantOptions& options) {
   addShapingOptions(command, options.shaping);
 }
 
-Result<Spec> resolveSpec(const VariantOptions& options) {
-  if (!options.spec.empty()) return parseSpec(options.spec);
+Result<Variant> resolveVariant(const VariantOptions& options) {
+  if (!options.name.empty()) return parseVariant(options.name);
   const Preset* preset = findPreset(options.preset);
   if (preset == nullptr) {
-    return usageError("--preset '" + options.preset + "': unknown preset (allowed: " +
-                      joinedPresetNames() + ")");
+    return usageError("--preset '" + options.preset +
+                      "': unknown preset (allowed: " + joinedPresetNames() + ")");
   }
   if (options.dim < kMinDim || options.dim > kMaxDim) {
     return usageError("--dim " + std::to_string(options.dim) + ": dimension must be 1 to 4");
   }
-  Spec spec = specFromPreset(*preset, options.dim);
+  Variant variant = variantFromPreset(*preset, options.dim);
   if (!options.gradient.empty()) {
     const auto gradient = findGradient(options.gradient);
     if (!gradient) {
-      return usageError("--gradient '" + options.gradient + "': unknown gradient (allowed: " +
-                        joinedGradientNames() + ")");
+      return usageError("--gradient '" + options.gradient +
+                        "': unknown gradient (allowed: " + joinedGradientNames() + ")");
     }
-    spec.gradient = *gradient;
+    variant.gradient = *gradient;
   }
   if (!options.hash.empty()) {
     const auto hash = findHash(options.hash);
     if (!hash) {
-      return usageError("--hash '" + options.hash + "': unknown hash (allowed: " +
-                        joinedHashNames() + ")");
+      return usageError("--hash '" + options.hash +
+                        "': unknown hash (allowed: " + joinedHashNames() + ")");
     }
-    spec.hash = *hash;
+    variant.hash = *hash;
   }
   if (!options.fade.empty()) {
     const auto fade = findFade(options.fade);
     if (!fade) {
-      return usageError("--fade '" + options.fade + "': unknown fade (allowed: " +
-                        joinedFadeNames() + ")");
+      return usageError("--fade '" + options.fade +
+                        "': unknown fade (allowed: " + joinedFadeNames() + ")");
     }
-    spec.fade = *fade;
+    variant.fade = *fade;
   }
   const auto split = findSplit(options.split);
   if (!split) {
-    return usageError("--split '" + options.split + "': unknown split (allowed: " +
-                      joinedSplitNames() + ")");
+    return usageError("--split '" + options.split +
+                      "': unknown split (allowed: " + joinedSplitNames() + ")");
   }
-  spec.split = *split;
-  spec.seed = options.seed;
-  NG_TRY(applyShaping(options.shaping, spec));
-  const Status status = validate(spec);
+  variant.split = *split;
+  variant.seed = options.seed;
+  NG_TRY(applyShaping(options.shaping, variant));
+  const Status status = validate(variant);
   if (!status) {
     return usageError("--split " + options.split + ": " + status.error().message + " (variant " +
-                      canonicalName(spec) + ")");
+                      canonicalName(variant) + ")");
   }
-  return spec;
+  return variant;
 }
 
 Result<glm::ivec2> parseSize(const std::string& text, const std::string& option, int maxSide) {
@@ -151,8 +151,8 @@ Result<glm::dvec4> parseVector(const std::string& text, const std::string& optio
     if (count == 4) return usageError(option + " '" + text + "': at most 4 components");
     auto value = parseFinite(part, option, false);
     if (!value) {
-      return usageError(option + " '" + text + "': component " + std::to_string(count + 1) +
-                        " '" + part + "' is not a finite number (expected x,y[,z[,w]])");
+      return usageError(option + " '" + text + "': component " + std::to_string(count + 1) + " '" +
+                        part + "' is not a finite number (expected x,y[,z[,w]])");
     }
     out[count++] = *value;
     if (comma == std::string::npos) break;

@@ -11,8 +11,8 @@
 #include <glm/vec4.hpp>
 
 #include "cli/shaping_options.h"
-#include "spec/spec.h"
 #include "util/result.h"
+#include "variant/variant.h"
 
 namespace noisegen::cli {
 
@@ -32,7 +32,7 @@ using Action = std::function<int()>;
 struct VariantOptions {
   std::string preset = "modified";
   int dim = 3;
-  std::string spec;
+  std::string name;  // --spec: a canonical variant name
   std::string gradient;
   std::string hash;
   std::string fade;
@@ -46,7 +46,7 @@ struct VariantOptions {
 void addVariantOptions(CLI::App& command, VariantOptions& options);
 
 // --spec wins; otherwise the preset with any axis given explicitly replaced.
-Result<Spec> resolveSpec(const VariantOptions& options);
+Result<Variant> resolveVariant(const VariantOptions& options);
 
 // "512x512" -> {512, 512}, each 1 to `maxSide`.
 Result<glm::ivec2> parseSize(const std::string& text, const std::string& option, int maxSide);

@@ -5,7 +5,7 @@
 
 #include "io/image_writer.h"
 #include "run/comparison.h"
-#include "run/using_figure.h"
+#include "run/shaping_figure.h"
 #include "vk/context.h"
 
 namespace noisegen::cli {
@@ -19,15 +19,16 @@ struct CompareOptions {
   std::string origin = "0,0,0.5";
   std::string scale = "0.03125";
   std::string device;
-  bool usingNoise = false;
+  bool shapingFigure = false;
 };
 
-// The "Using noise" figure (run/using_figure.h), RGB.
-int writeUsingFigure(const CompareOptions& options, const vk::Context& context,
-                     const ComparisonOptions& figureOptions) {
-  auto figure = renderUsingFigure(context, figureOptions);
+// The "Using noise" figure (run/shaping_figure.h), RGB.
+int writeShapingFigure(const CompareOptions& options, const vk::Context& context,
+                       const ComparisonOptions& figureOptions) {
+  auto figure = renderShapingFigure(context, figureOptions);
   if (!figure) return reportError(figure.error());
-  auto writer = io::openImageWriter(options.output, {figure->width, figure->height, {"R", "G", "B"}});
+  auto writer =
+      io::openImageWriter(options.output, {figure->width, figure->height, {"R", "G", "B"}});
   if (!writer) return reportError(writer.error());
   Status status = (*writer)->writeRows(0, figure->height, figure->pixels.data());
   if (status) status = (*writer)->finish();
@@ -39,8 +40,8 @@ int writeUsingFigure(const CompareOptions& options, const vk::Context& context,
 
 int runCompare(const CompareOptions& options) {
   if (!io::formatFromPath(options.output)) {
-    return reportError(usageError("-o '" + options.output +
-                                  "': unknown extension (allowed: .png, .exr, .npy)"));
+    return reportError(
+        usageError("-o '" + options.output + "': unknown extension (allowed: .png, .exr, .npy)"));
   }
   const Status writable = checkOutputPath(options.output, "-o");
   if (!writable) return reportError(writable.error());
@@ -55,7 +56,8 @@ int runCompare(const CompareOptions& options) {
 
   auto context = vk::Context::create({options.device, false});
   if (!context) return reportError(context.error());
-  if (options.usingNoise) return writeUsingFigure(options, **context, {options.panel, *origin, *scale});
+  if (options.shapingFigure)
+    return writeShapingFigure(options, **context, {options.panel, *origin, *scale});
   auto figure = renderComparison(**context, {options.panel, *origin, *scale});
   if (!figure) return reportError(figure.error());
   auto writer = io::openImageWriter(options.output, {figure->width, figure->height, {"Y"}});
@@ -74,7 +76,8 @@ void registerCompare(CLI::App& app, Action& action) {
   auto options = std::make_shared<CompareOptions>();
   CLI::App* command = app.add_subcommand(
       "compare", "Render the paper's comparison figure: one labeled panel per preset");
-  command->add_option("-o,--output", options->output, "Output image (.png, .exr or .npy)")->required();
+  command->add_option("-o,--output", options->output, "Output image (.png, .exr or .npy)")
+      ->required();
   command->add_option("--panel", options->panel, "Panel size in pixels, 16 to 4096")
       ->capture_default_str();
   command->add_option("--origin", options->origin, "Position of each panel's pixel (0,0): x,y,z")
@@ -83,8 +86,9 @@ void registerCompare(CLI::App& app, Action& action) {
       ->capture_default_str();
   command->add_option("--device", options->device,
                       "Vulkan device: index or name substring (default: lavapipe when present)");
-  command->add_flag("--using", options->usingNoise,
-                    "Render the paper's 'Using noise' figure instead: 3D noise, 3D turbulence, wood, marble");
+  command->add_flag(
+      "--shaping", options->shapingFigure,
+      "Render the paper's 'Using noise' figure instead: 3D noise, 3D turbulence, wood, marble");
   command->callback([options, &action] { action = [options] { return runCompare(*options); }; });
 }
 

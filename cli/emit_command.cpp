@@ -8,9 +8,9 @@
 
 #include "cli/progress.h"
 #include "compile/outputs.h"
-#include "run/lookup_textures.h"
 #include "io/atomic_file.h"
 #include "run/emit.h"
+#include "run/lookup_textures.h"
 
 namespace noisegen::cli {
 namespace {
@@ -68,10 +68,10 @@ std::vector<std::string> templateFiles(const TemplateSource& source,
 }
 
 Result<EmitRequest> requestFromOptions(const EmitOptions& options) {
-  auto spec = resolveSpec(options.variant);
-  if (!spec) return spec.error();
+  auto variant = resolveVariant(options.variant);
+  if (!variant) return variant.error();
   EmitRequest request;
-  request.spec = *spec;
+  request.variant = *variant;
   if (options.as != "shader" && options.as != "library") {
     return usageError("--as '" + options.as + "': must be shader or library");
   }
@@ -81,13 +81,15 @@ Result<EmitRequest> requestFromOptions(const EmitOptions& options) {
   request.glsl.tablesBinding = options.tablesBinding;
   const auto layout = findTableLayout(options.tableLayout);
   if (!layout) {
-    return usageError("--table-layout '" + options.tableLayout + "': unknown layout (allowed: gems, plain)");
+    return usageError("--table-layout '" + options.tableLayout +
+                      "': unknown layout (allowed: gems, plain)");
   }
   request.glsl.tableLayout = *layout;
   std::optional<EmitFormat> format;
   if (!options.format.empty()) {
     format = findEmitFormat(options.format);
-    if (!format) return usageError("--format '" + options.format + "': must be glsl, spirv or c-header");
+    if (!format)
+      return usageError("--format '" + options.format + "': must be glsl, spirv or c-header");
   } else {
     format = options.output == "-" ? EmitFormat::glsl : emitFormatFromPath(options.output);
     if (!format) {
@@ -98,7 +100,8 @@ Result<EmitRequest> requestFromOptions(const EmitOptions& options) {
   }
   request.format = *format;
   const auto target = findTargetEnv(options.targetEnv);
-  if (!target) return usageError("--target-env '" + options.targetEnv + "': must be vulkan1.0 to vulkan1.3");
+  if (!target)
+    return usageError("--target-env '" + options.targetEnv + "': must be vulkan1.0 to vulkan1.3");
   request.compile.target = *target;
   request.compile.optimize = options.optimize;
   request.arrayName = options.name;
@@ -119,9 +122,10 @@ int runEmit(const EmitOptions& options) {
   TemplateSource source = TemplateSource::embedded();
   if (!options.templateDir.empty()) {
     std::error_code error;
-    if (!std::filesystem::is_directory(std::filesystem::path(options.templateDir) / "templates", error)) {
-      return reportError(usageError("--template-dir '" + options.templateDir +
-                                    "': no templates/ folder in it"));
+    if (!std::filesystem::is_directory(std::filesystem::path(options.templateDir) / "templates",
+                                       error)) {
+      return reportError(
+          usageError("--template-dir '" + options.templateDir + "': no templates/ folder in it"));
     }
     source = TemplateSource::directory(options.templateDir);
   }
@@ -174,11 +178,14 @@ int runEmit(const EmitOptions& options) {
   }
   for (std::size_t i = 0; i < entries.size(); ++i) {
     Status status = writeOutput(entries[i].output, emitted[i].content);
-    if (status && !entries[i].metadata.empty()) status = writeOutput(entries[i].metadata, emitted[i].metadata);
-    if (status && options.depfileNextToOutput && options.depfile.empty() && entries[i].output != "-") {
+    if (status && !entries[i].metadata.empty())
+      status = writeOutput(entries[i].metadata, emitted[i].metadata);
+    if (status && options.depfileNextToOutput && options.depfile.empty() &&
+        entries[i].output != "-") {
       std::vector<std::string> dependencies = templateFiles(source, emitted[i].templates);
       dependencies.insert(dependencies.end(), extraDependencies.begin(), extraDependencies.end());
-      status = writeOutput(entries[i].output + ".d", makeDepfile({entries[i].output}, dependencies));
+      status =
+          writeOutput(entries[i].output + ".d", makeDepfile({entries[i].output}, dependencies));
     }
     if (!status) return reportError(status.error());
   }
@@ -200,17 +207,22 @@ void registerEmit(CLI::App& app, Action& action) {
   CLI::App* command = app.add_subcommand(
       "emit", "Emit GLSL, SPIR-V or a C header for a variant (or a manifest of variants)");
   addVariantOptions(*command, options->variant);
-  command->add_option("--as", options->as,
-                      "shader (a compute shader filling a buffer) or library (includable "
-                      "functions such as float ng_noise3(vec3))")
+  command
+      ->add_option("--as", options->as,
+                   "shader (a compute shader filling a buffer) or library (includable "
+                   "functions such as float ng_noise3(vec3))")
       ->capture_default_str();
-  command->add_option("--prefix", options->prefix, "Library function prefix")->capture_default_str();
-  command->add_option("--format", options->format,
-                      "glsl, spirv or c-header (default: from -o's extension .glsl/.comp, .spv, .h)");
+  command->add_option("--prefix", options->prefix, "Library function prefix")
+      ->capture_default_str();
+  command->add_option(
+      "--format", options->format,
+      "glsl, spirv or c-header (default: from -o's extension .glsl/.comp, .spv, .h)");
   command->add_option("-o,--output", options->output, "Output file, or - for stdout");
   command->add_option("--name", options->name,
                       "C header array name (default ng_<variant with _ for ->)");
-  command->add_option("--target-env", options->targetEnv, "vulkan1.0, vulkan1.1, vulkan1.2 or vulkan1.3")
+  command
+      ->add_option("--target-env", options->targetEnv,
+                   "vulkan1.0, vulkan1.1, vulkan1.2 or vulkan1.3")
       ->capture_default_str();
   command->add_flag("-O,--optimize", options->optimize, "Run the SPIRV-Tools optimizer in-process");
   command->add_flag("--MD", options->depfileNextToOutput, "Write a make-syntax depfile OUT.d");
@@ -219,15 +231,20 @@ void registerEmit(CLI::App& app, Action& action) {
   command->add_option("--template-dir", options->templateDir,
                       "Read templates from DIR/templates instead of the embedded copies "
                       "(so depfiles can list them)");
-  command->add_option("--manifest", options->manifest, "JSON manifest of many outputs (docs/build-integration.md)");
-  command->add_option("--tables-set", options->tablesSet, "Descriptor set of the tables uniform buffer")
+  command->add_option("--manifest", options->manifest,
+                      "JSON manifest of many outputs (docs/build-integration.md)");
+  command
+      ->add_option("--tables-set", options->tablesSet,
+                   "Descriptor set of the tables uniform buffer")
       ->capture_default_str();
-  command->add_option("--table-layout", options->tableLayout,
-                      "Split table: gems (2D permutation texture + combined permutation-gradient "
-                      "table) or plain (permutation + gradient tables)")
+  command
+      ->add_option("--table-layout", options->tableLayout,
+                   "Split table: gems (2D permutation texture + combined permutation-gradient "
+                   "table) or plain (permutation + gradient tables)")
       ->capture_default_str();
-  command->add_option("--tables-binding", options->tablesBinding,
-                      "Binding of the tables uniform buffer (default: 1 for shader, 0 for library)");
+  command->add_option(
+      "--tables-binding", options->tablesBinding,
+      "Binding of the tables uniform buffer (default: 1 for shader, 0 for library)");
   command->add_flag("--timings", options->timings, "Print the time each output took to emit");
   command->callback([options, &action] { action = [options] { return runEmit(*options); }; });
 }

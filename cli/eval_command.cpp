@@ -23,8 +23,8 @@ struct EvalOptions {
   std::string device;
 };
 
-// outputChannels(spec) values per point.
-Result<std::vector<double>> evaluate(const EvalOptions& options, const Spec& spec,
+// outputChannels(variant) values per point.
+Result<std::vector<double>> evaluate(const EvalOptions& options, const Variant& variant,
                                      const std::vector<glm::dvec4>& points) {
   std::vector<ref::LatticePoint> split;
   split.reserve(points.size());
@@ -33,7 +33,7 @@ Result<std::vector<double>> evaluate(const EvalOptions& options, const Spec& spe
   values.reserve(points.size());
   if (options.backend == "cpu") {
     for (const auto& point : split) {
-      const ref::Sample sample = ref::sample(spec, point);
+      const ref::Sample sample = ref::sample(variant, point);
       values.insert(values.end(), sample.channels.begin(), sample.channels.begin() + sample.count);
     }
     return values;
@@ -42,7 +42,7 @@ Result<std::vector<double>> evaluate(const EvalOptions& options, const Spec& spe
   if (!context) return context.error();
   auto splitOptions = resolveSplitOptions(options.split);
   if (!splitOptions) return splitOptions.error();
-  auto evaluator = Evaluator::create(**context, spec, ShaderForm::evaluator, *splitOptions);
+  auto evaluator = Evaluator::create(**context, variant, ShaderForm::evaluator, *splitOptions);
   if (!evaluator) return evaluator.error();
   auto gpu = evaluator->evaluate(split);
   if (!gpu) return gpu.error();
@@ -51,25 +51,25 @@ Result<std::vector<double>> evaluate(const EvalOptions& options, const Spec& spe
 }
 
 int runEval(const EvalOptions& options) {
-  auto spec = resolveSpec(options.variant);
-  if (!spec) return reportError(spec.error());
+  auto variant = resolveVariant(options.variant);
+  if (!variant) return reportError(variant.error());
   if (auto splitOptions = resolveSplitOptions(options.split); !splitOptions) {
     return reportError(splitOptions.error());
   }
   Result<std::vector<glm::dvec4>> points = std::vector<glm::dvec4>{};
   if (options.input == "-") {
-    points = io::parsePoints(std::cin, spec->dim, "stdin");
+    points = io::parsePoints(std::cin, variant->dim, "stdin");
   } else {
     std::ifstream in(options.input);
     if (!in) return reportError(usageError("--input '" + options.input + "': cannot open file"));
-    points = io::parsePoints(in, spec->dim, options.input);
+    points = io::parsePoints(in, variant->dim, options.input);
   }
   if (!points) return reportError(points.error());
   // Everything is computed before anything is printed: a failure prints nothing.
-  auto values = evaluate(options, *spec, *points);
+  auto values = evaluate(options, *variant, *points);
   if (!values) return reportError(values.error());
   // One line per point: the value, or R G B, or the value then its gradient.
-  const auto channels = static_cast<std::size_t>(outputChannels(spec->shaping, spec->dim));
+  const auto channels = static_cast<std::size_t>(outputChannels(variant->shaping, variant->dim));
   for (std::size_t i = 0; i < values->size(); ++i) {
     std::printf(i % channels + 1 == channels ? "%.9g\n" : "%.9g ", (*values)[i]);
   }

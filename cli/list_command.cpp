@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "spec/registry.h"
+#include "variant/registry.h"
 #include "vk/context.h"
 
 namespace noisegen::cli {
@@ -20,7 +20,8 @@ void printPresets() {
     std::printf("  %-10s gradient=%-7s hash=%-7s fade=%-8s %s\n", std::string(preset.name).c_str(),
                 std::string(info(preset.gradient).name).c_str(),
                 std::string(info(preset.hash).name).c_str(),
-                std::string(info(preset.fade).name).c_str(), std::string(preset.description).c_str());
+                std::string(info(preset.fade).name).c_str(),
+                std::string(preset.description).c_str());
   }
 }
 
@@ -45,24 +46,28 @@ void printAxes() {
   }
   std::printf("fades:\n");
   for (const FadeInfo& fade : fades()) {
-    std::printf("  %-10s %s\n", std::string(fade.name).c_str(), std::string(fade.description).c_str());
+    std::printf("  %-10s %s\n", std::string(fade.name).c_str(),
+                std::string(fade.description).c_str());
   }
   std::printf("splits:\n");
   for (const SplitInfo& split : splits()) {
-    std::printf("  %-10s %s\n", std::string(split.name).c_str(), std::string(split.description).c_str());
+    std::printf("  %-10s %s\n", std::string(split.name).c_str(),
+                std::string(split.description).c_str());
   }
-  std::printf("using noise (docs/using.md; split compute):\n");
-  std::printf("  %-10s none, fbm, turbulence, ridged (--octaves 1-16, --lacunarity 1-16, --gain (0,1])\n",
-              "fractal");
+  std::printf("shaping (docs/shaping.md; split compute):\n");
+  std::printf(
+      "  %-10s none, fbm, turbulence, ridged (--octaves 1-16, --lacunarity 1-16, --gain (0,1])\n",
+      "fractal");
   std::printf("  %-10s none, wood, marble (--pattern-frequency, --pattern-strength)\n", "pattern");
-  std::printf("  %-10s --period P: repeats every P cells, P up to the hash's period (pcg: 65536)\n", "period");
+  std::printf("  %-10s --period P: repeats every P cells, P up to the hash's period (pcg: 65536)\n",
+              "period");
   std::printf("  %-10s --derivatives: value and analytic gradient\n", "derivs");
 }
 
 void printVariants() {
   const auto variants = allVariants();
   std::printf("variants (%zu supported; a seed suffix -s<N> selects a seed):\n", variants.size());
-  for (const Spec& spec : variants) std::printf("  %s\n", canonicalName(spec).c_str());
+  for (const Variant& variant : variants) std::printf("  %s\n", canonicalName(variant).c_str());
 }
 
 int printDevices() {

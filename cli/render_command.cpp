@@ -70,7 +70,8 @@ Result<Plane> resolvePlane(const RenderOptions& options) {
   const std::int64_t pixels = std::int64_t{plane.width} * plane.height;
   if (pixels > options.maxPixels) {
     return usageError("--size " + options.size + ": " + std::to_string(pixels) +
-                      " pixels exceeds the limit --max-pixels " + std::to_string(options.maxPixels));
+                      " pixels exceeds the limit --max-pixels " +
+                      std::to_string(options.maxPixels));
   }
   const double extent = *scale * double(std::max(size->x, size->y));
   for (int axis = 0; axis < 4; ++axis) {
@@ -84,16 +85,16 @@ Result<Plane> resolvePlane(const RenderOptions& options) {
 int runRender(const RenderOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
-  auto spec = resolveSpec(options.variant);
-  if (!spec) return reportError(spec.error());
+  auto variant = resolveVariant(options.variant);
+  if (!variant) return reportError(variant.error());
   auto plane = resolvePlane(options);
   if (!plane) return reportError(plane.error());
   auto split = resolveSplitOptions(options.split);
   if (!split) return reportError(split.error());
-  if (auto lookups = lookupsFor(*spec, *split); !lookups) return reportError(lookups.error());
+  if (auto lookups = lookupsFor(*variant, *split); !lookups) return reportError(lookups.error());
   if (!options.lookup.empty()) {
     std::error_code error;
-    if (spec->split == Split::compute) {
+    if (variant->split == Split::compute) {
       return reportError(usageError("--lookup: split compute reads no lookup textures"));
     }
     if (!std::filesystem::is_regular_file(options.lookup, error)) {
@@ -102,7 +103,8 @@ int runRender(const RenderOptions& options) {
   }
   for (const std::string& output : options.outputs) {
     if (!io::formatFromPath(output)) {
-      return reportError(usageError("-o '" + output + "': unknown extension (allowed: .exr, .png, .npy)"));
+      return reportError(
+          usageError("-o '" + output + "': unknown extension (allowed: .exr, .png, .npy)"));
     }
     const Status writable = checkOutputPath(output, "-o");
     if (!writable) return reportError(writable.error());
@@ -112,15 +114,15 @@ int runRender(const RenderOptions& options) {
   if (!context) return reportError(context.error());
   std::unique_ptr<LookupTextures> lookups;
   if (!options.lookup.empty()) {
-    auto baked = readBake(options.lookup, *spec);
+    auto baked = readBake(options.lookup, *variant);
     if (!baked) return reportError(baked.error());
     auto uploaded = LookupTextures::upload(**context, baked->lookups);
     if (!uploaded) return reportError(uploaded.error());
     lookups = std::move(*uploaded);
     *split = baked->options;  // the shader reads the file's layout
   }
-  auto renderer = Renderer::create(**context, *spec, {TargetEnv::vulkan1_0, options.optimize}, *split,
-                                   std::move(lookups));
+  auto renderer = Renderer::create(**context, *variant, {TargetEnv::vulkan1_0, options.optimize},
+                                   *split, std::move(lookups));
   if (!renderer) return reportError(renderer.error());
 
   // Every writer holds a temporary file until finish(); any failure before
@@ -129,26 +131,29 @@ int runRender(const RenderOptions& options) {
   // every channel.
   std::vector<std::unique_ptr<io::ImageWriter>> writers;
   std::vector<bool> previews;
-  const bool shaped = isShaped(spec->shaping);
+  const bool shaped = isShaped(variant->shaping);
   for (const std::string& output : options.outputs) {
     const bool preview = shaped && io::formatFromPath(output) == io::ImageFormat::png;
-    std::vector<std::string> channels = channelNames(spec->shaping, spec->dim);
-    if (preview) channels = previewChannels(*spec) == 3 ? std::vector<std::string>{"R", "G", "B"} : std::vector<std::string>{"Y"};
+    std::vector<std::string> channels = channelNames(variant->shaping, variant->dim);
+    if (preview)
+      channels = previewChannels(*variant) == 3 ? std::vector<std::string>{"R", "G", "B"}
+                                                : std::vector<std::string>{"Y"};
     auto writer = io::openImageWriter(output, {plane->width, plane->height, channels});
     if (!writer) return reportError(writer.error());
     writers.push_back(std::move(*writer));
     previews.push_back(preview);
   }
   Progress progress("render", "rows", plane->height, double(plane->width));
-  const Status rendered = renderer->render(*plane, [&](int y, int rows, std::span<const float> values) -> Status {
-    std::vector<float> preview;
-    for (std::size_t i = 0; i < writers.size(); ++i) {
-      if (previews[i] && preview.empty()) preview = previewPixels(*spec, values);
-      NG_TRY(writers[i]->writeRows(y, rows, previews[i] ? preview.data() : values.data()));
-    }
-    progress.update(y + rows);
-    return okStatus();
-  });
+  const Status rendered =
+      renderer->render(*plane, [&](int y, int rows, std::span<const float> values) -> Status {
+        std::vector<float> preview;
+        for (std::size_t i = 0; i < writers.size(); ++i) {
+          if (previews[i] && preview.empty()) preview = previewPixels(*variant, values);
+          NG_TRY(writers[i]->writeRows(y, rows, previews[i] ? preview.data() : values.data()));
+        }
+        progress.update(y + rows);
+        return okStatus();
+      });
   if (!rendered) return reportError(rendered.error());
   for (auto& writer : writers) {
     const Status finished = writer->finish();
@@ -158,14 +163,16 @@ int runRender(const RenderOptions& options) {
 
   for (const std::string& output : options.outputs) {
     std::printf("noisegen: wrote %s (%dx%d, %s, %s)\n", output.c_str(), plane->width, plane->height,
-                canonicalName(*spec).c_str(), (*context)->info().name.c_str());
+                canonicalName(*variant).c_str(), (*context)->info().name.c_str());
   }
   if (options.timings) {
     const RenderTimings& t = renderer->timings();
-    std::printf("timings: generate %.3f ms, compile %.3f ms, pipeline %.3f ms, gpu %.3f ms, "
-                "wall %.3f ms\n",
-                t.generateMs, t.compileMs, t.pipelineMs, t.gpuMs, wallMs);
-    if (spec->split != Split::compute) std::printf("timings: lookup textures baked in %.3f ms\n", t.bakeMs);
+    std::printf(
+        "timings: generate %.3f ms, compile %.3f ms, pipeline %.3f ms, gpu %.3f ms, "
+        "wall %.3f ms\n",
+        t.generateMs, t.compileMs, t.pipelineMs, t.gpuMs, wallMs);
+    if (variant->split != Split::compute)
+      std::printf("timings: lookup textures baked in %.3f ms\n", t.bakeMs);
   }
   return 0;
 }
@@ -179,27 +186,32 @@ void registerRender(CLI::App& app, Action& action) {
   addSplitOptions(*command, options->split);
   command->add_option("--size", options->size, "Image size WxH, each side 1 to 65536")
       ->capture_default_str();
-  command->add_option("--origin", options->origin,
-                      "Position of pixel (0,0): x,y[,z[,w]] in lattice units; components past "
-                      "the dimension are ignored")
+  command
+      ->add_option("--origin", options->origin,
+                   "Position of pixel (0,0): x,y[,z[,w]] in lattice units; components past "
+                   "the dimension are ignored")
       ->capture_default_str();
   command->add_option("--scale", options->scale, "Lattice units per pixel (> 0)")
       ->capture_default_str();
   command->add_option("--region", options->region,
                       "Render only x0,y0,w,h of the --size image; tiles from separate runs "
                       "assemble bit for bit into the full image");
-  command->add_option("--max-pixels", options->maxPixels,
-                      "Refuse renders of more pixels than this, before allocating anything")
+  command
+      ->add_option("--max-pixels", options->maxPixels,
+                   "Refuse renders of more pixels than this, before allocating anything")
       ->capture_default_str();
-  command->add_option("-o,--output", options->outputs, "Output file: .exr (float32, channel Y; R,G,B "
-                      "for a pattern; Y,dYdx,... with --derivatives), .png (8-bit preview, [-1,1] -> "
-                      "[0,255]) or .npy (float32, every channel); repeatable")
+  command
+      ->add_option("-o,--output", options->outputs,
+                   "Output file: .exr (float32, channel Y; R,G,B "
+                   "for a pattern; Y,dYdx,... with --derivatives), .png (8-bit preview, [-1,1] -> "
+                   "[0,255]) or .npy (float32, every channel); repeatable")
       ->required();
   command->add_option("--device", options->device,
                       "Vulkan device: index or name substring (default: lavapipe when present)");
-  command->add_option("--lookup", options->lookup,
-                      "Texture-based splits: read the lookup textures from this `noisegen bake` EXR "
-                      "instead of baking them");
+  command->add_option(
+      "--lookup", options->lookup,
+      "Texture-based splits: read the lookup textures from this `noisegen bake` EXR "
+      "instead of baking them");
   command->add_flag("-O,--optimize", options->optimize, "Run the SPIRV-Tools optimizer");
   command->add_flag("--timings", options->timings,
                     "Print generate/compile/pipeline times, GPU time (timestamps) and wall time");

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "cli/common.h"
-#include "spec/registry.h"
+#include "variant/registry.h"
 
 namespace noisegen::cli {
 namespace {
@@ -15,11 +15,12 @@ Result<double> number(const std::string& text, const std::string& option) {
   return parseFinite(text, option, false);
 }
 
-Status parsePeriod(const std::string& text, Spec& spec) {
+Status parsePeriod(const std::string& text, Variant& variant) {
   std::array<int, 4> period{0, 0, 0, 0};
   std::size_t start = 0;
   int count = 0;
-  const std::string usage = "--period '" + text + "': expected P or one integer per axis (Px,Py,...)";
+  const std::string usage =
+      "--period '" + text + "': expected P or one integer per axis (Px,Py,...)";
   while (true) {
     const std::size_t comma = text.find(',', start);
     const std::string part = text.substr(start, comma == std::string::npos ? comma : comma - start);
@@ -33,20 +34,22 @@ Status parsePeriod(const std::string& text, Spec& spec) {
     start = comma + 1;
   }
   if (count == 1) {
-    for (int axis = 1; axis < spec.dim; ++axis) period[static_cast<std::size_t>(axis)] = period[0];
-  } else if (count != spec.dim) {
-    return usageError("--period '" + text + "': give one period or " + std::to_string(spec.dim) +
-                      " (one per axis of dim " + std::to_string(spec.dim) + ")");
+    for (int axis = 1; axis < variant.dim; ++axis)
+      period[static_cast<std::size_t>(axis)] = period[0];
+  } else if (count != variant.dim) {
+    return usageError("--period '" + text + "': give one period or " + std::to_string(variant.dim) +
+                      " (one per axis of dim " + std::to_string(variant.dim) + ")");
   }
-  const int limit = maxPeriod(spec);
-  for (int axis = 0; axis < spec.dim; ++axis) {
+  const int limit = maxPeriod(variant);
+  for (int axis = 0; axis < variant.dim; ++axis) {
     const int p = period[static_cast<std::size_t>(axis)];
     if (p < 1 || p > limit) {
-      return usageError("--period " + std::to_string(p) + ": must be 1 to " + std::to_string(limit) +
-                        " for hash '" + std::string(info(spec.hash).name) + "'");
+      return usageError("--period " + std::to_string(p) + ": must be 1 to " +
+                        std::to_string(limit) + " for hash '" +
+                        std::string(info(variant.hash).name) + "'");
     }
   }
-  spec.shaping.period = period;
+  variant.shaping.period = period;
   return okStatus();
 }
 
@@ -57,37 +60,45 @@ void addShapingOptions(CLI::App& command, ShapingOptions& options) {
       "--fractal", options.fractal,
       "none, fbm, turbulence or ridged (default none; turbulence with --pattern marble)");
   options.octavesOption =
-      command.add_option("--octaves", options.octaves, "Octaves of the fractal sum, 1 to 16")->capture_default_str();
-  options.lacunarityOption = command.add_option("--lacunarity", options.lacunarity,
-                                                "Frequency ratio between octaves, 1 to 16")
+      command.add_option("--octaves", options.octaves, "Octaves of the fractal sum, 1 to 16")
+          ->capture_default_str();
+  options.lacunarityOption = command
+                                 .add_option("--lacunarity", options.lacunarity,
+                                             "Frequency ratio between octaves, 1 to 16")
                                  ->capture_default_str();
   options.gainOption =
-      command.add_option("--gain", options.gain, "Amplitude ratio between octaves, (0, 1]")->capture_default_str();
+      command.add_option("--gain", options.gain, "Amplitude ratio between octaves, (0, 1]")
+          ->capture_default_str();
   command.add_option("--pattern", options.pattern, "none, wood or marble")->capture_default_str();
   command.add_option("--pattern-frequency", options.frequency,
                      "Rings (wood, default 4) or veins (marble, default 0.75) per lattice unit");
   command.add_option("--pattern-strength", options.strength,
                      "How far the noise moves rings (default 0.5) or veins (default 0.75)");
-  command.add_option("--period", options.period,
-                     "Tile: the lattice repeats every P cells (P, or Px,Py,...), 1 to the hash's period");
+  command.add_option(
+      "--period", options.period,
+      "Tile: the lattice repeats every P cells (P, or Px,Py,...), 1 to the hash's period");
   command.add_flag("--derivatives", options.derivatives,
                    "Also output the analytic gradient (extra EXR/NPY channels, eval columns)");
 }
 
-Status applyShaping(const ShapingOptions& options, Spec& spec) {
-  Shaping& s = spec.shaping;
+Status applyShaping(const ShapingOptions& options, Variant& variant) {
+  Shaping& s = variant.shaping;
   const auto pattern = findPattern(options.pattern);
-  if (!pattern) return usageError("--pattern '" + options.pattern + "': unknown pattern (allowed: none, wood, marble)");
+  if (!pattern)
+    return usageError("--pattern '" + options.pattern +
+                      "': unknown pattern (allowed: none, wood, marble)");
   s.pattern = *pattern;
   std::string fractalText = options.fractal;
   if (fractalText.empty()) fractalText = s.pattern == Pattern::marble ? "turbulence" : "none";
   const auto fractal = findFractal(fractalText);
   if (!fractal) {
-    return usageError("--fractal '" + fractalText + "': unknown fractal (allowed: none, fbm, turbulence, ridged)");
+    return usageError("--fractal '" + fractalText +
+                      "': unknown fractal (allowed: none, fbm, turbulence, ridged)");
   }
   s.fractal = *fractal;
   if (s.fractal == Fractal::none) {
-    for (const CLI::Option* option : {options.octavesOption, options.lacunarityOption, options.gainOption}) {
+    for (const CLI::Option* option :
+         {options.octavesOption, options.lacunarityOption, options.gainOption}) {
       if (given(option)) {
         return usageError(option->get_name() + ": needs --fractal fbm, turbulence or ridged");
       }
@@ -117,7 +128,8 @@ Status applyShaping(const ShapingOptions& options, Spec& spec) {
       auto value = number(options.frequency, "--pattern-frequency");
       if (!value) return value.error();
       if (!(*value > 0.0 && *value <= kMaxPatternValue)) {
-        return usageError("--pattern-frequency " + options.frequency + ": must be greater than 0 and at most 1000");
+        return usageError("--pattern-frequency " + options.frequency +
+                          ": must be greater than 0 and at most 1000");
       }
       s.frequency = *value;
     }
@@ -130,12 +142,13 @@ Status applyShaping(const ShapingOptions& options, Spec& spec) {
       s.strength = *value;
     }
   } else if (!options.frequency.empty() || !options.strength.empty()) {
-    return usageError(std::string(options.frequency.empty() ? "--pattern-strength" : "--pattern-frequency") +
-                      ": needs --pattern wood or marble");
+    return usageError(
+        std::string(options.frequency.empty() ? "--pattern-strength" : "--pattern-frequency") +
+        ": needs --pattern wood or marble");
   }
-  if (!options.period.empty()) NG_TRY(parsePeriod(options.period, spec));
+  if (!options.period.empty()) NG_TRY(parsePeriod(options.period, variant));
   s.derivatives = options.derivatives;
-  return validateShaping(spec);
+  return validateShaping(variant);
 }
 
 }  // namespace noisegen::cli

@@ -1,14 +1,14 @@
 // --fractal, --octaves, --lacunarity, --gain, --pattern, --pattern-frequency,
 // --pattern-strength, --period, --derivatives: what the noise is used for
-// (docs/using.md). Shared by render, eval and emit through VariantOptions.
+// (docs/shaping.md). Shared by render, eval and emit through VariantOptions.
 #pragma once
 
 #include <string>
 
 #include <CLI/CLI.hpp>
 
-#include "spec/spec.h"
 #include "util/result.h"
+#include "variant/variant.h"
 
 namespace noisegen::cli {
 
@@ -30,8 +30,8 @@ struct ShapingOptions {
 
 void addShapingOptions(CLI::App& command, ShapingOptions& options);
 
-// Fills spec.shaping from the options (spec.dim and spec.hash already set)
+// Fills variant.shaping from the options (variant.dim and variant.hash already set)
 // and validates it; errors name the option and the allowed range.
-Status applyShaping(const ShapingOptions& options, Spec& spec);
+Status applyShaping(const ShapingOptions& options, Variant& variant);
 
 }  // namespace noisegen::cli

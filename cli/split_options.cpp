@@ -6,11 +6,13 @@ void addSplitOptions(CLI::App& command, SplitCliOptions& options) {
   command
       .add_option("--texels-per-unit", options.texelsPerUnit,
                   "Splits texture/factorized: texels per lattice unit of the lookup texture, " +
-                      std::to_string(kMinTexelsPerUnit) + " to " + std::to_string(kMaxTexelsPerUnit))
+                      std::to_string(kMinTexelsPerUnit) + " to " +
+                      std::to_string(kMaxTexelsPerUnit))
       ->capture_default_str();
   command
-      .add_option("--texture-format", options.format,
-                  "Lookup texture format: float32 (R32F/RG32F/RGBA32F) or float16 (R16F/RG16F/RGBA16F)")
+      .add_option(
+          "--texture-format", options.format,
+          "Lookup texture format: float32 (R32F/RG32F/RGBA32F) or float16 (R16F/RG16F/RGBA16F)")
       ->capture_default_str();
   command
       .add_option("--table-layout", options.tableLayout,
@@ -23,17 +25,20 @@ Result<SplitOptions> resolveSplitOptions(const SplitCliOptions& options) {
   SplitOptions out;
   if (options.texelsPerUnit < kMinTexelsPerUnit || options.texelsPerUnit > kMaxTexelsPerUnit) {
     return usageError("--texels-per-unit " + std::to_string(options.texelsPerUnit) + ": must be " +
-                      std::to_string(kMinTexelsPerUnit) + " to " + std::to_string(kMaxTexelsPerUnit));
+                      std::to_string(kMinTexelsPerUnit) + " to " +
+                      std::to_string(kMaxTexelsPerUnit));
   }
   out.texelsPerUnit = options.texelsPerUnit;
   const auto format = findTextureFormat(options.format);
   if (!format) {
-    return usageError("--texture-format '" + options.format + "': unknown format (allowed: float32, float16)");
+    return usageError("--texture-format '" + options.format +
+                      "': unknown format (allowed: float32, float16)");
   }
   out.format = *format;
   const auto layout = findTableLayout(options.tableLayout);
   if (!layout) {
-    return usageError("--table-layout '" + options.tableLayout + "': unknown layout (allowed: gems, plain)");
+    return usageError("--table-layout '" + options.tableLayout +
+                      "': unknown layout (allowed: gems, plain)");
   }
   out.tableLayout = *layout;
   return out;

@@ -9,7 +9,7 @@ NOISEGEN_PACKAGES=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
   glslang-dev glslang-tools spirv-tools
   libglm-dev libopenexr-dev libcli11-dev nlohmann-json3-dev libpng-dev libstb-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libnoise-dev time bsdutils
+  libgtest-dev libgmock-dev libbenchmark-dev libnoise-dev time bsdutils clang-format
 )
 
 ng_install_missing() {

@@ -2,7 +2,7 @@ add_library(noisegen_core STATIC)
 add_library(noisegen::core ALIAS noisegen_core)
 
 # Each module lists its own sources, so modules can grow independently.
-include(spec/sources.cmake)
+include(variant/sources.cmake)
 include(gen/sources.cmake)
 include(ref/sources.cmake)
 include(compile/sources.cmake)

@@ -18,9 +18,9 @@ set(NOISEGEN_TEMPLATE_FILES
   main/eval.comp
   main/hash_probe.comp
   main/library.glsl
-  using/lattice.glsl
-  using/fractal.glsl
-  using/pattern.glsl
+  shaping/lattice.glsl
+  shaping/fractal.glsl
+  shaping/pattern.glsl
   main/render_shaped.comp
   main/eval_shaped.comp
   main/library_shaped.glsl)

@@ -15,12 +15,12 @@ function(noisegen_add_test name)
 endfunction()
 
 # Each module's tests are listed in their own file.
-include(unit/spec.cmake)
+include(unit/variant.cmake)
 include(unit/ref.cmake)
 include(unit/io.cmake)
 include(unit/pipeline.cmake)
 include(unit/bench.cmake)
-include(unit/using.cmake)
+include(unit/shaping.cmake)
 include(gpu/gpu.cmake)
 include(unit/splits.cmake)
 include(gpu/splits.cmake)
@@ -31,3 +31,7 @@ include(consumer/consumer.cmake)
 # rewrites the files after a deliberate change.
 add_test(NAME golden_glsl COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/check.sh $<TARGET_FILE:noisegen>)
 set_tests_properties(golden_glsl PROPERTIES LABELS cli)
+
+# The C++ sources follow .clang-format.
+add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/tests/format_check.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(format_check PROPERTIES LABELS lint)

@@ -40,23 +40,24 @@ void fillGrid(const Plane& plane, int firstRow, int lastRow, float* out, Noise n
 }
 
 // noisegen's own reference at exactly the points the GPU evaluates (samplePoint()).
-void fillReference(const Spec& spec, const Plane& plane, int firstRow, int lastRow, float* out) {
-  const PlaneParams params = planeParams(plane, spec.dim);
+void fillReference(const Variant& variant, const Plane& plane, int firstRow, int lastRow,
+                   float* out) {
+  const PlaneParams params = planeParams(plane, variant.dim);
   for (int j = firstRow; j < lastRow; ++j) {
     float* row = out + std::size_t(j) * std::size_t(plane.width);
     for (int i = 0; i < plane.width; ++i) {
-      row[i] = static_cast<float>(ref::noise(spec, samplePoint(params, i, j)));
+      row[i] = static_cast<float>(ref::noise(variant, samplePoint(params, i, j)));
     }
   }
 }
 
 void fillReferenceModified(const Plane& plane, int firstRow, int lastRow, float* out) {
-  fillReference(Spec{3, Gradient::corner, Hash::mod61, Fade::quintic, Split::compute, 0}, plane,
+  fillReference(Variant{3, Gradient::corner, Hash::mod61, Fade::quintic, Split::compute, 0}, plane,
                 firstRow, lastRow, out);
 }
 
 void fillReferenceImproved(const Plane& plane, int firstRow, int lastRow, float* out) {
-  fillReference(Spec{3, Gradient::edge, Hash::perm, Fade::quintic, Split::compute, 0}, plane,
+  fillReference(Variant{3, Gradient::edge, Hash::perm, Fade::quintic, Split::compute, 0}, plane,
                 firstRow, lastRow, out);
 }
 

@@ -141,14 +141,14 @@ Status timeRenderer(Renderer& renderer, const vk::Context& context, const BenchO
 
 }  // namespace
 
-Result<Row> benchVariant(const vk::Context& context, const Spec& spec,
+Result<Row> benchVariant(const vk::Context& context, const Variant& variant,
                          const BenchOptions& options) {
-  auto renderer = Renderer::create(context, spec, options.compile);
+  auto renderer = Renderer::create(context, variant, options.compile);
   if (!renderer) return renderer.error();
   Row row;
-  row.name = canonicalName(spec);
+  row.name = canonicalName(variant);
   row.backend = Backend::gpu;
-  row.dim = spec.dim;
+  row.dim = variant.dim;
   row.generateCompileMs = renderer->timings().generateMs + renderer->timings().compileMs;
   NG_TRY(timeRenderer(*renderer, context, options, row));
   return row;
@@ -201,14 +201,19 @@ Result<std::string> generateCustomGlsl(const CustomFunction& function) {
       "         ng_params.stepX * float(column + ng_params.firstColumn) +\n"
       "         ng_params.stepY * float(row + ng_params.firstRow);\n"
       "}\n"
-      "float ng_custom(vec4 p) { return " + function.entry + "(" + positionSwizzle(function.dim) + "); }\n"
+      "float ng_custom(vec4 p) { return " +
+      function.entry + "(" + positionSwizzle(function.dim) +
+      "); }\n"
       // The output layout of templates/main/render.comp: kColumnsPerInvocation
       // pixels per invocation, stored as vec4s, rows padded to whole runs.
       "void main() {\n"
       "  uint row = gl_GlobalInvocationID.y;\n"
-      "  uint first = gl_GlobalInvocationID.x * " + std::to_string(kColumnsPerInvocation) + "u;\n"
+      "  uint first = gl_GlobalInvocationID.x * " +
+      std::to_string(kColumnsPerInvocation) +
+      "u;\n"
       "  if (row >= ng_params.rows || first >= ng_params.width) return;\n"
-      "  uint quad = (row * " + rowStrideGlsl() + " + first) >> 2u;\n";
+      "  uint quad = (row * " +
+      rowStrideGlsl() + " + first) >> 2u;\n";
   for (int q = 0; q < kColumnsPerInvocation / 4; ++q) {
     out += "  ng_quads[quad + " + std::to_string(q) + "u] = vec4(";
     for (int k = 0; k < 4; ++k) {
@@ -238,9 +243,9 @@ Result<Row> benchCustom(const vk::Context& context, const CustomFunction& functi
   }
   row.generateCompileMs = millisecondsSince(start);
 
-  Spec spec;
-  spec.dim = function.dim;
-  auto renderer = Renderer::createFromSpirv(context, *spirv, spec);
+  Variant variant;
+  variant.dim = function.dim;
+  auto renderer = Renderer::createFromSpirv(context, *spirv, variant);
   if (!renderer) return renderer.error();
   NG_TRY(timeRenderer(*renderer, context, options, row));
   return row;

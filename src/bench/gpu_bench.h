@@ -10,8 +10,8 @@
 #include "bench/report.h"
 #include "compile/compile.h"
 #include "run/plane.h"
-#include "spec/spec.h"
 #include "util/result.h"
+#include "variant/variant.h"
 #include "vk/context.h"
 
 namespace noisegen::bench {
@@ -29,7 +29,8 @@ struct BenchOptions {
 Plane benchPlane(const BenchOptions& options);
 
 // Generates, compiles and times one registry variant.
-Result<Row> benchVariant(const vk::Context& context, const Spec& spec, const BenchOptions& options);
+Result<Row> benchVariant(const vk::Context& context, const Variant& variant,
+                         const BenchOptions& options);
 
 struct CustomFunction {
   std::string source;      // GLSL defining `float <entry>(vecN p)` (a #version line is ignored)

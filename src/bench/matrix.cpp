@@ -5,25 +5,25 @@
 #include <sstream>
 #include <string>
 
-#include "spec/registry.h"
+#include "variant/registry.h"
 
 namespace noisegen::bench {
 
-std::vector<Spec> defaultMatrix() {
-  std::vector<Spec> out;
+std::vector<Variant> defaultMatrix() {
+  std::vector<Variant> out;
   for (const Preset& preset : presets()) {
     for (int dim = kMinDim; dim <= kMaxDim; ++dim) {
       for (const SplitInfo& split : splits()) {
-        Spec spec = specFromPreset(preset, dim);
-        spec.split = split.value;
-        if (validate(spec)) out.push_back(spec);
+        Variant variant = variantFromPreset(preset, dim);
+        variant.split = split.value;
+        if (validate(variant)) out.push_back(variant);
       }
     }
   }
   return out;
 }
 
-Result<std::vector<Spec>> parseMatrix(std::string_view json, std::string_view origin) {
+Result<std::vector<Variant>> parseMatrix(std::string_view json, std::string_view origin) {
   const std::string prefix(origin);
   const auto parsed = nlohmann::json::parse(json, nullptr, false);
   if (parsed.is_discarded()) return usageError(prefix + ": not valid JSON");
@@ -31,27 +31,27 @@ Result<std::vector<Spec>> parseMatrix(std::string_view json, std::string_view or
     return usageError(prefix + ": expected a JSON array of canonical variant names");
   }
   if (parsed.empty()) return usageError(prefix + ": the matrix is empty");
-  std::vector<Spec> out;
+  std::vector<Variant> out;
   for (std::size_t i = 0; i < parsed.size(); ++i) {
     const std::string where = prefix + ": entry " + std::to_string(i);
     if (!parsed[i].is_string()) return usageError(where + " is not a string");
     const std::string name = parsed[i].get<std::string>();
-    auto spec = parseSpec(name);
-    if (!spec) {
-      // parseSpec words its messages for --spec; say where the name came from instead.
-      std::string message = spec.error().message;
+    auto variant = parseVariant(name);
+    if (!variant) {
+      // parseVariant words its messages for --spec; say where the name came from instead.
+      std::string message = variant.error().message;
       const std::string specPrefix = "--spec '" + name + "': ";
       if (message.rfind(specPrefix, 0) == 0) message.erase(0, specPrefix.size());
       return usageError(where + " '" + name + "': " + message);
     }
-    const Status valid = validate(*spec);
+    const Status valid = validate(*variant);
     if (!valid) return usageError(where + ": " + valid.error().message);
-    out.push_back(*spec);
+    out.push_back(*variant);
   }
   return out;
 }
 
-Result<std::vector<Spec>> readMatrixFile(const std::filesystem::path& path) {
+Result<std::vector<Variant>> readMatrixFile(const std::filesystem::path& path) {
   const std::string origin = "--matrix " + path.string();
   std::ifstream in(path, std::ios::binary);
   if (!in) return usageError(origin + ": cannot read the file");

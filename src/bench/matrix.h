@@ -7,21 +7,21 @@
 #include <string_view>
 #include <vector>
 
-#include "spec/spec.h"
 #include "util/result.h"
+#include "variant/variant.h"
 
 namespace noisegen::bench {
 
 // Presets x dims 1-4 x splits, in that nesting order, skipping the
 // combinations validate() refuses.
-std::vector<Spec> defaultMatrix();
+std::vector<Variant> defaultMatrix();
 
 // A JSON array of canonical names, e.g. ["d3-corner-mod61-quintic-compute"].
 // `origin` prefixes the messages ("--matrix m.json"); a name that does not
 // parse or validate is a usage error naming its index.
-Result<std::vector<Spec>> parseMatrix(std::string_view json, std::string_view origin);
+Result<std::vector<Variant>> parseMatrix(std::string_view json, std::string_view origin);
 
 // Reads and parses a matrix file; an unreadable file is a usage error.
-Result<std::vector<Spec>> readMatrixFile(const std::filesystem::path& path);
+Result<std::vector<Variant>> readMatrixFile(const std::filesystem::path& path);
 
 }  // namespace noisegen::bench

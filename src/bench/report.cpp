@@ -107,9 +107,8 @@ std::string formatTable(const Report& report) {
          "\n\n";
 
   std::vector<std::vector<std::string>> lines;
-  lines.push_back(
-      {"variant", "backend", "build ms", "pipeline ms", "time ms", "M samples/s", "min", "max",
-       "cpu ms", "M/cpu-s"});
+  lines.push_back({"variant", "backend", "build ms", "pipeline ms", "time ms", "M samples/s", "min",
+                   "max", "cpu ms", "M/cpu-s"});
   for (const Row& row : report.rows) {
     const bool gpu = row.backend == Backend::gpu;
     lines.push_back(

@@ -36,15 +36,15 @@ struct Row {
   // "timestamps" (Vulkan timestamp queries around each dispatch) or "wall"
   // (steady clock: CPU rows, and devices without timestamps).
   std::string timer = "timestamps";
-  std::vector<double> runMs;       // one entry per timed repeat, in run order
-  Stats timeMs;                    // summary of runMs
-  Stats samplesPerSecond;          // summary of samples / runMs
+  std::vector<double> runMs;  // one entry per timed repeat, in run order
+  Stats timeMs;               // summary of runMs
+  Stats samplesPerSecond;     // summary of samples / runMs
   // Process CPU time (every thread, user + system) of each timed repeat. On
   // lavapipe this is the work of its worker threads, and it holds steady when
   // other processes load the machine, when wall and timestamp times do not.
   std::vector<double> cpuRunMs;
-  Stats cpuMs;                // summary of cpuRunMs
-  Stats samplesPerCpuSecond;  // summary of samples / cpuRunMs
+  Stats cpuMs;                     // summary of cpuRunMs
+  Stats samplesPerCpuSecond;       // summary of samples / cpuRunMs
   std::optional<double> checksum;  // CPU rows: sum of every value written
 };
 

@@ -102,10 +102,8 @@ Result<SpirvModule> compileCompute(std::string_view glsl, std::string_view sourc
 Status validateSpirv(const SpirvModule& module, TargetEnv target) {
   spvtools::SpirvTools tools(versionsOf(target).tools);
   std::string log;
-  tools.SetMessageConsumer(
-      [&](spv_message_level_t, const char*, const spv_position_t&, const char* message) {
-        log += message;
-      });
+  tools.SetMessageConsumer([&](spv_message_level_t, const char*, const spv_position_t&,
+                               const char* message) { log += message; });
   if (!tools.Validate(module.words)) return runtimeError("SPIR-V validation failed: " + log);
   return okStatus();
 }

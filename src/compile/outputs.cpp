@@ -51,8 +51,8 @@ std::string cHeader(const SpirvModule& module, std::string_view name, std::strin
   }
   out += "\n};\n\n";
   out += "/* Size of " + array + " in bytes, as vkCreateShaderModule's codeSize wants. */\n";
-  out += "static const uint32_t " + array + "_size = " +
-         std::to_string(module.words.size() * sizeof(std::uint32_t)) + "u;\n\n";
+  out += "static const uint32_t " + array +
+         "_size = " + std::to_string(module.words.size() * sizeof(std::uint32_t)) + "u;\n\n";
   out += "#endif\n";
   return out;
 }
@@ -60,11 +60,13 @@ std::string cHeader(const SpirvModule& module, std::string_view name, std::strin
 std::string makeDepfile(const std::vector<std::string>& targets,
                         const std::vector<std::string>& dependencies) {
   std::string out;
-  for (const std::string& target : targets) out += (out.empty() ? "" : " ") + escapeMakePath(target);
+  for (const std::string& target : targets)
+    out += (out.empty() ? "" : " ") + escapeMakePath(target);
   out += ":";
   for (const std::string& dependency : dependencies) out += " \\\n  " + escapeMakePath(dependency);
   out += "\n";
-  for (const std::string& dependency : dependencies) out += "\n" + escapeMakePath(dependency) + ":\n";
+  for (const std::string& dependency : dependencies)
+    out += "\n" + escapeMakePath(dependency) + ":\n";
   return out;
 }
 

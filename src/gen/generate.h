@@ -1,4 +1,4 @@
-// Template assembly: Spec -> GLSL. The variant is specialized by a generated
+// Template assembly: Variant -> GLSL. The variant is specialized by a generated
 // #define preamble; the templates are concatenated whole. In the shader forms
 // each template follows a `#line 1 "templates/..."` directive so that compiler
 // errors name the template file and line.
@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "gen/template_source.h"
-#include "spec/spec.h"
 #include "util/result.h"
+#include "variant/variant.h"
 
 namespace noisegen {
 
@@ -66,25 +66,26 @@ int tablesBinding(ShaderForm form);
 int lookupBinding(const GlslOptions& options);
 
 // Whether the variant reads the tables uniform buffer at all.
-bool usesTables(const Spec& spec);
+bool usesTables(const Variant& variant);
 
 // The templates a variant reads, in assembly order.
-std::vector<std::string> templatesFor(const Spec& spec, ShaderForm form);
+std::vector<std::string> templatesFor(const Variant& variant, ShaderForm form);
 
-// The #define lines that specialize the templates for `spec`.
-std::string definePreamble(const Spec& spec, const GlslOptions& options);
+// The #define lines that specialize the templates for `variant`.
+std::string definePreamble(const Variant& variant, const GlslOptions& options);
 
 // The command line that reproduces this output, for the header comment.
-std::string reproduceCommand(const Spec& spec, const GlslOptions& options);
+std::string reproduceCommand(const Variant& variant, const GlslOptions& options);
 
-Result<GeneratedGlsl> generateGlsl(const Spec& spec, const GlslOptions& options,
+Result<GeneratedGlsl> generateGlsl(const Variant& variant, const GlslOptions& options,
                                    const TemplateSource& source = TemplateSource::embedded());
 
-inline Result<GeneratedGlsl> generateGlsl(const Spec& spec, ShaderForm form,
-                                          const TemplateSource& source = TemplateSource::embedded()) {
+inline Result<GeneratedGlsl> generateGlsl(
+    const Variant& variant, ShaderForm form,
+    const TemplateSource& source = TemplateSource::embedded()) {
   GlslOptions options;
   options.form = form;
-  return generateGlsl(spec, options, source);
+  return generateGlsl(variant, options, source);
 }
 
 }  // namespace noisegen

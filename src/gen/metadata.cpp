@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gen/split_glsl.h"
-#include "spec/registry.h"
+#include "variant/registry.h"
 
 namespace noisegen {
 namespace {
@@ -11,12 +11,13 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 Json binding(int set, int number, const char* kind, const char* block, const std::string& content) {
-  return Json{{"set", set}, {"binding", number}, {"kind", kind}, {"block", block},
-              {"content", content}};
+  return Json{
+      {"set", set}, {"binding", number}, {"kind", kind}, {"block", block}, {"content", content}};
 }
 
 Json tablesBinding(const GlslOptions& options) {
-  const int number = options.tablesBinding >= 0 ? options.tablesBinding : tablesBinding(options.form);
+  const int number =
+      options.tablesBinding >= 0 ? options.tablesBinding : tablesBinding(options.form);
   Json entry = binding(options.tablesSet, number, "uniform_buffer", "NgTables",
                        "noise tables: uvec4 perm[64] (Perlin's permutation, entry i in "
                        "component i % 4 of perm[i / 4]) then vec4 sphere[256] (the sphere "
@@ -45,41 +46,43 @@ std::string targetEnvName(TargetEnv target) {
   return "vulkan1.3";
 }
 
-std::string bindingMetadata(const Spec& spec, const GlslOptions& options, TargetEnv target) {
-  const HashInfo& hash = info(spec.hash);
+std::string bindingMetadata(const Variant& variant, const GlslOptions& options, TargetEnv target) {
+  const HashInfo& hash = info(variant.hash);
   Json out;
   out["noisegen_version"] = NOISEGEN_VERSION;
-  out["variant"] = canonicalName(spec);
-  out["dim"] = spec.dim;
+  out["variant"] = canonicalName(variant);
+  out["dim"] = variant.dim;
   out["period"] = hash.period > 0 ? Json(hash.period) : Json(nullptr);
   // |noise| <= dim with corner gradients (docs/variants.md); other sets have
   // no closed-form bound and are omitted rather than guessed.
-  if (spec.gradient == Gradient::corner) out["abs_bound"] = spec.dim;
+  if (variant.gradient == Gradient::corner) out["abs_bound"] = variant.dim;
   Json bindings = Json::array();
   if (options.form == ShaderForm::library) {
     out["form"] = "library";
-    const std::string entry = options.prefix + "noise" + std::to_string(spec.dim);
+    const std::string entry = options.prefix + "noise" + std::to_string(variant.dim);
     out["functions"] = Json::array({entry, entry + "_cell"});
-    if (spec.shaping.derivatives) out["functions"].push_back(entry + "d");
-    if (spec.shaping.pattern != Pattern::none) {
-      out["functions"].push_back(options.prefix + "pattern" + std::to_string(spec.dim));
+    if (variant.shaping.derivatives) out["functions"].push_back(entry + "d");
+    if (variant.shaping.pattern != Pattern::none) {
+      out["functions"].push_back(options.prefix + "pattern" + std::to_string(variant.dim));
     }
   } else {
     out["form"] = "shader";
     out["target_env"] = targetEnvName(target);
     out["entry_point"] = "main";
     out["local_size"] = Json::array({kLocalSizeX, kLocalSizeY, 1});
-    const int channels = outputChannels(spec.shaping, spec.dim);
-    bindings.push_back(binding(0, 0, "storage_buffer", "NgOutput",
-                               channels == 1 ? "output: one float per pixel, row-major; row j starts at float "
-                                               "j * row_stride"
-                                             : "output: " + std::to_string(channels) +
-                                                   " floats per pixel (channels), row-major; row j starts at "
-                                                   "float j * row_stride"));
-    out["channels"] = channelNames(spec.shaping, spec.dim);
-    out["row_stride"] = isShaped(spec.shaping)
+    const int channels = outputChannels(variant.shaping, variant.dim);
+    bindings.push_back(
+        binding(0, 0, "storage_buffer", "NgOutput",
+                channels == 1 ? "output: one float per pixel, row-major; row j starts at float "
+                                "j * row_stride"
+                              : "output: " + std::to_string(channels) +
+                                    " floats per pixel (channels), row-major; row j starts at "
+                                    "float j * row_stride"));
+    out["channels"] = channelNames(variant.shaping, variant.dim);
+    out["row_stride"] = isShaped(variant.shaping)
                             ? "width * " + std::to_string(channels) + " floats"
-                            : "width rounded up to a multiple of " + std::to_string(kColumnsPerInvocation) + " floats";
+                            : "width rounded up to a multiple of " +
+                                  std::to_string(kColumnsPerInvocation) + " floats";
     out["push_constants"] = Json::array({
         pushConstant("originCell", 0, "ivec4"),
         pushConstant("originFrac", 16, "vec4"),
@@ -92,24 +95,23 @@ std::string bindingMetadata(const Spec& spec, const GlslOptions& options, Target
     });
     out["push_constant_bytes"] = 80;
     // Shaped variants (render_shaped.comp) render one pixel per invocation.
-    const int columns = isShaped(spec.shaping) ? 1 : kColumnsPerInvocation;
+    const int columns = isShaped(variant.shaping) ? 1 : kColumnsPerInvocation;
     out["columns_per_invocation"] = columns;
-    out["dispatch"] = "ceil(width / " + std::to_string(kLocalSizeX * columns) +
-                      ") x ceil(rows / " + std::to_string(kLocalSizeY) +
-                      ") workgroups (each invocation renders " + std::to_string(columns) +
-                      (columns == 1 ? " pixel" : " neighbouring pixels of a row") +
-                      "); pixel (i, j) samples "
-                      "originCell + originFrac + (i + firstColumn) * stepX + (j + firstRow) * stepY";
+    out["dispatch"] =
+        "ceil(width / " + std::to_string(kLocalSizeX * columns) + ") x ceil(rows / " +
+        std::to_string(kLocalSizeY) + ") workgroups (each invocation renders " +
+        std::to_string(columns) + (columns == 1 ? " pixel" : " neighbouring pixels of a row") +
+        "); pixel (i, j) samples "
+        "originCell + originFrac + (i + firstColumn) * stepX + (j + firstRow) * stepY";
   }
-  if (usesTables(spec)) bindings.push_back(tablesBinding(options));
-  const auto lookups = lookupTextureNames(spec, options.tableLayout);
+  if (usesTables(variant)) bindings.push_back(tablesBinding(options));
+  const auto lookups = lookupTextureNames(variant, options.tableLayout);
   for (std::size_t i = 0; i < lookups.size(); ++i) {
-    bindings.push_back(binding(options.tablesSet, lookupBinding(options) + int(i), "combined_image_sampler",
-                               "sampler2D",
-                               "lookup texture '" + lookups[i] + "' of split " +
-                                   std::string(info(spec.split).name) + ": noisegen bake --spec " +
-                                   canonicalName(spec) +
-                                   " writes it; its .json sidecar gives size, format and sampler"));
+    bindings.push_back(binding(
+        options.tablesSet, lookupBinding(options) + int(i), "combined_image_sampler", "sampler2D",
+        "lookup texture '" + lookups[i] + "' of split " + std::string(info(variant.split).name) +
+            ": noisegen bake --spec " + canonicalName(variant) +
+            " writes it; its .json sidecar gives size, format and sampler"));
   }
   if (!lookups.empty()) out["lookup_textures"] = lookups;
   out["descriptor_bindings"] = bindings;

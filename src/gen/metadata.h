@@ -7,12 +7,12 @@
 
 #include "compile/compile.h"
 #include "gen/generate.h"
-#include "spec/spec.h"
+#include "variant/variant.h"
 
 namespace noisegen {
 
 std::string targetEnvName(TargetEnv target);
 
-std::string bindingMetadata(const Spec& spec, const GlslOptions& options, TargetEnv target);
+std::string bindingMetadata(const Variant& variant, const GlslOptions& options, TargetEnv target);
 
 }  // namespace noisegen

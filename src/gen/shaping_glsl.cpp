@@ -4,7 +4,7 @@
 #include <charconv>
 
 #include "ref/shaped.h"
-#include "spec/registry.h"
+#include "variant/registry.h"
 
 namespace noisegen {
 namespace {
@@ -16,8 +16,8 @@ std::string upper(std::string_view text) {
 }
 
 std::string ivec4Literal(const std::array<int, 4>& v) {
-  return "ivec4(" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) +
-         ", " + std::to_string(v[3]) + ")";
+  return "ivec4(" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " +
+         std::to_string(v[2]) + ", " + std::to_string(v[3]) + ")";
 }
 
 std::string shapedMain(ShaderForm form) {
@@ -44,26 +44,27 @@ std::string glslFloat(double value) {
   return text;
 }
 
-std::vector<std::string> withShapingTemplates(const Spec& spec, ShaderForm form,
+std::vector<std::string> withShapingTemplates(const Variant& variant, ShaderForm form,
                                               std::vector<std::string> templates) {
   const std::string main = shapedMain(form);
-  if (!isShaped(spec.shaping) || main.empty() || templates.empty()) return templates;
+  if (!isShaped(variant.shaping) || main.empty() || templates.empty()) return templates;
   templates.back() = main;
-  const std::vector<std::string> shaped = {"templates/using/lattice.glsl", "templates/using/fractal.glsl",
-                                           "templates/using/pattern.glsl"};
+  const std::vector<std::string> shaped = {"templates/shaping/lattice.glsl",
+                                           "templates/shaping/fractal.glsl",
+                                           "templates/shaping/pattern.glsl"};
   templates.insert(templates.end() - 1, shaped.begin(), shaped.end());
   return templates;
 }
 
-std::string shapingPreamble(const Spec& spec, const GlslOptions& options) {
-  const Shaping& s = spec.shaping;
+std::string shapingPreamble(const Variant& variant, const GlslOptions& options) {
+  const Shaping& s = variant.shaping;
   if (!isShaped(s)) return "";
   std::string out;
   const auto define = [&](const std::string& name, const std::string& value) {
     out += "#define " + name + " " + value + "\n";
   };
   define("NG_SHAPED", "1");
-  define("NG_CHANNELS", std::to_string(outputChannels(s, spec.dim)));
+  define("NG_CHANNELS", std::to_string(outputChannels(s, variant.dim)));
   define("NG_DERIVATIVES", s.derivatives ? "1" : "0");
   define("NG_PERIODIC", hasPeriod(s) ? "1" : "0");
   define("NG_PERIOD", ivec4Literal(s.period));
@@ -72,9 +73,9 @@ std::string shapingPreamble(const Spec& spec, const GlslOptions& options) {
     double norm = 0.0, amplitude = 1.0;
     for (int k = 0; k < s.octaves; ++k, amplitude *= s.gain) norm += amplitude;
     std::array<int, 4> modulus{0, 0, 0, 0};
-    for (int axis = 0; axis < spec.dim; ++axis) {
-      modulus[static_cast<std::size_t>(axis)] = hasPeriod(s) ? s.period[static_cast<std::size_t>(axis)]
-                                                             : info(spec.hash).period;
+    for (int axis = 0; axis < variant.dim; ++axis) {
+      modulus[static_cast<std::size_t>(axis)] =
+          hasPeriod(s) ? s.period[static_cast<std::size_t>(axis)] : info(variant.hash).period;
     }
     define("NG_OCTAVES", std::to_string(s.octaves));
     define("NG_LACUNARITY", glslFloat(s.lacunarity));
@@ -91,7 +92,7 @@ std::string shapingPreamble(const Spec& spec, const GlslOptions& options) {
     define("NG_PATTERN_STRENGTH", glslFloat(s.strength));
   }
   if (options.form == ShaderForm::library) {
-    const std::string dim = std::to_string(spec.dim);
+    const std::string dim = std::to_string(variant.dim);
     define("NG_ENTRY_D", options.prefix + "noise" + dim + "d");
     define("NG_ENTRY_PATTERN", options.prefix + "pattern" + dim);
   }

@@ -8,8 +8,8 @@
 
 #include "gen/generate.h"
 #include "gen/template_source.h"
-#include "spec/spec.h"
 #include "util/result.h"
+#include "variant/variant.h"
 
 namespace noisegen {
 
@@ -17,31 +17,31 @@ namespace noisegen {
 // for compute and table (whose corner gradients come from
 // splitLatticeTemplate()), templates/split/<split>.glsl for texture and
 // factorized (ng_noise_lattice() from texture reads).
-std::string noiseCoreTemplate(const Spec& spec);
+std::string noiseCoreTemplate(const Variant& variant);
 
 // templates/split/table.glsl for split table (ng_corner_grad() from the
 // tables, in place of lattice.glsl's), empty otherwise.
-std::string splitLatticeTemplate(const Spec& spec);
+std::string splitLatticeTemplate(const Variant& variant);
 
 // Texture and factorized evaluate one pixel at a time (no cell rows), so
 // their render shader is templates/split/render.comp.
-bool splitRendersPerPixel(const Spec& spec);
+bool splitRendersPerPixel(const Variant& variant);
 
 // NG_SPLIT_PERIOD, NG_LOOKUP_SET and NG_LOOKUP_BINDING for texture-based splits;
 // empty for compute, so its output does not change.
-std::string splitDefines(const Spec& spec, const GlslOptions& options);
+std::string splitDefines(const Variant& variant, const GlslOptions& options);
 
 // The lookup textures the split's shader samples, in binding order from
 // lookupBinding(): "noise" (texture), "factor" (factorized), tables of split
 // table ("perm2d", "permgrad", "grad", "perm" by dimension and layout).
-std::vector<std::string> lookupTextureNames(const Spec& spec, TableLayout layout);
+std::vector<std::string> lookupTextureNames(const Variant& variant, TableLayout layout);
 
-// The bake shader for one lookup texture of `spec`'s split: `bakeSpec` is the
+// The bake shader for one lookup texture of `variant`'s split: `bakeVariant` is the
 // variant whose ng_bake_texel() is evaluated (for `texture`, the compute
 // variant that is baked; for `factorized`, the variant at seed 0).
 // `channels` is 1, 2 or 4; `half` packs the texels as 16-bit floats.
 struct BakeShader {
-  Spec bakeSpec;
+  Variant bakeVariant;
   int channels = 1;
   bool half = false;
   // Split table: which table (NG_BAKE_TABLE of templates/split/table_bake.glsl).

@@ -77,7 +77,8 @@ void drawText(std::span<float> image, int width, int height, int x, int y, std::
     for (int row = 0; row < kGlyphHeight * scale; ++row) {
       for (int column = 0; column < kGlyphWidth * scale; ++column) {
         const bool on = (glyph->rows[static_cast<std::size_t>(row / scale)] >>
-                         (kGlyphWidth - 1 - column / scale)) & 1u;
+                         (kGlyphWidth - 1 - column / scale)) &
+                        1u;
         const int px = left + column;
         const int py = y + row;
         if (on && px >= 0 && py >= 0 && px < width && py < height) {

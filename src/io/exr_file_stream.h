@@ -21,7 +21,8 @@ namespace noisegen::io {
 
 class ExrFileStream final : public Imf::OStream {
  public:
-  ExrFileStream(std::FILE* file, const std::string& name) : Imf::OStream(name.c_str()), file_(file) {}
+  ExrFileStream(std::FILE* file, const std::string& name)
+      : Imf::OStream(name.c_str()), file_(file) {}
 
   void write(const char c[], int n) override {
     const auto size = static_cast<std::size_t>(n);

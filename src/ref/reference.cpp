@@ -10,8 +10,8 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
-#include "spec/registry.h"
-#include "spec/sphere_table.h"
+#include "variant/registry.h"
+#include "variant/sphere_table.h"
 
 namespace noisegen::ref {
 namespace {
@@ -69,15 +69,15 @@ std::uint32_t nonNegativeMod(int value, int modulus) {
 // Q_k, with the components at index >= dim forced to 0 as the contract says.
 int component(const glm::ivec4& corner, int dim, int k) { return k < dim ? corner[k] : 0; }
 
-std::uint32_t permHash(const Spec& spec, const glm::ivec4& corner) {
+std::uint32_t permHash(const Variant& variant, const glm::ivec4& corner) {
   // Masking with 255 before every lookup stands in for Perlin's doubled
   // 512-entry table: p[p[X] + Y] with X, Y in [0, 255] equals
   // perm[(perm[X] + Y) & 255].
   std::uint32_t v = kPerm[asUnsigned(corner.x) & 255u];
-  for (int k = 1; k < spec.dim; ++k) v = kPerm[(v + asUnsigned(corner[k])) & 255u];
-  if (spec.seed != 0) {
+  for (int k = 1; k < variant.dim; ++k) v = kPerm[(v + asUnsigned(corner[k])) & 255u];
+  if (variant.seed != 0) {
     // s' in [1, 255]: a zero offset would repeat seed 0, 256 would wrap to it.
-    const std::uint32_t seedOffset = 1u + (spec.seed - 1u) % 255u;
+    const std::uint32_t seedOffset = 1u + (variant.seed - 1u) % 255u;
     v = kPerm[(v + seedOffset) & 255u];
   }
   return v;
@@ -90,10 +90,10 @@ std::uint32_t polynomialMod289(std::uint32_t x) { return (34u * x * x + 10u * x)
 // Shared chain of mod61 and mod289: always four levels, highest dimension
 // innermost, so a missing dimension is exactly a zero coordinate.
 template <typename Step>
-std::uint32_t nestedHash(const Spec& spec, const glm::ivec4& corner, int modulus, Step step) {
-  std::uint32_t v = spec.seed % static_cast<std::uint32_t>(modulus);
+std::uint32_t nestedHash(const Variant& variant, const glm::ivec4& corner, int modulus, Step step) {
+  std::uint32_t v = variant.seed % static_cast<std::uint32_t>(modulus);
   for (int k = kMaxDim - 1; k >= 0; --k) {
-    v = step(nonNegativeMod(component(corner, spec.dim, k), modulus) + v);
+    v = step(nonNegativeMod(component(corner, variant.dim, k), modulus) + v);
   }
   return v;
 }
@@ -124,34 +124,35 @@ glm::uvec4 pcg4d(glm::uvec4 v) {
   return v;
 }
 
-std::uint32_t pcgHash(const Spec& spec, const glm::ivec4& corner) {
+std::uint32_t pcgHash(const Variant& variant, const glm::ivec4& corner) {
   glm::uvec4 v{0u};
-  for (int k = 0; k < spec.dim; ++k) v[k] = asUnsigned(corner[k]);
-  for (int k = 0; k < kMaxDim; ++k) v[k] += spec.seed * kPcgSeedStep[static_cast<std::size_t>(k)];
+  for (int k = 0; k < variant.dim; ++k) v[k] = asUnsigned(corner[k]);
+  for (int k = 0; k < kMaxDim; ++k)
+    v[k] += variant.seed * kPcgSeedStep[static_cast<std::size_t>(k)];
   // 1D-3D all use pcg3d on zero-padded input: that is what gives them the
   // slice property.
-  if (spec.dim <= 3) return pcg3d(glm::uvec3{v}).x;
+  if (variant.dim <= 3) return pcg3d(glm::uvec3{v}).x;
   return pcg4d(v).x;
 }
 
 // top(v, k): the first k binary digits of v / M, exact in 64-bit.
-std::uint32_t top(const Spec& spec, std::uint32_t v, int k) {
-  const std::uint64_t range = info(spec.hash).range;
+std::uint32_t top(const Variant& variant, std::uint32_t v, int k) {
+  const std::uint64_t range = info(variant.hash).range;
   return static_cast<std::uint32_t>((std::uint64_t{v} << k) / range);
 }
 
 // index(v, k): Perlin reads the low bits; computed hashes read leading digits
 // because their low bits are correlated (mod289).
-std::uint32_t tableIndex(const Spec& spec, std::uint32_t v, int k) {
-  if (spec.hash == Hash::perm) return v & ((1u << k) - 1u);
-  return top(spec, v, k);
+std::uint32_t tableIndex(const Variant& variant, std::uint32_t v, int k) {
+  if (variant.hash == Hash::perm) return v & ((1u << k) - 1u);
+  return top(variant, v, k);
 }
 
-glm::dvec4 cornerGradient(const Spec& spec, std::uint32_t v) {
+glm::dvec4 cornerGradient(const Variant& variant, std::uint32_t v) {
   glm::dvec4 g{0.0};
   // Axis i reads digit i + 1 whatever the dimension, so a slice keeps its
   // gradients' projections.
-  for (int i = 0; i < spec.dim; ++i) g[i] = (top(spec, v, i + 1) & 1u) ? -1.0 : 1.0;
+  for (int i = 0; i < variant.dim; ++i) g[i] = (top(variant, v, i + 1) & 1u) ? -1.0 : 1.0;
   return g;
 }
 
@@ -167,33 +168,34 @@ glm::dvec4 edgeGradient4(std::uint32_t k) {
   return g;
 }
 
-glm::dvec4 edgeGradient(const Spec& spec, std::uint32_t v) {
-  if (spec.dim == 4) return edgeGradient4(tableIndex(spec, v, 5));
-  glm::dvec4 g = kEdge3[tableIndex(spec, v, 4)];
+glm::dvec4 edgeGradient(const Variant& variant, std::uint32_t v) {
+  if (variant.dim == 4) return edgeGradient4(tableIndex(variant, v, 5));
+  glm::dvec4 g = kEdge3[tableIndex(variant, v, 4)];
   // Lower dimensions are slices of the 3D set, zero gradients included.
-  for (int i = spec.dim; i < 4; ++i) g[i] = 0.0;
+  for (int i = variant.dim; i < 4; ++i) g[i] = 0.0;
   return g;
 }
 
-glm::dvec4 sphereGradient(const Spec& spec, std::uint32_t v) {
-  return glm::dvec4{sphereGradients(spec.dim)[tableIndex(spec, v, 8)]};
+glm::dvec4 sphereGradient(const Variant& variant, std::uint32_t v) {
+  return glm::dvec4{sphereGradients(variant.dim)[tableIndex(variant, v, 8)]};
 }
 
 // The 2^dim corner terms dot(g(H(P + c)), f - c); bit i of the index is c_i.
-std::array<double, 16> cornerTerms(const Spec& spec, const LatticePoint& point) {
+std::array<double, 16> cornerTerms(const Variant& variant, const LatticePoint& point) {
   std::array<double, 16> terms{};
-  const int cornerCount = 1 << spec.dim;
+  const int cornerCount = 1 << variant.dim;
   for (int index = 0; index < cornerCount; ++index) {
     glm::ivec4 corner{0};
     glm::dvec4 offset{0.0};
-    for (int i = 0; i < spec.dim; ++i) {
+    for (int i = 0; i < variant.dim; ++i) {
       const int c = (index >> i) & 1;
       // Wrapping add: the GPU's int addition wraps, and C++ signed overflow
       // would be undefined.
       corner[i] = static_cast<int>(asUnsigned(point.cell[i]) + asUnsigned(c));
       offset[i] = point.frac[i] - c;
     }
-    terms[static_cast<std::size_t>(index)] = glm::dot(gradient(spec, hash(spec, corner)), offset);
+    terms[static_cast<std::size_t>(index)] =
+        glm::dot(gradient(variant, hash(variant, corner)), offset);
   }
   return terms;
 }
@@ -222,28 +224,28 @@ LatticePoint splitPoint(const glm::dvec4& p) {
   return point;
 }
 
-std::uint32_t hash(const Spec& spec, const glm::ivec4& corner) {
-  switch (spec.hash) {
+std::uint32_t hash(const Variant& variant, const glm::ivec4& corner) {
+  switch (variant.hash) {
     case Hash::perm:
-      return permHash(spec, corner);
+      return permHash(variant, corner);
     case Hash::mod61:
-      return nestedHash(spec, corner, 61, squareMod61);
+      return nestedHash(variant, corner, 61, squareMod61);
     case Hash::mod289:
-      return nestedHash(spec, corner, 289, polynomialMod289);
+      return nestedHash(variant, corner, 289, polynomialMod289);
     case Hash::pcg:
-      return pcgHash(spec, corner);
+      return pcgHash(variant, corner);
   }
   return 0;
 }
 
-glm::dvec4 gradient(const Spec& spec, std::uint32_t v) {
-  switch (spec.gradient) {
+glm::dvec4 gradient(const Variant& variant, std::uint32_t v) {
+  switch (variant.gradient) {
     case Gradient::sphere:
-      return sphereGradient(spec, v);
+      return sphereGradient(variant, v);
     case Gradient::edge:
-      return edgeGradient(spec, v);
+      return edgeGradient(variant, v);
     case Gradient::corner:
-      return cornerGradient(spec, v);
+      return cornerGradient(variant, v);
   }
   return glm::dvec4{0.0};
 }
@@ -258,21 +260,21 @@ double fade(Fade fadeKind, double t) {
   return t;
 }
 
-double noise(const Spec& spec, const LatticePoint& point) {
-  std::array<double, 16> terms = cornerTerms(spec, point);
+double noise(const Variant& variant, const LatticePoint& point) {
+  std::array<double, 16> terms = cornerTerms(variant, point);
   // Interpolate along x, then y, z, w: each pass halves the list, and after
   // it the lowest remaining index bit is the next axis.
-  for (int axis = 0; axis < spec.dim; ++axis) {
-    const int pairs = 1 << (spec.dim - axis - 1);
+  for (int axis = 0; axis < variant.dim; ++axis) {
+    const int pairs = 1 << (variant.dim - axis - 1);
     for (int i = 0; i < pairs; ++i) {
       const auto low = static_cast<std::size_t>(2 * i);
       terms[static_cast<std::size_t>(i)] =
-          flerp(spec.fade, point.frac[axis], terms[low], terms[low + 1]);
+          flerp(variant.fade, point.frac[axis], terms[low], terms[low + 1]);
     }
   }
   return terms[0];
 }
 
-double noise(const Spec& spec, const glm::dvec4& p) { return noise(spec, splitPoint(p)); }
+double noise(const Variant& variant, const glm::dvec4& p) { return noise(variant, splitPoint(p)); }
 
 }  // namespace noisegen::ref

@@ -7,7 +7,7 @@
 
 #include <glm/vec4.hpp>
 
-#include "spec/spec.h"
+#include "variant/variant.h"
 
 namespace noisegen::ref {
 
@@ -22,15 +22,15 @@ struct LatticePoint {
 LatticePoint splitPoint(const glm::dvec4& p);
 
 // The lattice hash H of a corner, in [0, M) (docs/variants.md "Hashes").
-std::uint32_t hash(const Spec& spec, const glm::ivec4& corner);
+std::uint32_t hash(const Variant& variant, const glm::ivec4& corner);
 
 // The gradient vector for hash value v; components >= dim are 0.
-glm::dvec4 gradient(const Spec& spec, std::uint32_t v);
+glm::dvec4 gradient(const Variant& variant, std::uint32_t v);
 
 double fade(Fade fade, double t);
 
-// The noise value. Only spec.dim components of the point are read.
-double noise(const Spec& spec, const LatticePoint& point);
-double noise(const Spec& spec, const glm::dvec4& p);
+// The noise value. Only variant.dim components of the point are read.
+double noise(const Variant& variant, const LatticePoint& point);
+double noise(const Variant& variant, const glm::dvec4& p);
 
 }  // namespace noisegen::ref

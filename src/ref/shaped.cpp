@@ -1,4 +1,4 @@
-// The shaped variants on the CPU, from docs/using.md alone. Integer steps
+// The shaped variants on the CPU, from docs/shaping.md alone. Integer steps
 // (cells, periods) are exact 32-bit arithmetic as on the GPU; fractions and
 // sums are double.
 #include "ref/shaped.h"
@@ -10,7 +10,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "spec/registry.h"
+#include "variant/registry.h"
 
 namespace noisegen::ref {
 namespace {
@@ -25,17 +25,18 @@ int nonNegativeMod(int value, int modulus) {
 }
 
 // Corner coordinate as hashed: reduced mod the period when there is one.
-glm::ivec4 periodic(const Spec& spec, glm::ivec4 q) {
-  if (!hasPeriod(spec.shaping)) return q;
-  for (int axis = 0; axis < spec.dim; ++axis) q[axis] = nonNegativeMod(q[axis], spec.shaping.period[axis]);
+glm::ivec4 periodic(const Variant& variant, glm::ivec4 q) {
+  if (!hasPeriod(variant.shaping)) return q;
+  for (int axis = 0; axis < variant.dim; ++axis)
+    q[axis] = nonNegativeMod(q[axis], variant.shaping.period[axis]);
   return q;
 }
 
 // What a fractal's cells are kept modulo on axis `axis`: the period, else the
 // hash's own period, else 0 (32-bit wrap-around, pcg).
-int cellModulus(const Spec& spec, int axis) {
-  if (hasPeriod(spec.shaping)) return spec.shaping.period[axis];
-  return info(spec.hash).period;
+int cellModulus(const Variant& variant, int axis) {
+  if (hasPeriod(variant.shaping)) return variant.shaping.period[axis];
+  return info(variant.hash).period;
 }
 
 // One interpolation step along `axis` of (value, gradient) pairs.
@@ -68,26 +69,26 @@ double fadeDerivative(Fade fadeKind, double t) {
   return 1.0;
 }
 
-ValueGradient latticeNoise(const Spec& spec, const LatticePoint& point) {
+ValueGradient latticeNoise(const Variant& variant, const LatticePoint& point) {
   std::array<ValueGradient, 16> terms{};
-  const int corners = 1 << spec.dim;
+  const int corners = 1 << variant.dim;
   for (int index = 0; index < corners; ++index) {
     glm::ivec4 corner{0};
     glm::dvec4 offset{0.0};
-    for (int i = 0; i < spec.dim; ++i) {
+    for (int i = 0; i < variant.dim; ++i) {
       const int c = (index >> i) & 1;
       corner[i] = wrappingAdd(point.cell[i], c);
       offset[i] = point.frac[i] - c;
     }
-    const glm::dvec4 g = gradient(spec, hash(spec, periodic(spec, corner)));
+    const glm::dvec4 g = gradient(variant, hash(variant, periodic(variant, corner)));
     // term = dot(g, f - c): its gradient is g itself.
     terms[static_cast<std::size_t>(index)] = {glm::dot(g, offset), g};
   }
-  for (int axis = 0; axis < spec.dim; ++axis) {
+  for (int axis = 0; axis < variant.dim; ++axis) {
     const double t = point.frac[axis];
-    const double u = fade(spec.fade, t);
-    const double du = fadeDerivative(spec.fade, t);
-    const int pairs = 1 << (spec.dim - axis - 1);
+    const double u = fade(variant.fade, t);
+    const double du = fadeDerivative(variant.fade, t);
+    const int pairs = 1 << (variant.dim - axis - 1);
     for (int i = 0; i < pairs; ++i) {
       const auto low = static_cast<std::size_t>(2 * i);
       terms[static_cast<std::size_t>(i)] = blend(terms[low], terms[low + 1], u, du, axis);
@@ -96,8 +97,8 @@ ValueGradient latticeNoise(const Spec& spec, const LatticePoint& point) {
   return terms[0];
 }
 
-LatticePoint octavePoint(const Spec& spec, const LatticePoint& point, int octave) {
-  const Shaping& s = spec.shaping;
+LatticePoint octavePoint(const Variant& variant, const LatticePoint& point, int octave) {
+  const Shaping& s = variant.shaping;
   const int lacunarity = integerLacunarity(s);
   LatticePoint out;
   if (octave == 0 || lacunarity != 0) {
@@ -105,16 +106,16 @@ LatticePoint octavePoint(const Spec& spec, const LatticePoint& point, int octave
     // modulo the period (or the hash's) so that it never overflows.
     glm::ivec4 cell = point.cell;
     glm::dvec4 frac = point.frac;
-    for (int axis = 0; axis < spec.dim; ++axis) {
-      const int modulus = cellModulus(spec, axis);
+    for (int axis = 0; axis < variant.dim; ++axis) {
+      const int modulus = cellModulus(variant, axis);
       if (modulus > 0) cell[axis] = nonNegativeMod(cell[axis], modulus);
     }
     for (int k = 1; k <= octave; ++k) {
-      for (int axis = 0; axis < spec.dim; ++axis) {
+      for (int axis = 0; axis < variant.dim; ++axis) {
         const double t = frac[axis] * lacunarity;
         const double whole = std::floor(t);
         frac[axis] = t - whole;
-        const int modulus = cellModulus(spec, axis);
+        const int modulus = cellModulus(variant, axis);
         if (modulus > 0) {
           cell[axis] = (cell[axis] * lacunarity + static_cast<int>(whole)) % modulus;
         } else {
@@ -127,10 +128,10 @@ LatticePoint octavePoint(const Spec& spec, const LatticePoint& point, int octave
     out.frac = frac;
   } else {
     // Non-integer lacunarity: the position itself, scaled (float precision
-    // far from the origin, as docs/using.md says).
+    // far from the origin, as docs/shaping.md says).
     double scale = 1.0;
     for (int k = 1; k <= octave; ++k) scale *= s.lacunarity;
-    for (int axis = 0; axis < spec.dim; ++axis) {
+    for (int axis = 0; axis < variant.dim; ++axis) {
       const double x = (static_cast<double>(point.cell[axis]) + point.frac[axis]) * scale;
       const double whole = std::floor(x);
       // Cells beyond 32 bits wrap, as integers do (no undefined conversion).
@@ -149,13 +150,13 @@ LatticePoint octavePoint(const Spec& spec, const LatticePoint& point, int octave
   return out;
 }
 
-ValueGradient fractal(const Spec& spec, const LatticePoint& point) {
-  const Shaping& s = spec.shaping;
-  if (s.fractal == Fractal::none) return latticeNoise(spec, point);
+ValueGradient fractal(const Variant& variant, const LatticePoint& point) {
+  const Shaping& s = variant.shaping;
+  if (s.fractal == Fractal::none) return latticeNoise(variant, point);
   ValueGradient sum;
   double amplitude = 1.0, frequency = 1.0;
   for (int k = 0; k < s.octaves; ++k) {
-    const ValueGradient n = latticeNoise(spec, octavePoint(spec, point, k));
+    const ValueGradient n = latticeNoise(variant, octavePoint(variant, point, k));
     const double sign = n.value < 0.0 ? -1.0 : 1.0;
     double value = n.value;
     glm::dvec4 slope = n.gradient;
@@ -178,11 +179,11 @@ ValueGradient fractal(const Spec& spec, const LatticePoint& point) {
   return sum;
 }
 
-glm::dvec3 pattern(const Spec& spec, const LatticePoint& point) {
-  const Shaping& s = spec.shaping;
-  const double v = fractal(spec, point).value;
+glm::dvec3 pattern(const Variant& variant, const LatticePoint& point) {
+  const Shaping& s = variant.shaping;
+  const double v = fractal(variant, point).value;
   glm::dvec4 p{0.0};
-  for (int axis = 0; axis < spec.dim; ++axis) p[axis] = point.cell[axis] + point.frac[axis];
+  for (int axis = 0; axis < variant.dim; ++axis) p[axis] = point.cell[axis] + point.frac[axis];
   if (s.pattern == Pattern::wood) {
     // Rings around the z axis, moved by the noise.
     const double radius = std::sqrt(p.x * p.x + p.y * p.y);
@@ -199,23 +200,24 @@ glm::dvec3 pattern(const Spec& spec, const LatticePoint& point) {
   return vein + w * (stone - vein);
 }
 
-Sample sample(const Spec& spec, const LatticePoint& point) {
+Sample sample(const Variant& variant, const LatticePoint& point) {
   Sample out;
-  if (spec.shaping.pattern != Pattern::none) {
-    const glm::dvec3 rgb = pattern(spec, point);
+  if (variant.shaping.pattern != Pattern::none) {
+    const glm::dvec3 rgb = pattern(variant, point);
     out.channels = {rgb.x, rgb.y, rgb.z, 0.0, 0.0};
     out.count = 3;
     return out;
   }
-  if (!isShaped(spec.shaping)) {
-    out.channels[0] = noise(spec, point);
+  if (!isShaped(variant.shaping)) {
+    out.channels[0] = noise(variant, point);
     return out;
   }
-  const ValueGradient vg = fractal(spec, point);
+  const ValueGradient vg = fractal(variant, point);
   out.channels[0] = vg.value;
-  if (spec.shaping.derivatives) {
-    for (int axis = 0; axis < spec.dim; ++axis) out.channels[static_cast<std::size_t>(axis + 1)] = vg.gradient[axis];
-    out.count = 1 + spec.dim;
+  if (variant.shaping.derivatives) {
+    for (int axis = 0; axis < variant.dim; ++axis)
+      out.channels[static_cast<std::size_t>(axis + 1)] = vg.gradient[axis];
+    out.count = 1 + variant.dim;
   }
   return out;
 }

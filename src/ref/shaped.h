@@ -1,6 +1,6 @@
-// CPU reference of the shaped variants (docs/using.md): lattice noise with a
+// CPU reference of the shaped variants (docs/shaping.md): lattice noise with a
 // tiling period and its analytic gradient, fractal sums, wood and marble,
-// written from the page independently of templates/using/. Double precision.
+// written from the page independently of templates/shaping/. Double precision.
 #pragma once
 
 #include <array>
@@ -9,7 +9,7 @@
 #include <glm/vec4.hpp>
 
 #include "ref/reference.h"
-#include "spec/spec.h"
+#include "variant/variant.h"
 
 namespace noisegen::ref {
 
@@ -23,30 +23,30 @@ struct ValueGradient {
 // The lattice noise of docs/variants.md, with every corner coordinate reduced
 // mod the --period (when the variant has one) before hashing, and its
 // analytic gradient.
-ValueGradient latticeNoise(const Spec& spec, const LatticePoint& point);
+ValueGradient latticeNoise(const Variant& variant, const LatticePoint& point);
 
 // The fade's derivative: 6t - 6t^2 (cubic) or 30t^2 (t - 1)^2 (quintic).
 double fadeDerivative(Fade fade, double t);
 
 // Where octave k samples: the lattice point of L^k p + k * kOctaveShift * e_x,
 // computed so that a shift of the cell by the period changes nothing but the
-// (reduced) cell (docs/using.md "Octaves").
-LatticePoint octavePoint(const Spec& spec, const LatticePoint& point, int octave);
+// (reduced) cell (docs/shaping.md "Octaves").
+LatticePoint octavePoint(const Variant& variant, const LatticePoint& point, int octave);
 
 // The fractal stage: noise (fractal none), fBm, turbulence or ridged, with
 // its gradient.
-ValueGradient fractal(const Spec& spec, const LatticePoint& point);
+ValueGradient fractal(const Variant& variant, const LatticePoint& point);
 
 // Wood or marble colour, each component in [0, 1].
-glm::dvec3 pattern(const Spec& spec, const LatticePoint& point);
+glm::dvec3 pattern(const Variant& variant, const LatticePoint& point);
 
-// What a render or eval writes for the point: outputChannels(spec.shaping,
-// spec.dim) values (Y; R, G, B; or Y, dY/dx, ...).
+// What a render or eval writes for the point: outputChannels(variant.shaping,
+// variant.dim) values (Y; R, G, B; or Y, dY/dx, ...).
 struct Sample {
   std::array<double, 5> channels{};
   int count = 1;
 };
-Sample sample(const Spec& spec, const LatticePoint& point);
+Sample sample(const Variant& variant, const LatticePoint& point);
 
 // The x shift between successive octaves, in lattice units: 2531/4096, near
 // the golden ratio's fraction 0.618..., so octaves never line up; dyadic, so

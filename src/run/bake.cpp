@@ -22,7 +22,7 @@
 #include "gen/generate.h"
 #include "io/atomic_file.h"
 #include "io/exr_file_stream.h"
-#include "spec/registry.h"
+#include "variant/registry.h"
 #include "vk/image.h"
 
 namespace noisegen {
@@ -33,7 +33,6 @@ using Json = nlohmann::ordered_json;
 constexpr const char* kVariantAttribute = "noisegenVariant";
 constexpr const char* kDensityAttribute = "noisegenTexelsPerUnit";
 constexpr const char* kLayoutAttribute = "noisegenTableLayout";
-
 
 Imf::PixelType pixelType(TextureFormat format) {
   return format == TextureFormat::float16 ? Imf::HALF : Imf::FLOAT;
@@ -48,24 +47,24 @@ Imf::FrameBuffer frameBuffer(const LookupDesc& desc, char* base) {
   const std::size_t xStride = std::size_t(desc.bytesPerTexel());
   const std::size_t yStride = xStride * std::size_t(desc.pitch());
   for (std::size_t c = 0; c < desc.named.size(); ++c) {
-    frame.insert(desc.named[c].name, Imf::Slice(pixelType(desc.format),
-                                                base + c * std::size_t(componentBytes(desc.format)),
-                                                xStride, yStride));
+    frame.insert(desc.named[c].name,
+                 Imf::Slice(pixelType(desc.format),
+                            base + c * std::size_t(componentBytes(desc.format)), xStride, yStride));
   }
   return frame;
 }
 
-int readsPerEvaluation(const Spec& spec, const SplitOptions& options) {
-  if (spec.split == Split::table) {
+int readsPerEvaluation(const Variant& variant, const SplitOptions& options) {
+  if (variant.split == Split::table) {
     static const int kGems[] = {2, 5, 9, 21};
     static const int kPlain[] = {4, 10, 22, 46};
-    return (options.tableLayout == TableLayout::gems ? kGems : kPlain)[spec.dim - 1];
+    return (options.tableLayout == TableLayout::gems ? kGems : kPlain)[variant.dim - 1];
   }
-  switch (spec.split) {
+  switch (variant.split) {
     case Split::texture:
       return 1;
     case Split::factorized:
-      return spec.dim == 3 ? 2 : 4;
+      return variant.dim == 3 ? 2 : 4;
     case Split::table:
     case Split::compute:
       break;
@@ -81,21 +80,23 @@ std::filesystem::path sidecarPath(const std::filesystem::path& exr) {
   return out;
 }
 
-std::string bakeSidecar(const Spec& spec, const SplitOptions& options,
+std::string bakeSidecar(const Variant& variant, const SplitOptions& options,
                         const std::vector<LookupData>& data) {
   Json out;
   out["noisegen_version"] = NOISEGEN_VERSION;
-  out["variant"] = canonicalName(spec);
-  out["split"] = std::string(info(spec.split).name);
-  out["dim"] = spec.dim;
-  out["period"] = info(spec.hash).period;
+  out["variant"] = canonicalName(variant);
+  out["split"] = std::string(info(variant.split).name);
+  out["dim"] = variant.dim;
+  out["period"] = info(variant.hash).period;
   // The tables of split table are indexed, not sampled per lattice unit.
-  out["texels_per_unit"] = spec.split == Split::table ? Json(nullptr) : Json(options.texelsPerUnit);
+  out["texels_per_unit"] =
+      variant.split == Split::table ? Json(nullptr) : Json(options.texelsPerUnit);
   out["format"] = std::string(textureFormatName(options.format));
-  out["texture_reads_per_evaluation"] = readsPerEvaluation(spec, options);
-  if (spec.split == Split::table) out["table_layout"] = std::string(tableLayoutName(options.tableLayout));
-  out["seed_dependent"] = spec.split != Split::factorized;
-  out["library_glsl"] = "noisegen emit --spec " + canonicalName(spec) + " --as library";
+  out["texture_reads_per_evaluation"] = readsPerEvaluation(variant, options);
+  if (variant.split == Split::table)
+    out["table_layout"] = std::string(tableLayoutName(options.tableLayout));
+  out["seed_dependent"] = variant.split != Split::factorized;
+  out["library_glsl"] = "noisegen emit --spec " + canonicalName(variant) + " --as library";
   GlslOptions shader;
   GlslOptions library;
   library.form = ShaderForm::library;
@@ -117,8 +118,9 @@ std::string bakeSidecar(const Spec& spec, const SplitOptions& options,
       channels.push_back({{"name", channel.name}, {"meaning", channel.meaning}});
     }
     if (desc.channels > int(desc.named.size())) {
-      channels.push_back({{"name", "(padding)"},
-                          {"meaning", "the format's remaining channel(s), 0, not stored in the EXR"}});
+      channels.push_back(
+          {{"name", "(padding)"},
+           {"meaning", "the format's remaining channel(s), 0, not stored in the EXR"}});
     }
     texture["channels"] = channels;
     const char* filter = desc.linear ? "linear" : "nearest";
@@ -129,21 +131,24 @@ std::string bakeSidecar(const Spec& spec, const SplitOptions& options,
                           {"address_mode_v", "repeat"},
                           {"normalized_coordinates", true}};
     texture["texel_centers"] =
-        desc.linear ? "texel (i, j) holds the value at lattice point (i / k, j / k); a point p (reduced mod the "
-                      "period P) samples at (p * k + 0.5) / (P * k)"
-                    : "read with texelFetch at (i & 255, j & 255), lod 0: no filtering, no coordinates";
+        desc.linear
+            ? "texel (i, j) holds the value at lattice point (i / k, j / k); a point p (reduced "
+              "mod the "
+              "period P) samples at (p * k + 0.5) / (P * k)"
+            : "read with texelFetch at (i & 255, j & 255), lod 0: no filtering, no coordinates";
     textures.push_back(texture);
   }
   out["textures"] = textures;
   return out.dump(2) + "\n";
 }
 
-Status writeBake(const std::filesystem::path& exr, const Spec& spec, const SplitOptions& options,
-                 const std::vector<LookupData>& data) {
-  if (data.empty()) return usageError("variant " + canonicalName(spec) + " reads no lookup textures");
+Status writeBake(const std::filesystem::path& exr, const Variant& variant,
+                 const SplitOptions& options, const std::vector<LookupData>& data) {
+  if (data.empty())
+    return usageError("variant " + canonicalName(variant) + " reads no lookup textures");
   auto sidecar = io::AtomicFile::create(sidecarPath(exr));
   if (!sidecar) return sidecar.error();
-  NG_TRY(sidecar->write(bakeSidecar(spec, options, data)));
+  NG_TRY(sidecar->write(bakeSidecar(variant, options, data)));
   auto file = io::AtomicFile::create(exr);
   if (!file) return file.error();
   {
@@ -159,9 +164,10 @@ Status writeBake(const std::filesystem::path& exr, const Spec& spec, const Split
         header.compression() = Imf::NO_COMPRESSION;
         header.setName(desc.name);
         header.setType(Imf::SCANLINEIMAGE);
-        header.insert(kVariantAttribute, Imf::StringAttribute(canonicalName(spec)));
+        header.insert(kVariantAttribute, Imf::StringAttribute(canonicalName(variant)));
         header.insert(kDensityAttribute, Imf::IntAttribute(options.texelsPerUnit));
-        header.insert(kLayoutAttribute, Imf::StringAttribute(std::string(tableLayoutName(options.tableLayout))));
+        header.insert(kLayoutAttribute,
+                      Imf::StringAttribute(std::string(tableLayoutName(options.tableLayout))));
         for (const LookupChannel& channel : desc.named) {
           header.channels().insert(channel.name, Imf::Channel(pixelType(desc.format)));
         }
@@ -185,26 +191,28 @@ Status writeBake(const std::filesystem::path& exr, const Spec& spec, const Split
   return sidecar->commit();
 }
 
-Result<BakedFile> readBake(const std::filesystem::path& exr, const Spec& spec) {
+Result<BakedFile> readBake(const std::filesystem::path& exr, const Variant& variant) {
   const std::string where = "--lookup '" + exr.string() + "'";
   BakedFile out;
   try {
     Imf::MultiPartInputFile input(exr.c_str());
     if (input.parts() < 1) return usageError(where + ": no parts");
     const Imf::Header& first = input.header(0);
-    const auto* variant = first.findTypedAttribute<Imf::StringAttribute>(kVariantAttribute);
+    const auto* variantName = first.findTypedAttribute<Imf::StringAttribute>(kVariantAttribute);
     const auto* density = first.findTypedAttribute<Imf::IntAttribute>(kDensityAttribute);
-    if (variant == nullptr || density == nullptr) {
-      return usageError(where + ": not written by noisegen bake (no " + kVariantAttribute + " attribute)");
+    if (variantName == nullptr || density == nullptr) {
+      return usageError(where + ": not written by noisegen bake (no " + kVariantAttribute +
+                        " attribute)");
     }
-    out.variant = variant->value();
-    auto baked = parseSpec(out.variant);
+    out.variant = variantName->value();
+    auto baked = parseVariant(out.variant);
     if (!baked) return usageError(where + ": names an unknown variant '" + out.variant + "'");
-    Spec a = *baked;
-    Spec b = spec;
-    if (spec.split == Split::factorized) a.seed = b.seed = 0;
+    Variant a = *baked;
+    Variant b = variant;
+    if (variant.split == Split::factorized) a.seed = b.seed = 0;
     if (!(a == b)) {
-      return usageError(where + ": holds the textures of " + out.variant + ", not of " + canonicalName(spec));
+      return usageError(where + ": holds the textures of " + out.variant + ", not of " +
+                        canonicalName(variant));
     }
     const bool half = first.channels().begin() != first.channels().end() &&
                       first.channels().begin().channel().type == Imf::HALF;
@@ -215,7 +223,7 @@ Result<BakedFile> readBake(const std::filesystem::path& exr, const Spec& spec) {
       if (!found) return usageError(where + ": unknown table layout '" + layout->value() + "'");
       out.options.tableLayout = *found;
     }
-    auto descs = lookupsFor(spec, out.options);
+    auto descs = lookupsFor(variant, out.options);
     if (!descs) return usageError(where + ": " + descs.error().message);
     if (std::size_t(input.parts()) != descs->size()) {
       return usageError(where + ": " + std::to_string(input.parts()) + " parts, expected " +
@@ -227,14 +235,15 @@ Result<BakedFile> readBake(const std::filesystem::path& exr, const Spec& spec) {
       const Imath::Box2i window = header.dataWindow();
       if (header.name() != desc.name || window.min.x != 0 || window.min.y != 0 ||
           window.max.x != desc.width - 1 || window.max.y != desc.height - 1) {
-        return usageError(where + ": part " + std::to_string(i) + " is not the " + std::to_string(desc.width) +
-                          "x" + std::to_string(desc.height) + " texture '" + desc.name + "'");
+        return usageError(where + ": part " + std::to_string(i) + " is not the " +
+                          std::to_string(desc.width) + "x" + std::to_string(desc.height) +
+                          " texture '" + desc.name + "'");
       }
       for (const LookupChannel& channel : desc.named) {
         const Imf::Channel* found = header.channels().findChannel(channel.name);
         if (found == nullptr || found->type != pixelType(desc.format)) {
-          return usageError(where + ": texture '" + desc.name + "' lacks channel '" + channel.name + "' as " +
-                            std::string(textureFormatName(desc.format)));
+          return usageError(where + ": texture '" + desc.name + "' lacks channel '" + channel.name +
+                            "' as " + std::string(textureFormatName(desc.format)));
         }
       }
       LookupData data;

@@ -10,22 +10,22 @@
 #include <vector>
 
 #include "run/lookup_textures.h"
-#include "spec/spec.h"
 #include "util/result.h"
+#include "variant/variant.h"
 
 namespace noisegen {
 
 // lut.exr -> lut.json
 std::filesystem::path sidecarPath(const std::filesystem::path& exr);
 
-// The sidecar's JSON text for `data` baked for `spec`.
-std::string bakeSidecar(const Spec& spec, const SplitOptions& options,
+// The sidecar's JSON text for `data` baked for `variant`.
+std::string bakeSidecar(const Variant& variant, const SplitOptions& options,
                         const std::vector<LookupData>& data);
 
 // Writes the EXR and its sidecar; both go to temporary files first, so a
 // failure leaves neither.
-Status writeBake(const std::filesystem::path& exr, const Spec& spec, const SplitOptions& options,
-                 const std::vector<LookupData>& data);
+Status writeBake(const std::filesystem::path& exr, const Variant& variant,
+                 const SplitOptions& options, const std::vector<LookupData>& data);
 
 struct BakedFile {
   std::string variant;  // canonical name recorded in the EXR header
@@ -33,10 +33,10 @@ struct BakedFile {
   std::vector<LookupData> lookups;
 };
 
-// Reads a file written by writeBake() back into the texels of `spec`'s
+// Reads a file written by writeBake() back into the texels of `variant`'s
 // lookups; the error says what does not match (variant, parts, sizes,
 // channels). Factorized textures do not depend on the seed, so any seed of
 // the baked variant is accepted for them.
-Result<BakedFile> readBake(const std::filesystem::path& exr, const Spec& spec);
+Result<BakedFile> readBake(const std::filesystem::path& exr, const Variant& variant);
 
 }  // namespace noisegen

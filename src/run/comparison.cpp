@@ -4,7 +4,7 @@
 
 #include "io/bitmap_font.h"
 #include "run/renderer.h"
-#include "spec/registry.h"
+#include "variant/registry.h"
 
 namespace noisegen {
 namespace {
@@ -32,7 +32,7 @@ Result<Figure> renderComparison(const vk::Context& context, const ComparisonOpti
   plane.scale = options.scale;
   for (int index = 0; index < count; ++index) {
     const Preset& preset = presetList[static_cast<std::size_t>(index)];
-    auto renderer = Renderer::create(context, specFromPreset(preset, 3));
+    auto renderer = Renderer::create(context, variantFromPreset(preset, 3));
     if (!renderer) return renderer.error();
     const int left = kMargin + index * (options.panel + kMargin);
     NG_TRY(renderer->render(plane, [&](int y, int rows, std::span<const float> values) -> Status {

@@ -12,8 +12,8 @@
 #include "compile/compile.h"
 #include "gen/generate.h"
 #include "gen/template_source.h"
-#include "spec/spec.h"
 #include "util/result.h"
+#include "variant/variant.h"
 
 namespace noisegen {
 
@@ -25,7 +25,7 @@ std::optional<EmitFormat> findEmitFormat(std::string_view name);  // glsl, spirv
 std::optional<TargetEnv> findTargetEnv(std::string_view name);    // vulkan1.0 .. vulkan1.3
 
 struct EmitRequest {
-  Spec spec;
+  Variant variant;
   GlslOptions glsl;
   EmitFormat format = EmitFormat::glsl;
   CompileOptions compile;

@@ -19,37 +19,39 @@ static_assert(sizeof(GpuPoint) == 32);
 
 }  // namespace
 
-Result<Evaluator> Evaluator::create(const vk::Context& context, const Spec& spec,
+Result<Evaluator> Evaluator::create(const vk::Context& context, const Variant& variant,
                                     ShaderForm form, const SplitOptions& split) {
-  auto glsl = generateGlsl(spec, glslOptionsFor(form, split));
+  auto glsl = generateGlsl(variant, glslOptionsFor(form, split));
   if (!glsl) return glsl.error();
   auto spirv = compileCompute(glsl->source, glsl->name);
   if (!spirv) return spirv.error();
   std::unique_ptr<LookupTextures> lookups;
-  if (spec.split != Split::compute) {
-    auto baked = LookupTextures::create(context, spec, split);
+  if (variant.split != Split::compute) {
+    auto baked = LookupTextures::create(context, variant, split);
     if (!baked) return baked.error();
     lookups = std::move(*baked);
   }
   std::vector<VkDescriptorType> bindings{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                                          VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                                          VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
-  if (lookups) bindings.resize(bindings.size() + lookups->count(), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
+  if (lookups)
+    bindings.resize(bindings.size() + lookups->count(), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
   auto kernel = vk::ComputeKernel::create(context, *spirv, bindings, sizeof(std::uint32_t));
   if (!kernel) return kernel.error();
   auto dispatcher = vk::Dispatcher::create(context);
   if (!dispatcher) return dispatcher.error();
   auto points = vk::Buffer::create(context, kBatch * sizeof(GpuPoint), "eval points buffer");
   if (!points) return points.error();
-  const int channels = form == ShaderForm::evaluator ? outputChannels(spec.shaping, spec.dim) : 1;
-  auto values = vk::Buffer::create(context, kBatch * sizeof(float) * static_cast<std::size_t>(channels),
-                                   "eval values buffer");
+  const int channels =
+      form == ShaderForm::evaluator ? outputChannels(variant.shaping, variant.dim) : 1;
+  auto values = vk::Buffer::create(
+      context, kBatch * sizeof(float) * static_cast<std::size_t>(channels), "eval values buffer");
   if (!values) return values.error();
-  auto tables = createTablesBuffer(context, spec);
+  auto tables = createTablesBuffer(context, variant);
   if (!tables) return tables.error();
 
   Evaluator out;
-  out.dim_ = spec.dim;
+  out.dim_ = variant.dim;
   out.channels_ = channels;
   out.kernel_ = std::make_unique<vk::ComputeKernel>(std::move(*kernel));
   out.dispatcher_ = std::make_unique<vk::Dispatcher>(std::move(*dispatcher));

@@ -10,8 +10,8 @@
 #include "gen/generate.h"
 #include "ref/reference.h"
 #include "run/lookup_textures.h"
-#include "spec/spec.h"
 #include "util/result.h"
+#include "variant/variant.h"
 #include "vk/compute.h"
 #include "vk/context.h"
 
@@ -25,7 +25,7 @@ class Evaluator {
   // `form` is ShaderForm::evaluator (noise values) or ShaderForm::hashProbe
   // (the lattice hash of each point's cell). Texture-based splits bake their
   // lookup textures with `split` (docs/splits.md).
-  static Result<Evaluator> create(const vk::Context& context, const Spec& spec,
+  static Result<Evaluator> create(const vk::Context& context, const Variant& variant,
                                   ShaderForm form = ShaderForm::evaluator,
                                   const SplitOptions& split = {});
 
@@ -33,7 +33,7 @@ class Evaluator {
   // fraction is rounded to float, as the shader sees it.
   Result<std::vector<float>> evaluate(std::span<const ref::LatticePoint> points);
 
-  // Values per point: outputChannels(spec.shaping, spec.dim) for the
+  // Values per point: outputChannels(variant.shaping, variant.dim) for the
   // evaluator form, 1 for hashProbe.
   int channels() const { return channels_; }
 

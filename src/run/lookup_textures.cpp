@@ -9,7 +9,7 @@
 #include "gen/generate.h"
 #include "gen/split_glsl.h"
 #include "run/tables.h"
-#include "spec/registry.h"
+#include "variant/registry.h"
 
 namespace noisegen {
 namespace {
@@ -29,46 +29,47 @@ constexpr std::uint64_t kMaxBakeBandBytes = std::uint64_t{64} << 20;
 
 // 1D shares the 2D texture when noise1(x) == noise2(x, 0) (design.md
 // section 3: corner gradients with a nested hash).
-bool sharesTwoDimensionalTexture(const Spec& spec) {
-  return spec.gradient == Gradient::corner && info(spec.hash).nested;
+bool sharesTwoDimensionalTexture(const Variant& variant) {
+  return variant.gradient == Gradient::corner && info(variant.hash).nested;
 }
 
-LookupDesc textureLookup(const Spec& spec, const SplitOptions& options) {
+LookupDesc textureLookup(const Variant& variant, const SplitOptions& options) {
   LookupDesc desc;
   desc.name = "noise";
-  desc.period = info(spec.hash).period;
+  desc.period = info(variant.hash).period;
   desc.texelsPerUnit = options.texelsPerUnit;
   desc.format = options.format;
   desc.width = desc.period * options.texelsPerUnit;
-  const bool twoD = spec.dim == 2 || sharesTwoDimensionalTexture(spec);
+  const bool twoD = variant.dim == 2 || sharesTwoDimensionalTexture(variant);
   desc.height = twoD ? desc.width : 1;
   desc.channels = 1;
-  desc.bakeSpec = spec;
-  desc.bakeSpec.dim = twoD ? 2 : 1;
+  desc.bakeVariant = variant;
+  desc.bakeVariant.dim = twoD ? 2 : 1;
   const std::string where = twoD ? "(i / k, j / k)" : "i / k";
-  desc.named = {{"noise", "the noise of " + canonicalName(desc.bakeSpec) + " at lattice point " + where}};
+  desc.named = {
+      {"noise", "the noise of " + canonicalName(desc.bakeVariant) + " at lattice point " + where}};
   return desc;
 }
 
-LookupDesc factorLookup(const Spec& spec, const SplitOptions& options) {
+LookupDesc factorLookup(const Variant& variant, const SplitOptions& options) {
   LookupDesc desc;
   desc.name = "factor";
-  desc.period = info(spec.hash).period;
+  desc.period = info(variant.hash).period;
   desc.texelsPerUnit = options.texelsPerUnit;
   desc.format = options.format;
   desc.width = desc.height = desc.period * options.texelsPerUnit;
-  desc.channels = spec.dim == 3 ? 2 : 4;
-  desc.bakeSpec = spec;
-  desc.bakeSpec.seed = 0;
+  desc.channels = variant.dim == 3 ? 2 : 4;
+  desc.bakeVariant = variant;
+  desc.bakeVariant.seed = 0;
   const std::string corners =
       " of the four corners' seed-0 2D hashes H(X + cx, Y + cy), blended in x and y with the "
       "fade weights, at lattice point (i / k, j / k)";
   desc.named = {
       {"zconst", "the x-y part g.x (x - cx) + g.y (y - cy) of the corner terms" + corners +
-                     (spec.gradient == Gradient::corner ? " (the 2D noise itself)" : "")},
+                     (variant.gradient == Gradient::corner ? " (the 2D noise itself)" : "")},
       {"zgrad", "the z gradient component g.z" + corners},
   };
-  if (spec.dim == 4) desc.named.push_back({"wgrad", "the w gradient component g.w" + corners});
+  if (variant.dim == 4) desc.named.push_back({"wgrad", "the w gradient component g.w" + corners});
   return desc;
 }
 
@@ -78,7 +79,7 @@ LookupDesc factorLookup(const Spec& spec, const SplitOptions& options) {
 using BandSink = std::function<Status(int firstRow, int rows, const vk::Buffer& texels)>;
 
 // Split table: 256-entry tables, nearest texels (read with texelFetch).
-LookupDesc tableLookup(const Spec& spec, const SplitOptions& options, int table) {
+LookupDesc tableLookup(const Variant& variant, const SplitOptions& options, int table) {
   static const char* const kNames[] = {"perm2d", "permgrad", "grad", "perm"};
   LookupDesc desc;
   desc.name = kNames[table];
@@ -90,8 +91,9 @@ LookupDesc tableLookup(const Spec& spec, const SplitOptions& options, int table)
   desc.height = table == 0 ? 256 : 1;
   desc.channels = table == 3 ? 1 : 4;
   desc.linear = false;
-  desc.bakeSpec = spec;
-  const std::string gradient = "gradient component of the final hash (the seed's outer lookup folded in) ";
+  desc.bakeVariant = variant;
+  const std::string gradient =
+      "gradient component of the final hash (the seed's outer lookup folded in) ";
   switch (table) {
     case 0:
       desc.named = {{"AA", "p[p[X] + Y] at texel (X, Y), indices & 255"},
@@ -101,10 +103,13 @@ LookupDesc tableLookup(const Spec& spec, const SplitOptions& options, int table)
       break;
     case 1:
     case 2: {
-      const std::string of = table == 1 ? "of chain value p[i] at texel i" : "of chain value v at texel v";
-      desc.named = {{"gx", "x " + gradient + of}, {"gy", "y " + gradient + of}, {"gz", "z " + gradient + of},
+      const std::string of =
+          table == 1 ? "of chain value p[i] at texel i" : "of chain value v at texel v";
+      desc.named = {{"gx", "x " + gradient + of},
+                    {"gy", "y " + gradient + of},
+                    {"gz", "z " + gradient + of},
                     {"gw", "w " + gradient + of}};
-      desc.named.resize(std::size_t(spec.dim));
+      desc.named.resize(std::size_t(variant.dim));
       break;
     }
     default:
@@ -115,10 +120,10 @@ LookupDesc tableLookup(const Spec& spec, const SplitOptions& options, int table)
 }
 
 // Which tables each dimension reads, in binding order (templates/split/table.glsl).
-std::vector<int> tablesRead(const Spec& spec, TableLayout layout) {
+std::vector<int> tablesRead(const Variant& variant, TableLayout layout) {
   static const char* const kNames[] = {"perm2d", "permgrad", "grad", "perm"};
   std::vector<int> out;
-  for (const std::string& name : lookupTextureNames(spec, layout)) {
+  for (const std::string& name : lookupTextureNames(variant, layout)) {
     for (int table = 0; table < 4; ++table) {
       if (name == kNames[table]) out.push_back(table);
     }
@@ -129,7 +134,7 @@ std::vector<int> tablesRead(const Spec& spec, TableLayout layout) {
 Status bakeInBands(const vk::Context& context, const LookupDesc& desc, const BandSink& sink) {
   BakeShader shader;
   shader.table = desc.table;
-  shader.bakeSpec = desc.bakeSpec;
+  shader.bakeVariant = desc.bakeVariant;
   shader.channels = desc.channels;
   shader.half = desc.format == TextureFormat::float16;
   auto glsl = generateBakeGlsl(shader);
@@ -144,12 +149,14 @@ Status bakeInBands(const vk::Context& context, const LookupDesc& desc, const Ban
   const std::uint64_t rowBytes = std::uint64_t(desc.pitch()) * std::uint64_t(desc.bytesPerTexel());
   const std::uint64_t bandBytes =
       std::min<std::uint64_t>(context.limits().maxStorageBufferRange, kMaxBakeBandBytes);
-  const int bandRows = static_cast<int>(std::clamp<std::uint64_t>(bandBytes / rowBytes, 1, std::uint64_t(desc.height)));
-  auto texels = vk::Buffer::create(context, (rowBytes * std::uint64_t(bandRows) + 3) / 4 * 4,
-                                   "lookup texture '" + desc.name + "' texels",
-                                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+  const int bandRows = static_cast<int>(
+      std::clamp<std::uint64_t>(bandBytes / rowBytes, 1, std::uint64_t(desc.height)));
+  auto texels =
+      vk::Buffer::create(context, (rowBytes * std::uint64_t(bandRows) + 3) / 4 * 4,
+                         "lookup texture '" + desc.name + "' texels",
+                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
   if (!texels) return texels.error();
-  auto tables = createTablesBuffer(context, desc.bakeSpec);
+  auto tables = createTablesBuffer(context, desc.bakeVariant);
   if (!tables) return tables.error();
   kernel->bindBuffer(0, *texels);
   kernel->bindBuffer(1, *tables);
@@ -160,12 +167,14 @@ Status bakeInBands(const vk::Context& context, const LookupDesc& desc, const Ban
   };
   for (int firstRow = 0; firstRow < desc.height; firstRow += bandRows) {
     const int rows = std::min(bandRows, desc.height - firstRow);
-    const BakeParams params{static_cast<std::uint32_t>(desc.width), static_cast<std::uint32_t>(desc.pitch()),
+    const BakeParams params{static_cast<std::uint32_t>(desc.width),
+                            static_cast<std::uint32_t>(desc.pitch()),
                             static_cast<std::uint32_t>(desc.texelsPerUnit),
                             static_cast<std::uint32_t>(firstRow), static_cast<std::uint32_t>(rows)};
     std::byte push[sizeof params];
     std::memcpy(push, &params, sizeof params);
-    auto timing = dispatcher->run(*kernel, groups(desc.pitch() / 2, kLocalSizeX), groups(rows, kLocalSizeY), push);
+    auto timing = dispatcher->run(*kernel, groups(desc.pitch() / 2, kLocalSizeX),
+                                  groups(rows, kLocalSizeY), push);
     if (!timing) return timing.error();
     NG_TRY(texels->invalidate());
     NG_TRY(sink(firstRow, rows, *texels));
@@ -207,7 +216,8 @@ std::uint64_t LookupDesc::imageBytes() const {
 }
 
 std::uint64_t LookupDesc::bufferBytes() const {
-  const std::uint64_t bytes = std::uint64_t(pitch()) * std::uint64_t(height) * std::uint64_t(bytesPerTexel());
+  const std::uint64_t bytes =
+      std::uint64_t(pitch()) * std::uint64_t(height) * std::uint64_t(bytesPerTexel());
   return (bytes + 3) / 4 * 4;
 }
 
@@ -224,32 +234,34 @@ VkFormat LookupDesc::vkFormat() const {
   return half ? VK_FORMAT_R16G16B16A16_SFLOAT : VK_FORMAT_R32G32B32A32_SFLOAT;
 }
 
-Result<std::vector<LookupDesc>> lookupsFor(const Spec& spec, const SplitOptions& options) {
-  NG_TRY(validate(spec));
+Result<std::vector<LookupDesc>> lookupsFor(const Variant& variant, const SplitOptions& options) {
+  NG_TRY(validate(variant));
   const int k = options.texelsPerUnit;
   if (k < kMinTexelsPerUnit || k > kMaxTexelsPerUnit) {
     return usageError("--texels-per-unit " + std::to_string(k) + ": must be " +
-                      std::to_string(kMinTexelsPerUnit) + " to " + std::to_string(kMaxTexelsPerUnit));
+                      std::to_string(kMinTexelsPerUnit) + " to " +
+                      std::to_string(kMaxTexelsPerUnit));
   }
   std::vector<LookupDesc> out;
-  switch (spec.split) {
+  switch (variant.split) {
     case Split::texture:
-      out.push_back(textureLookup(spec, options));
+      out.push_back(textureLookup(variant, options));
       break;
     case Split::factorized:
-      out.push_back(factorLookup(spec, options));
+      out.push_back(factorLookup(variant, options));
       break;
     case Split::table:
-      for (int table : tablesRead(spec, options.tableLayout)) out.push_back(tableLookup(spec, options, table));
+      for (int table : tablesRead(variant, options.tableLayout))
+        out.push_back(tableLookup(variant, options, table));
       break;
     case Split::compute:
       break;
   }
   for (const LookupDesc& desc : out) {
     if (desc.bufferBytes() > kMaxLookupBytes) {
-      return usageError("--texels-per-unit " + std::to_string(k) + ": the '" + desc.name + "' texture of " +
-                        canonicalName(spec) + " would be " + std::to_string(desc.width) + "x" +
-                        std::to_string(desc.height) + " (" +
+      return usageError("--texels-per-unit " + std::to_string(k) + ": the '" + desc.name +
+                        "' texture of " + canonicalName(variant) + " would be " +
+                        std::to_string(desc.width) + "x" + std::to_string(desc.height) + " (" +
                         std::to_string(desc.bufferBytes() >> 20) + " MiB), over the " +
                         std::to_string(kMaxLookupBytes >> 20) + " MiB limit");
     }
@@ -257,9 +269,9 @@ Result<std::vector<LookupDesc>> lookupsFor(const Spec& spec, const SplitOptions&
   return out;
 }
 
-Result<std::vector<LookupData>> bakeLookups(const vk::Context& context, const Spec& spec,
+Result<std::vector<LookupData>> bakeLookups(const vk::Context& context, const Variant& variant,
                                             const SplitOptions& options) {
-  auto descs = lookupsFor(spec, options);
+  auto descs = lookupsFor(variant, options);
   if (!descs) return descs.error();
   std::vector<LookupData> out;
   for (const LookupDesc& desc : *descs) {
@@ -267,27 +279,31 @@ Result<std::vector<LookupData>> bakeLookups(const vk::Context& context, const Sp
     data.desc = desc;
     data.words.resize(desc.bufferBytes() / 4);
     const std::size_t rowBytes = std::size_t(desc.pitch()) * std::size_t(desc.bytesPerTexel());
-    NG_TRY(bakeInBands(context, desc, [&](int firstRow, int rows, const vk::Buffer& texels) -> Status {
-      std::memcpy(reinterpret_cast<std::byte*>(data.words.data()) + std::size_t(firstRow) * rowBytes,
-                  texels.data(), std::size_t(rows) * rowBytes);
-      return okStatus();
-    }));
+    NG_TRY(
+        bakeInBands(context, desc, [&](int firstRow, int rows, const vk::Buffer& texels) -> Status {
+          std::memcpy(
+              reinterpret_cast<std::byte*>(data.words.data()) + std::size_t(firstRow) * rowBytes,
+              texels.data(), std::size_t(rows) * rowBytes);
+          return okStatus();
+        }));
     out.push_back(std::move(data));
   }
   return out;
 }
 
-Result<vk::SampledImage*> LookupTextures::addImage(const vk::Context& context, const LookupDesc& desc) {
+Result<vk::SampledImage*> LookupTextures::addImage(const vk::Context& context,
+                                                   const LookupDesc& desc) {
   const std::string label = "lookup texture '" + desc.name + "'";
   NG_TRY(vk::checkSampledFormat(context, desc.vkFormat(), desc.linear, label));
   const auto maxSide = context.limits().maxImageDimension2D;
   if (std::uint32_t(desc.width) > maxSide || std::uint32_t(desc.height) > maxSide) {
-    return usageError("--texels-per-unit " + std::to_string(desc.texelsPerUnit) + ": " + label + " would be " +
-                      std::to_string(desc.width) + "x" + std::to_string(desc.height) +
-                      ", over the device's largest 2D image side " + std::to_string(maxSide));
+    return usageError("--texels-per-unit " + std::to_string(desc.texelsPerUnit) + ": " + label +
+                      " would be " + std::to_string(desc.width) + "x" +
+                      std::to_string(desc.height) + ", over the device's largest 2D image side " +
+                      std::to_string(maxSide));
   }
-  auto image = vk::SampledImage::create(context, std::uint32_t(desc.width), std::uint32_t(desc.height),
-                                        desc.vkFormat(), label);
+  auto image = vk::SampledImage::create(context, std::uint32_t(desc.width),
+                                        std::uint32_t(desc.height), desc.vkFormat(), label);
   if (!image) return image.error();
   images_.push_back(std::move(*image));
   descs_.push_back(desc);
@@ -305,10 +321,10 @@ Status LookupTextures::createSamplers(const vk::Context& context) {
 }
 
 Result<std::unique_ptr<LookupTextures>> LookupTextures::create(const vk::Context& context,
-                                                               const Spec& spec,
+                                                               const Variant& variant,
                                                                const SplitOptions& options) {
   const auto start = Clock::now();
-  auto descs = lookupsFor(spec, options);
+  auto descs = lookupsFor(variant, options);
   if (!descs) return descs.error();
   std::unique_ptr<LookupTextures> out(new LookupTextures());
   for (const LookupDesc& desc : *descs) {
@@ -330,11 +346,13 @@ Result<std::unique_ptr<LookupTextures>> LookupTextures::upload(const vk::Context
   for (const LookupData& lookup : data) {
     const std::uint64_t bytes = lookup.desc.bufferBytes();
     if (lookup.words.size() * 4 != bytes) {
-      return runtimeError("lookup texture '" + lookup.desc.name + "': " + std::to_string(lookup.words.size() * 4) +
+      return runtimeError("lookup texture '" + lookup.desc.name +
+                          "': " + std::to_string(lookup.words.size() * 4) +
                           " bytes of texels, expected " + std::to_string(bytes));
     }
-    auto staging = vk::Buffer::create(context, bytes, "lookup texture '" + lookup.desc.name + "' staging",
-                                      VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+    auto staging =
+        vk::Buffer::create(context, bytes, "lookup texture '" + lookup.desc.name + "' staging",
+                           VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
     if (!staging) return staging.error();
     std::memcpy(staging->data(), lookup.words.data(), bytes);
     NG_TRY(staging->flush());

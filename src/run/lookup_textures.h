@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "gen/generate.h"
-#include "spec/spec.h"
 #include "util/result.h"
+#include "variant/variant.h"
 #include "vk/compute.h"
 #include "vk/context.h"
 #include "vk/image.h"
@@ -53,14 +53,14 @@ struct LookupDesc {
   std::string name;  // "noise", "factor", or a table: "perm2d", "permgrad", "grad", "perm"
   int width = 0;
   int height = 0;
-  int channels = 1;  // stored per texel: 1, 2 or 4
+  int channels = 1;                  // stored per texel: 1, 2 or 4
   std::vector<LookupChannel> named;  // the meaningful leading channels
   int texelsPerUnit = 0;
   int period = 0;
   bool linear = true;  // the sampler's filter (repeat addressing always)
   TextureFormat format = TextureFormat::float32;
   // The variant whose ng_bake_texel() fills it (templates/main/bake.comp).
-  Spec bakeSpec;
+  Variant bakeVariant;
   // Split table: NG_BAKE_TABLE of templates/split/table_bake.glsl; -1 otherwise.
   int table = -1;
 
@@ -72,9 +72,9 @@ struct LookupDesc {
   VkFormat vkFormat() const;
 };
 
-// What `spec`'s split reads; empty for compute. Usage errors name
+// What `variant`'s split reads; empty for compute. Usage errors name
 // --texels-per-unit (range, and the memory limit).
-Result<std::vector<LookupDesc>> lookupsFor(const Spec& spec, const SplitOptions& options);
+Result<std::vector<LookupDesc>> lookupsFor(const Variant& variant, const SplitOptions& options);
 
 // A lookup texture's texels exactly as the bake shader wrote them: rows of
 // pitch() texels, each `channels` float32 words or float16 halves (two per
@@ -84,8 +84,8 @@ struct LookupData {
   std::vector<std::uint32_t> words;
 };
 
-// Bakes every lookup texture of `spec` on Vulkan and reads the texels back.
-Result<std::vector<LookupData>> bakeLookups(const vk::Context& context, const Spec& spec,
+// Bakes every lookup texture of `variant` on Vulkan and reads the texels back.
+Result<std::vector<LookupData>> bakeLookups(const vk::Context& context, const Variant& variant,
                                             const SplitOptions& options);
 
 // The sampled images (and samplers) a texture-based split's shader reads,
@@ -93,7 +93,8 @@ Result<std::vector<LookupData>> bakeLookups(const vk::Context& context, const Sp
 class LookupTextures {
  public:
   // Bakes on Vulkan and uploads straight from the bake buffers.
-  static Result<std::unique_ptr<LookupTextures>> create(const vk::Context& context, const Spec& spec,
+  static Result<std::unique_ptr<LookupTextures>> create(const vk::Context& context,
+                                                        const Variant& variant,
                                                         const SplitOptions& options);
   // Uploads texels baked earlier (e.g. read back from `noisegen bake`'s EXR).
   static Result<std::unique_ptr<LookupTextures>> upload(const vk::Context& context,

@@ -1,4 +1,4 @@
-// What a PNG shows of a render (docs/using.md "Outputs"): the writers map
+// What a PNG shows of a render (docs/shaping.md "Outputs"): the writers map
 // [-1, 1] to 0..255, so each kind of sample is brought into that range here.
 //   plain noise, fBm           the value itself
 //   turbulence, ridged         2v - 1 (their range is [0, 1])
@@ -11,15 +11,15 @@
 #include <span>
 #include <vector>
 
-#include "spec/spec.h"
+#include "variant/variant.h"
 
 namespace noisegen {
 
 // Channels of the preview: 3 for a pattern, else 1.
-int previewChannels(const Spec& spec);
+int previewChannels(const Variant& variant);
 
-// The preview of `pixels` samples of outputChannels(spec) values each.
-std::vector<float> previewPixels(const Spec& spec, std::span<const float> samples);
+// The preview of `pixels` samples of outputChannels(variant) values each.
+std::vector<float> previewPixels(const Variant& variant, std::span<const float> samples);
 
 // How steep the bump of a derivative preview looks (k above).
 inline constexpr double kBumpStrength = 0.35;

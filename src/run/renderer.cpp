@@ -18,25 +18,28 @@ double millisecondsSince(Clock::time_point start) {
 }
 
 std::uint32_t groupsFor(std::uint32_t items, int localSize) {
-  return (items + static_cast<std::uint32_t>(localSize) - 1) / static_cast<std::uint32_t>(localSize);
+  return (items + static_cast<std::uint32_t>(localSize) - 1) /
+         static_cast<std::uint32_t>(localSize);
 }
 
 }  // namespace
 
-int rowStride(int width) { return (width + kColumnsPerInvocation - 1) / kColumnsPerInvocation * kColumnsPerInvocation; }
+int rowStride(int width) {
+  return (width + kColumnsPerInvocation - 1) / kColumnsPerInvocation * kColumnsPerInvocation;
+}
 
 int bandRows(int width, int height, int channels) {
-  const std::size_t rows = Renderer::kMaxBandValues /
-                           (static_cast<std::size_t>(std::max(rowStride(width), 1)) *
-                            static_cast<std::size_t>(std::max(channels, 1)));
+  const std::size_t rows =
+      Renderer::kMaxBandValues / (static_cast<std::size_t>(std::max(rowStride(width), 1)) *
+                                  static_cast<std::size_t>(std::max(channels, 1)));
   return static_cast<int>(std::clamp<std::size_t>(rows, 1, static_cast<std::size_t>(height)));
 }
 
-Result<Renderer> Renderer::create(const vk::Context& context, const Spec& spec,
+Result<Renderer> Renderer::create(const vk::Context& context, const Variant& variant,
                                   const CompileOptions& options, const SplitOptions& split,
                                   std::unique_ptr<LookupTextures> lookups) {
   auto start = Clock::now();
-  auto glsl = generateGlsl(spec, glslOptionsFor(ShaderForm::shader, split));
+  auto glsl = generateGlsl(variant, glslOptionsFor(ShaderForm::shader, split));
   if (!glsl) return glsl.error();
   const double generateMs = millisecondsSince(start);
 
@@ -46,41 +49,43 @@ Result<Renderer> Renderer::create(const vk::Context& context, const Spec& spec,
   const double compileMs = millisecondsSince(start);
 
   double bakeMs = 0;
-  if (!lookups && spec.split != Split::compute) {
-    auto baked = LookupTextures::create(context, spec, split);
+  if (!lookups && variant.split != Split::compute) {
+    auto baked = LookupTextures::create(context, variant, split);
     if (!baked) return baked.error();
     bakeMs = (*baked)->bakeMs();
     lookups = std::move(*baked);
   }
-  auto out = createFromSpirv(context, *spirv, spec, std::move(lookups));
+  auto out = createFromSpirv(context, *spirv, variant, std::move(lookups));
   if (!out) return out.error();
   out->timings_.bakeMs = bakeMs;
-  out->spec_ = spec;
+  out->spec_ = variant;
   out->timings_.generateMs = generateMs;
   out->timings_.compileMs = compileMs;
   return out;
 }
 
 Result<Renderer> Renderer::createFromSpirv(const vk::Context& context, const SpirvModule& spirv,
-                                           const Spec& spec,
+                                           const Variant& variant,
                                            std::unique_ptr<LookupTextures> lookups) {
   Renderer out;
   out.context_ = &context;
-  out.spec_ = spec;
-  out.channels_ = outputChannels(spec.shaping, spec.dim);
+  out.spec_ = variant;
+  out.channels_ = outputChannels(variant.shaping, variant.dim);
   // Shaped variants (render_shaped.comp) compute one pixel per invocation.
-  out.columnsPerInvocation_ = isShaped(spec.shaping) ? 1 : kColumnsPerInvocation;
+  out.columnsPerInvocation_ = isShaped(variant.shaping) ? 1 : kColumnsPerInvocation;
   const auto start = Clock::now();
   std::vector<VkDescriptorType> bindings{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                                          VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
-  if (lookups) bindings.resize(bindings.size() + lookups->count(), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
+  if (lookups)
+    bindings.resize(bindings.size() + lookups->count(), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
   auto kernel = vk::ComputeKernel::create(context, spirv, bindings, sizeof(PlaneParams));
   if (!kernel) return kernel.error();
   out.kernel_ = std::make_unique<vk::ComputeKernel>(std::move(*kernel));
-  auto tables = createTablesBuffer(context, spec);
+  auto tables = createTablesBuffer(context, variant);
   if (!tables) return tables.error();
   out.tables_ = std::make_unique<vk::Buffer>(std::move(*tables));
-  out.kernel_->bindBuffer(static_cast<std::uint32_t>(tablesBinding(ShaderForm::shader)), *out.tables_);
+  out.kernel_->bindBuffer(static_cast<std::uint32_t>(tablesBinding(ShaderForm::shader)),
+                          *out.tables_);
   if (lookups) {
     lookups->bind(*out.kernel_, static_cast<std::uint32_t>(lookupBinding(GlslOptions{})));
     out.lookups_ = std::move(lookups);
@@ -112,7 +117,8 @@ Status Renderer::render(const PlaneParams& plane, int height, const BandSink& si
   const int rowsPerBand = bandRows(widthPixels, height, channels_);
   // Values of one row as the sink sees them, and as the shader lays them out
   // (plain noise pads rows to whole runs; shaped variants do not).
-  const std::size_t rowValues = static_cast<std::size_t>(plane.width) * static_cast<std::size_t>(channels_);
+  const std::size_t rowValues =
+      static_cast<std::size_t>(plane.width) * static_cast<std::size_t>(channels_);
   const std::size_t stride =
       columnsPerInvocation_ > 1 ? static_cast<std::size_t>(rowStride(widthPixels)) : rowValues;
   NG_TRY(ensureBuffer(static_cast<std::size_t>(rowsPerBand) * stride));
@@ -124,8 +130,9 @@ Status Renderer::render(const PlaneParams& plane, int height, const BandSink& si
     std::byte push[sizeof(PlaneParams)];
     std::memcpy(push, &params, sizeof params);
     const auto start = Clock::now();
-    auto timing = dispatcher_->run(*kernel_, groupsFor(params.width, kLocalSizeX * columnsPerInvocation_),
-                                   groupsFor(params.rows, kLocalSizeY), push);
+    auto timing =
+        dispatcher_->run(*kernel_, groupsFor(params.width, kLocalSizeX * columnsPerInvocation_),
+                         groupsFor(params.rows, kLocalSizeY), push);
     if (!timing) return timing.error();
     timings_.dispatchWallMs += millisecondsSince(start);
     timings_.gpuMs += timing->gpuNs * 1e-6;
@@ -140,7 +147,8 @@ Status Renderer::render(const PlaneParams& plane, int height, const BandSink& si
     // whole runs of kColumnsPerInvocation pixels).
     packed_.resize(count);
     for (std::size_t row = 0; row < static_cast<std::size_t>(rows); ++row) {
-      std::memcpy(packed_.data() + row * rowValues, values + row * stride, rowValues * sizeof(float));
+      std::memcpy(packed_.data() + row * rowValues, values + row * stride,
+                  rowValues * sizeof(float));
     }
     NG_TRY(sink(y, rows, std::span<const float>(packed_)));
   }

@@ -11,8 +11,8 @@
 #include "compile/compile.h"
 #include "run/lookup_textures.h"
 #include "run/plane.h"
-#include "spec/spec.h"
 #include "util/result.h"
+#include "variant/variant.h"
 #include "vk/compute.h"
 #include "vk/context.h"
 
@@ -23,12 +23,12 @@ namespace noisegen {
 using BandSink = std::function<Status(int y, int rows, std::span<const float> values)>;
 
 struct RenderTimings {
-  double generateMs = 0;  // template assembly
-  double compileMs = 0;   // glslang (and SPIRV-Tools with -O)
-  double pipelineMs = 0;  // shader module and pipeline creation
-  double gpuMs = 0;       // sum of dispatch timestamps
+  double generateMs = 0;      // template assembly
+  double compileMs = 0;       // glslang (and SPIRV-Tools with -O)
+  double pipelineMs = 0;      // shader module and pipeline creation
+  double gpuMs = 0;           // sum of dispatch timestamps
   double dispatchWallMs = 0;  // submit to fence, summed over bands
-  double bakeMs = 0;  // lookup textures of a texture-based split (bake + upload)
+  double bakeMs = 0;          // lookup textures of a texture-based split (bake + upload)
 };
 
 class Renderer {
@@ -39,16 +39,16 @@ class Renderer {
   // Texture-based splits (docs/splits.md) read lookup textures: `lookups`
   // when given (e.g. read back from `noisegen bake`'s EXR), else baked here
   // on Vulkan with `split`.
-  static Result<Renderer> create(const vk::Context& context, const Spec& spec,
+  static Result<Renderer> create(const vk::Context& context, const Variant& variant,
                                  const CompileOptions& options = {}, const SplitOptions& split = {},
                                  std::unique_ptr<LookupTextures> lookups = nullptr);
 
   // A compiled compute shader with render.comp's interface (push constants
   // NgRenderParams, output buffer at binding 0, tables at binding 1 if it
   // reads them), e.g. a user's function wrapped by `bench --custom`. Only
-  // spec.dim (the plane's dimensions and the tables) is read from `spec`.
+  // variant.dim (the plane's dimensions and the tables) is read from `variant`.
   static Result<Renderer> createFromSpirv(const vk::Context& context, const SpirvModule& spirv,
-                                          const Spec& spec,
+                                          const Variant& variant,
                                           std::unique_ptr<LookupTextures> lookups = nullptr);
 
   Status render(const Plane& plane, const BandSink& sink);
@@ -60,8 +60,8 @@ class Renderer {
 
   // Timings of creation plus every render so far.
   const RenderTimings& timings() const { return timings_; }
-  const Spec& spec() const { return spec_; }
-  // Values per pixel: outputChannels(spec.shaping, spec.dim).
+  const Variant& variant() const { return spec_; }
+  // Values per pixel: outputChannels(variant.shaping, variant.dim).
   int channels() const { return channels_; }
 
  private:
@@ -69,7 +69,7 @@ class Renderer {
   Status ensureBuffer(std::size_t values);
 
   const vk::Context* context_ = nullptr;
-  Spec spec_;
+  Variant spec_;
   int channels_ = 1;
   int columnsPerInvocation_ = 1;  // kColumnsPerInvocation for render.comp's runs
   std::unique_ptr<vk::ComputeKernel> kernel_;

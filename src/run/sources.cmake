@@ -8,4 +8,4 @@ target_sources(noisegen_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/lookup_textures.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bake.cpp
   ${CMAKE_CURRENT_LIST_DIR}/preview.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/using_figure.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/shaping_figure.cpp)

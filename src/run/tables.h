@@ -4,8 +4,8 @@
 
 #include <cstdint>
 
-#include "spec/spec.h"
 #include "util/result.h"
+#include "variant/variant.h"
 #include "vk/buffer.h"
 #include "vk/context.h"
 
@@ -13,14 +13,14 @@ namespace noisegen {
 
 // std140 layout of NgTables.
 struct GpuTables {
-  std::uint32_t perm[256];    // uvec4 perm[64]
-  float sphere[256][4];       // vec4 sphere[256]
+  std::uint32_t perm[256];  // uvec4 perm[64]
+  float sphere[256][4];     // vec4 sphere[256]
 };
 static_assert(sizeof(GpuTables) == 1024 + 4096);
 
-GpuTables makeTables(const Spec& spec);
+GpuTables makeTables(const Variant& variant);
 
-// A uniform buffer holding makeTables(spec).
-Result<vk::Buffer> createTablesBuffer(const vk::Context& context, const Spec& spec);
+// A uniform buffer holding makeTables(variant).
+Result<vk::Buffer> createTablesBuffer(const vk::Context& context, const Variant& variant);
 
 }  // namespace noisegen

@@ -23,8 +23,8 @@ inline Error runtimeError(std::string message) { return {ErrorKind::runtime, std
 template <typename T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : state_(std::move(value)) {}        // NOLINT: implicit by design
-  Result(Error error) : state_(std::move(error)) {}    // NOLINT: implicit by design
+  Result(T value) : state_(std::move(value)) {}      // NOLINT: implicit by design
+  Result(Error error) : state_(std::move(error)) {}  // NOLINT: implicit by design
 
   bool ok() const { return state_.index() == 0; }
   explicit operator bool() const { return ok(); }
@@ -55,9 +55,9 @@ inline Status okStatus() { return Ok{}; }
 // call wrapped in NG_TRY) without shadowing.
 #define NG_TRY_CONCAT_INNER(a, b) a##b
 #define NG_TRY_CONCAT(a, b) NG_TRY_CONCAT_INNER(a, b)
-#define NG_TRY_IMPL(expr, name)               \
-  do {                                        \
-    auto name = (expr);                       \
-    if (!name) return name.error();           \
+#define NG_TRY_IMPL(expr, name)     \
+  do {                              \
+    auto name = (expr);             \
+    if (!name) return name.error(); \
   } while (0)
 #define NG_TRY(expr) NG_TRY_IMPL(expr, NG_TRY_CONCAT(ng_try_result_, __COUNTER__))

@@ -7,7 +7,7 @@
 namespace noisegen::vk {
 
 Result<Buffer> Buffer::create(const Context& context, VkDeviceSize size, std::string_view label,
-                             VkBufferUsageFlags usage) {
+                              VkBufferUsageFlags usage) {
   const VkDevice device = context.device();
   const std::string object = std::string(label) + ", " + std::to_string(size) + " bytes";
   Buffer out;

@@ -19,9 +19,9 @@ Error callError(std::string_view call, VkResult result, std::string_view object)
 }  // namespace noisegen::vk
 
 // Returns the error from the enclosing function when the call fails.
-#define NG_VK_CHECK(call, object)                                          \
-  do {                                                                     \
-    const VkResult ng_vk_result_ = (call);                                 \
-    if (ng_vk_result_ != VK_SUCCESS)                                       \
-      return ::noisegen::vk::callError(#call, ng_vk_result_, (object));    \
+#define NG_VK_CHECK(call, object)                                       \
+  do {                                                                  \
+    const VkResult ng_vk_result_ = (call);                              \
+    if (ng_vk_result_ != VK_SUCCESS)                                    \
+      return ::noisegen::vk::callError(#call, ng_vk_result_, (object)); \
   } while (0)

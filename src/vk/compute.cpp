@@ -34,8 +34,10 @@ Result<ComputeKernel> ComputeKernel::create(const Context& context, const SpirvM
   setInfo.bindingCount = count;
   setInfo.pBindings = bindings.data();
   VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
-  NG_VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout), "descriptor set layout");
-  out.setLayout_ = DeviceHandle<VkDescriptorSetLayout>(device, setLayout, vkDestroyDescriptorSetLayout);
+  NG_VK_CHECK(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout),
+              "descriptor set layout");
+  out.setLayout_ =
+      DeviceHandle<VkDescriptorSetLayout>(device, setLayout, vkDestroyDescriptorSetLayout);
 
   VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes};
   VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -44,8 +46,10 @@ Result<ComputeKernel> ComputeKernel::create(const Context& context, const SpirvM
   layoutInfo.pushConstantRangeCount = pushConstantBytes > 0 ? 1 : 0;
   layoutInfo.pPushConstantRanges = &range;
   VkPipelineLayout pipelineLayout = VK_NULL_HANDLE;
-  NG_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &pipelineLayout), "pipeline layout");
-  out.pipelineLayout_ = DeviceHandle<VkPipelineLayout>(device, pipelineLayout, vkDestroyPipelineLayout);
+  NG_VK_CHECK(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &pipelineLayout),
+              "pipeline layout");
+  out.pipelineLayout_ =
+      DeviceHandle<VkPipelineLayout>(device, pipelineLayout, vkDestroyPipelineLayout);
 
   VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   pipelineInfo.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
@@ -54,8 +58,9 @@ Result<ComputeKernel> ComputeKernel::create(const Context& context, const SpirvM
   pipelineInfo.stage.pName = "main";
   pipelineInfo.layout = pipelineLayout;
   VkPipeline pipeline = VK_NULL_HANDLE;
-  NG_VK_CHECK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline),
-              "noise compute pipeline");
+  NG_VK_CHECK(
+      vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &pipelineInfo, nullptr, &pipeline),
+      "noise compute pipeline");
   out.pipeline_ = DeviceHandle<VkPipeline>(device, pipeline, vkDestroyPipeline);
 
   VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};

@@ -41,8 +41,9 @@ bool layerAvailable(const char* name) {
   if (vkEnumerateInstanceLayerProperties(&count, nullptr) != VK_SUCCESS) return false;
   std::vector<VkLayerProperties> layers(count);
   if (vkEnumerateInstanceLayerProperties(&count, layers.data()) != VK_SUCCESS) return false;
-  return std::any_of(layers.begin(), layers.end(),
-                     [&](const VkLayerProperties& layer) { return std::strcmp(layer.layerName, name) == 0; });
+  return std::any_of(layers.begin(), layers.end(), [&](const VkLayerProperties& layer) {
+    return std::strcmp(layer.layerName, name) == 0;
+  });
 }
 
 bool validationRequested(const ContextOptions& options) {
@@ -115,8 +116,9 @@ Result<int> chooseDevice(const std::vector<DeviceInfo>& infos, const std::string
     }
     return 0;
   }
-  const bool isIndex = std::all_of(choice.begin(), choice.end(),
-                                   [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+  const bool isIndex = std::all_of(choice.begin(), choice.end(), [](char c) {
+    return std::isdigit(static_cast<unsigned char>(c));
+  });
   if (isIndex) {
     const long index = choice.size() > 6 ? -1 : std::strtol(choice.c_str(), nullptr, 10);
     if (index < 0 || index >= static_cast<long>(infos.size())) {
@@ -128,8 +130,8 @@ Result<int> chooseDevice(const std::vector<DeviceInfo>& infos, const std::string
   for (const DeviceInfo& info : infos) {
     if (lower(info.name).find(lower(choice)) != std::string::npos) return info.index;
   }
-  return usageError("--device '" + choice + "': no device name contains it (devices: " +
-                    deviceList(infos) + ")");
+  return usageError("--device '" + choice +
+                    "': no device name contains it (devices: " + deviceList(infos) + ")");
 }
 
 Result<std::uint32_t> computeQueueFamily(VkPhysicalDevice device, bool& hasTimestamps) {
@@ -191,7 +193,8 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   if (validation) {
     context->validation_ = std::make_unique<Validation>();
     context->validation_->instance = vkInstance;
-    VkDebugUtilsMessengerCreateInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    VkDebugUtilsMessengerCreateInfoEXT info{
+        VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
     info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
                            VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
     info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
@@ -209,7 +212,8 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   auto devices = physicalDevices(vkInstance);
   if (!devices) return devices.error();
   std::vector<DeviceInfo> infos;
-  for (std::size_t i = 0; i < devices->size(); ++i) infos.push_back(describe((*devices)[i], int(i)));
+  for (std::size_t i = 0; i < devices->size(); ++i)
+    infos.push_back(describe((*devices)[i], int(i)));
   auto chosen = chooseDevice(infos, options.device);
   if (!chosen) return chosen.error();
   context->physical_ = (*devices)[static_cast<std::size_t>(*chosen)];
@@ -246,7 +250,8 @@ Result<std::uint32_t> Context::memoryType(std::uint32_t typeBits, VkMemoryProper
   vkGetPhysicalDeviceMemoryProperties(physical_, &memory);
   for (const VkMemoryPropertyFlags wanted : {required | preferred, required}) {
     for (std::uint32_t i = 0; i < memory.memoryTypeCount; ++i) {
-      if ((typeBits & (1u << i)) && (memory.memoryTypes[i].propertyFlags & wanted) == wanted) return i;
+      if ((typeBits & (1u << i)) && (memory.memoryTypes[i].propertyFlags & wanted) == wanted)
+        return i;
     }
   }
   return runtimeError("no Vulkan memory type is host-visible for this buffer");
@@ -258,7 +263,8 @@ Result<std::vector<DeviceInfo>> listDevices() {
   auto devices = physicalDevices(instance->get());
   if (!devices) return devices.error();
   std::vector<DeviceInfo> infos;
-  for (std::size_t i = 0; i < devices->size(); ++i) infos.push_back(describe((*devices)[i], int(i)));
+  for (std::size_t i = 0; i < devices->size(); ++i)
+    infos.push_back(describe((*devices)[i], int(i)));
   return infos;
 }
 

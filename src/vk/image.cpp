@@ -31,7 +31,8 @@ Status checkSampledFormat(const Context& context, VkFormat format, bool linear,
   VkFormatProperties properties;
   vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), format, &properties);
   const VkFormatFeatureFlags features = properties.optimalTilingFeatures;
-  VkFormatFeatureFlags needed = VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_TRANSFER_DST_BIT;
+  VkFormatFeatureFlags needed =
+      VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_TRANSFER_DST_BIT;
   if (linear) needed |= VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
   if ((features & needed) != needed) {
     return runtimeError("device '" + context.info().name + "' cannot sample " + formatName(format) +
@@ -69,7 +70,8 @@ Result<SampledImage> SampledImage::create(const Context& context, std::uint32_t 
 
   VkMemoryRequirements requirements;
   vkGetImageMemoryRequirements(device, image, &requirements);
-  auto type = context.memoryType(requirements.memoryTypeBits, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  auto type =
+      context.memoryType(requirements.memoryTypeBits, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   if (!type) return type.error();
   VkMemoryAllocateInfo allocate{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   allocate.allocationSize = requirements.size;
@@ -140,16 +142,17 @@ Status SampledImage::upload(const Context& context, const Buffer& source, std::u
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageOffset = {0, static_cast<std::int32_t>(firstRow), 0};
   region.imageExtent = {width_, rows, 1};
-  vkCmdCopyBufferToImage(commands, source.handle(), image_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                         1, &region);
+  vkCmdCopyBufferToImage(commands, source.handle(), image_.get(),
+                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
 
   VkImageMemoryBarrier toShader = toTransfer;
   toShader.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
   toShader.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
   toShader.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
   toShader.newLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-  vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                       0, 0, nullptr, 0, nullptr, 1, &toShader);
+  vkCmdPipelineBarrier(commands, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 0, nullptr, 1,
+                       &toShader);
   NG_VK_CHECK(vkEndCommandBuffer(commands), "upload command buffer");
 
   VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
@@ -174,7 +177,8 @@ Result<Sampler> Sampler::create(const Context& context, VkFilter filter,
   info.maxLod = 0.0f;
   info.unnormalizedCoordinates = VK_FALSE;
   VkSampler sampler = VK_NULL_HANDLE;
-  NG_VK_CHECK(vkCreateSampler(context.device(), &info, nullptr, &sampler), "lookup texture sampler");
+  NG_VK_CHECK(vkCreateSampler(context.device(), &info, nullptr, &sampler),
+              "lookup texture sampler");
   Sampler out;
   out.sampler_ = DeviceHandle<VkSampler>(context.device(), sampler, vkDestroySampler);
   return out;

@@ -1,4 +1,4 @@
-// Evaluate, shaped variants (docs/using.md): NG_CHANNELS values per point of
+// Evaluate, shaped variants (docs/shaping.md): NG_CHANNELS values per point of
 // an input buffer (fractal, pattern colour, derivatives), as eval.comp. Each point arrives
 // split on the CPU (in double precision) into its integer lattice cell and its
 // float fraction, so the hash is exact at any coordinate.

@@ -1,4 +1,4 @@
-// Library form, shaped variants (docs/using.md): the public entry points.
+// Library form, shaped variants (docs/shaping.md): the public entry points.
 //   float NG_ENTRY(vecN p)                       the fractal stage's value at p
 //                                                (noise, fBm, turbulence, ridged)
 //   float NG_ENTRY_CELL(ivecN cell, vecN frac)   the same at cell + frac

@@ -1,4 +1,4 @@
-// Render, shaped variants (docs/using.md): NG_CHANNELS values per pixel of a
+// Render, shaped variants (docs/shaping.md): NG_CHANNELS values per pixel of a
 // W x H plane through nD space (fractal, pattern colour, derivatives). The
 // plane arithmetic is render.comp's, so both sample the same points.
 // Pixel (i, j) samples origin + i * stepX + j * stepY. The origin arrives

@@ -10,8 +10,8 @@ namespace {
 using BakeTest = CliTest;
 
 TEST_F(BakeTest, WritesTheExrAndItsSidecar) {
-  const auto r = run({"bake", "--spec", "d4-corner-mod61-quintic-factorized", "--texels-per-unit", "2",
-                      "--texture-format", "float16", "-o", "lut.exr"});
+  const auto r = run({"bake", "--spec", "d4-corner-mod61-quintic-factorized", "--texels-per-unit",
+                      "2", "--texture-format", "float16", "-o", "lut.exr"});
   ASSERT_EQ(r.exitStatus, 0) << describe(r);
   EXPECT_EQ(workEntries(), (std::vector<std::string>{"lut.exr", "lut.json"}));
   const std::string exr = read("lut.exr");
@@ -41,30 +41,32 @@ TEST_F(BakeTest, TableSplitWritesOnePartPerTable) {
   EXPECT_EQ(json["textures"][0]["height"], 256);
   EXPECT_EQ(json["textures"][1]["name"], "permgrad");
   EXPECT_EQ(json["textures"][1]["sampler"]["mag_filter"], "nearest");
-  const auto fromFile = run({"render", "--preset", "improved", "--split", "table", "--lookup", "perm.exr",
-                             "--size", "32x16", "-o", "a.npy"});
+  const auto fromFile = run({"render", "--preset", "improved", "--split", "table", "--lookup",
+                             "perm.exr", "--size", "32x16", "-o", "a.npy"});
   ASSERT_EQ(fromFile.exitStatus, 0) << describe(fromFile);
   const auto compute = run({"render", "--preset", "improved", "--size", "32x16", "-o", "b.npy"});
   ASSERT_EQ(compute.exitStatus, 0) << describe(compute);
   EXPECT_EQ(read("a.npy"), read("b.npy"));  // table equals compute exactly
 
   // The plain layout's file carries its layout: render reads it from there.
-  ASSERT_EQ(run({"bake", "--preset", "improved", "--split", "table", "--table-layout", "plain", "-o", "plain.exr"})
+  ASSERT_EQ(run({"bake", "--preset", "improved", "--split", "table", "--table-layout", "plain",
+                 "-o", "plain.exr"})
                 .exitStatus,
             0);
   EXPECT_EQ(nlohmann::json::parse(read("plain.json"))["textures"][0]["name"], "perm");
-  const auto fromPlain = run({"render", "--preset", "improved", "--split", "table", "--lookup", "plain.exr",
-                              "--size", "32x16", "-o", "c.npy"});
+  const auto fromPlain = run({"render", "--preset", "improved", "--split", "table", "--lookup",
+                              "plain.exr", "--size", "32x16", "-o", "c.npy"});
   ASSERT_EQ(fromPlain.exitStatus, 0) << describe(fromPlain);
   EXPECT_EQ(read("c.npy"), read("b.npy"));
 }
 
 TEST_F(BakeTest, RenderFromTheBakedFileEqualsRenderThatBakes) {
   ASSERT_EQ(run({"bake", "--split", "texture", "--dim", "2", "-o", "t.exr"}).exitStatus, 0);
-  const auto fromFile = run({"render", "--split", "texture", "--dim", "2", "--lookup", "t.exr", "--size",
-                             "64x32", "-o", "a.npy"});
+  const auto fromFile = run({"render", "--split", "texture", "--dim", "2", "--lookup", "t.exr",
+                             "--size", "64x32", "-o", "a.npy"});
   ASSERT_EQ(fromFile.exitStatus, 0) << describe(fromFile);
-  const auto baked = run({"render", "--split", "texture", "--dim", "2", "--size", "64x32", "-o", "b.npy"});
+  const auto baked =
+      run({"render", "--split", "texture", "--dim", "2", "--size", "64x32", "-o", "b.npy"});
   ASSERT_EQ(baked.exitStatus, 0) << describe(baked);
   EXPECT_EQ(read("a.npy"), read("b.npy"));
 }
@@ -72,17 +74,20 @@ TEST_F(BakeTest, RenderFromTheBakedFileEqualsRenderThatBakes) {
 TEST_F(BakeTest, EvalAndEmitTakeTheSplitOptions) {
   const std::string points = "0.3 1.7 2.2\n-5.5 3.25 9.9\n";
   const auto exact = run({"eval", "--dim", "3"}, points);
-  const auto factorized = run({"eval", "--dim", "3", "--split", "factorized", "--texels-per-unit", "16"}, points);
+  const auto factorized =
+      run({"eval", "--dim", "3", "--split", "factorized", "--texels-per-unit", "16"}, points);
   ASSERT_EQ(exact.exitStatus, 0) << describe(exact);
   ASSERT_EQ(factorized.exitStatus, 0) << describe(factorized);
   const auto a = splitLines(exact.out);
   const auto b = splitLines(factorized.out);
   ASSERT_EQ(a.size(), 2u);
   ASSERT_EQ(b.size(), 2u);
-  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(std::stod(a[i]), std::stod(b[i]), 4.0 / 256.0);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    EXPECT_NEAR(std::stod(a[i]), std::stod(b[i]), 4.0 / 256.0);
   EXPECT_NE(a, b);  // it does read the texture
 
-  const auto plain = run({"emit", "--preset", "improved", "--split", "table", "--table-layout", "plain", "-o", "-"});
+  const auto plain = run(
+      {"emit", "--preset", "improved", "--split", "table", "--table-layout", "plain", "-o", "-"});
   ASSERT_EQ(plain.exitStatus, 0) << describe(plain);
   EXPECT_TRUE(contains(plain.out, "#define NG_TABLE_GEMS 0"));
   EXPECT_TRUE(contains(plain.out, "--table-layout plain"));  // the command that reproduces it
@@ -115,7 +120,8 @@ TEST_P(BakeBadUsage, ExitsTwoWithOneLineAndWritesNothing) {
 
 const std::vector<std::string> kFactorized{"bake", "--split", "factorized", "-o", "lut.exr"};
 
-std::vector<std::string> with(std::vector<std::string> base, const std::vector<std::string>& extra) {
+std::vector<std::string> with(std::vector<std::string> base,
+                              const std::vector<std::string>& extra) {
   base.insert(base.end(), extra.begin(), extra.end());
   return base;
 }
@@ -124,41 +130,80 @@ INSTANTIATE_TEST_SUITE_P(
     Options, BakeBadUsage,
     testing::Values(
         BadBake{"compute_split", {"bake", "-o", "lut.exr"}, {"--split", "compute"}, {}},
-        BadBake{"density_0", with(kFactorized, {"--texels-per-unit", "0"}), {"--texels-per-unit", "1 to 32"}, {}},
-        BadBake{"density_33", with(kFactorized, {"--texels-per-unit", "33"}), {"--texels-per-unit", "1 to 32"}, {}},
-        BadBake{"density_text", with(kFactorized, {"--texels-per-unit", "many"}), {"--texels-per-unit"}, {}},
+        BadBake{"density_0",
+                with(kFactorized, {"--texels-per-unit", "0"}),
+                {"--texels-per-unit", "1 to 32"},
+                {}},
+        BadBake{"density_33",
+                with(kFactorized, {"--texels-per-unit", "33"}),
+                {"--texels-per-unit", "1 to 32"},
+                {}},
+        BadBake{"density_text",
+                with(kFactorized, {"--texels-per-unit", "many"}),
+                {"--texels-per-unit"},
+                {}},
         BadBake{"density_over_memory",
-                {"bake", "--spec", "d4-corner-mod289-quintic-factorized", "--texels-per-unit", "32", "-o", "l.exr"},
-                {"--texels-per-unit", "MiB limit"}, {}},
-        BadBake{"format_nope", with(kFactorized, {"--texture-format", "rgb8"}), {"--texture-format", "float16"}, {}},
+                {"bake", "--spec", "d4-corner-mod289-quintic-factorized", "--texels-per-unit", "32",
+                 "-o", "l.exr"},
+                {"--texels-per-unit", "MiB limit"},
+                {}},
+        BadBake{"format_nope",
+                with(kFactorized, {"--texture-format", "rgb8"}),
+                {"--texture-format", "float16"},
+                {}},
         BadBake{"table_layout_nope",
-                {"bake", "--preset", "improved", "--split", "table", "--table-layout", "fancy", "-o", "l.exr"},
-                {"--table-layout", "gems, plain"}, {}},
-        BadBake{"table_mod61", {"bake", "--split", "table", "-o", "l.exr"}, {"--split", "perm"}, {}},
+                {"bake", "--preset", "improved", "--split", "table", "--table-layout", "fancy",
+                 "-o", "l.exr"},
+                {"--table-layout", "gems, plain"},
+                {}},
+        BadBake{
+            "table_mod61", {"bake", "--split", "table", "-o", "l.exr"}, {"--split", "perm"}, {}},
         BadBake{"factorized_pcg", with(kFactorized, {"--hash", "pcg"}), {"--split", "nested"}, {}},
-        BadBake{"factorized_perm", with(kFactorized, {"--hash", "perm"}), {"--split", "nested"}, {}},
+        BadBake{
+            "factorized_perm", with(kFactorized, {"--hash", "perm"}), {"--split", "nested"}, {}},
         BadBake{"factorized_2d", with(kFactorized, {"--dim", "2"}), {"--split", "dim 3 and 4"}, {}},
-        BadBake{"texture_pcg", {"bake", "--split", "texture", "--dim", "2", "--hash", "pcg", "-o", "l.exr"},
-                {"--split", "period"}, {}},
-        BadBake{"output_png", {"bake", "--split", "factorized", "-o", "lut.png"}, {"-o", ".exr"}, {}},
-        BadBake{"output_missing_folder", {"bake", "--split", "factorized", "-o", "nope/lut.exr"}, {"-o", "nope"}, {}},
+        BadBake{"texture_pcg",
+                {"bake", "--split", "texture", "--dim", "2", "--hash", "pcg", "-o", "l.exr"},
+                {"--split", "period"},
+                {}},
+        BadBake{
+            "output_png", {"bake", "--split", "factorized", "-o", "lut.png"}, {"-o", ".exr"}, {}},
+        BadBake{"output_missing_folder",
+                {"bake", "--split", "factorized", "-o", "nope/lut.exr"},
+                {"-o", "nope"},
+                {}},
         BadBake{"output_missing", {"bake", "--split", "factorized"}, {"--output"}, {}},
-        BadBake{"eval_density_0", {"eval", "--split", "factorized", "--texels-per-unit", "0"},
-                {"--texels-per-unit"}, {}},
+        BadBake{"eval_density_0",
+                {"eval", "--split", "factorized", "--texels-per-unit", "0"},
+                {"--texels-per-unit"},
+                {}},
         BadBake{"emit_table_layout_nope",
-                {"emit", "--preset", "improved", "--split", "table", "--table-layout", "x", "-o", "a.spv"},
-                {"--table-layout"}, {}},
-        BadBake{"render_density_0", {"render", "--split", "factorized", "--texels-per-unit", "0", "-o", "a.npy"},
-                {"--texels-per-unit"}, {}},
-        BadBake{"render_format_nope", {"render", "--split", "texture", "--dim", "1", "--texture-format", "x", "-o", "a.npy"},
-                {"--texture-format"}, {}},
-        BadBake{"render_lookup_missing", {"render", "--split", "factorized", "--lookup", "none.exr", "-o", "a.npy"},
-                {"--lookup", "none.exr"}, {}},
-        BadBake{"render_lookup_compute", {"render", "--lookup", "lut.exr", "-o", "a.npy"}, {"--lookup"},
+                {"emit", "--preset", "improved", "--split", "table", "--table-layout", "x", "-o",
+                 "a.spv"},
+                {"--table-layout"},
+                {}},
+        BadBake{"render_density_0",
+                {"render", "--split", "factorized", "--texels-per-unit", "0", "-o", "a.npy"},
+                {"--texels-per-unit"},
+                {}},
+        BadBake{
+            "render_format_nope",
+            {"render", "--split", "texture", "--dim", "1", "--texture-format", "x", "-o", "a.npy"},
+            {"--texture-format"},
+            {}},
+        BadBake{"render_lookup_missing",
+                {"render", "--split", "factorized", "--lookup", "none.exr", "-o", "a.npy"},
+                {"--lookup", "none.exr"},
+                {}},
+        BadBake{"render_lookup_compute",
+                {"render", "--lookup", "lut.exr", "-o", "a.npy"},
+                {"--lookup"},
                 kFactorized},
-        BadBake{"render_lookup_other_variant",
-                {"render", "--split", "factorized", "--dim", "4", "--lookup", "lut.exr", "-o", "a.npy"},
-                {"--lookup", "d3-corner-mod61-quintic-factorized"}, kFactorized}),
+        BadBake{
+            "render_lookup_other_variant",
+            {"render", "--split", "factorized", "--dim", "4", "--lookup", "lut.exr", "-o", "a.npy"},
+            {"--lookup", "d3-corner-mod61-quintic-factorized"},
+            kFactorized}),
     [](const testing::TestParamInfo<BadBake>& param) { return param.param.name; });
 
 }  // namespace

@@ -19,7 +19,7 @@ target_compile_definitions(bake_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:nois
 target_link_libraries(bake_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(bake_test noisegen)
 
-# The shaping options: --fractal, --pattern, --period, --derivatives, compare --using.
-noisegen_add_test(using_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/using_cli_test.cpp LABELS cli)
-target_compile_definitions(using_cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
-add_dependencies(using_cli_test noisegen)
+# The shaping options: --fractal, --pattern, --period, --derivatives, compare --shaping.
+noisegen_add_test(shaping_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/shaping_cli_test.cpp LABELS cli)
+target_compile_definitions(shaping_cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
+add_dependencies(shaping_cli_test noisegen)

@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 inline constexpr const char* kBinary = NOISEGEN_BINARY;
 inline constexpr const char* kErrorPrefix = "noisegen: error: ";
 inline const std::vector<std::string> kNoVulkan = {"VK_ICD_FILENAMES=/nonexistent.json",
-                                            "VK_DRIVER_FILES=/nonexistent.json"};
+                                                   "VK_DRIVER_FILES=/nonexistent.json"};
 inline const std::vector<std::string> kPresetNames = {"original", "improved", "corner", "modified"};
 
 inline std::vector<std::string> splitLines(const std::string& text) {
@@ -82,7 +82,8 @@ inline bool parseNpy(const std::string& bytes, Npy& npy) {
 
 inline std::uint32_t bigEndian32(const std::string& bytes, std::size_t at) {
   std::uint32_t value = 0;
-  for (std::size_t i = 0; i < 4; ++i) value = (value << 8) | static_cast<unsigned char>(bytes[at + i]);
+  for (std::size_t i = 0; i < 4; ++i)
+    value = (value << 8) | static_cast<unsigned char>(bytes[at + i]);
   return value;
 }
 
@@ -94,8 +95,8 @@ class CliTest : public testing::Test {
     for (char& c : name) {
       if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     }
-    root_ = fs::path(testing::TempDir()) /
-            ("noisegen_cli_" + name + "_" + std::to_string(::getpid()));
+    root_ =
+        fs::path(testing::TempDir()) / ("noisegen_cli_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(root_);
     fs::create_directories(work());
     fs::create_directories(root_ / "io");
@@ -143,7 +144,8 @@ class CliTest : public testing::Test {
   }
 
   // Renders one .npy and returns its values; fails the test on any error.
-  std::vector<float> renderNpy(std::vector<std::string> args, const std::string& name = "r.npy") const {
+  std::vector<float> renderNpy(std::vector<std::string> args,
+                               const std::string& name = "r.npy") const {
     args.insert(args.begin(), {"render", "-o", name});
     const ProcessResult r = run(args);
     EXPECT_EQ(r.exitStatus, 0) << describe(r);
@@ -159,7 +161,7 @@ class CliTest : public testing::Test {
       char* end = nullptr;
       values.push_back(std::strtod(line.c_str(), &end));
       EXPECT_TRUE(end != line.c_str() && *end == '\0') << "not a number: '" << line << "'\n"
-                                                      << describe(r);
+                                                       << describe(r);
     }
     return values;
   }

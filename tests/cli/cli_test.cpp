@@ -51,7 +51,8 @@ TEST_F(CliTest, UnknownSubcommandIsNamed) {
 // --- render ------------------------------------------------------------------
 
 TEST_F(CliTest, RenderWritesExrPngAndNpy) {
-  const ProcessResult r = run({"render", "-o", "a.exr", "-o", "a.png", "-o", "a.npy", "--size", "64x32"});
+  const ProcessResult r =
+      run({"render", "-o", "a.exr", "-o", "a.png", "-o", "a.npy", "--size", "64x32"});
   ASSERT_EQ(r.exitStatus, 0) << describe(r);
   EXPECT_EQ(r.err, "") << describe(r);
   EXPECT_TRUE(contains(r.out, "wrote a.exr")) << describe(r);
@@ -107,8 +108,8 @@ TEST_F(CliTest, WithoutTimingsPrintsNoTimings) {
 
 TEST_F(CliTest, RepeatedRenderIsByteIdentical) {
   for (const std::string n : {"1", "2"}) {
-    const ProcessResult r = run({"render", "-o", n + ".exr", "-o", n + ".png", "-o", n + ".npy",
-                                 "--size", "64x32"});
+    const ProcessResult r =
+        run({"render", "-o", n + ".exr", "-o", n + ".png", "-o", n + ".npy", "--size", "64x32"});
     ASSERT_EQ(r.exitStatus, 0) << describe(r);
   }
   for (const char* ext : {".exr", ".png", ".npy"}) {
@@ -150,7 +151,8 @@ TEST_F(CliTest, SizeOneByOne) {
   EXPECT_TRUE(contains(npy.header, "'shape': (1, 1)")) << npy.header;
 }
 
-class CliPreset : public CliTest, public testing::WithParamInterface<std::pair<std::string, std::string>> {};
+class CliPreset : public CliTest,
+                  public testing::WithParamInterface<std::pair<std::string, std::string>> {};
 
 TEST_P(CliPreset, RendersPreset) {
   const auto& [preset, canonical] = GetParam();
@@ -167,12 +169,15 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(std::pair<std::string, std::string>{"original", "d3-sphere-perm-cubic-compute"},
                     std::pair<std::string, std::string>{"improved", "d3-edge-perm-quintic-compute"},
                     std::pair<std::string, std::string>{"corner", "d3-corner-perm-quintic-compute"},
-                    std::pair<std::string, std::string>{"modified", "d3-corner-mod61-quintic-compute"}),
+                    std::pair<std::string, std::string>{"modified",
+                                                        "d3-corner-mod61-quintic-compute"}),
     [](const auto& param_info) { return param_info.param.first; });
 
 TEST_F(CliTest, PresetsRenderDifferentImages) {
-  const std::vector<float> original = renderNpy({"--size", "64x32", "--preset", "original"}, "o.npy");
-  const std::vector<float> improved = renderNpy({"--size", "64x32", "--preset", "improved"}, "i.npy");
+  const std::vector<float> original =
+      renderNpy({"--size", "64x32", "--preset", "original"}, "o.npy");
+  const std::vector<float> improved =
+      renderNpy({"--size", "64x32", "--preset", "improved"}, "i.npy");
   EXPECT_EQ(original.size(), improved.size());
   EXPECT_NE(original, improved);
 }
@@ -181,7 +186,8 @@ class CliDim : public CliTest, public testing::WithParamInterface<int> {};
 
 TEST_P(CliDim, RendersDimension) {
   const int dim = GetParam();
-  const ProcessResult r = run({"render", "-o", "a.npy", "--size", "64x32", "--dim", std::to_string(dim)});
+  const ProcessResult r =
+      run({"render", "-o", "a.npy", "--size", "64x32", "--dim", std::to_string(dim)});
   ASSERT_EQ(r.exitStatus, 0) << describe(r);
   EXPECT_TRUE(contains(r.out, "d" + std::to_string(dim) + "-corner-mod61-quintic-compute"))
       << describe(r);
@@ -197,11 +203,13 @@ TEST_P(CliDim, RendersDimension) {
   EXPECT_TRUE(anyNonZero);
 }
 
-INSTANTIATE_TEST_SUITE_P(Dims, CliDim, testing::Values(1, 2, 3, 4),
-                         [](const auto& param_info) { return "d" + std::to_string(param_info.param); });
+INSTANTIATE_TEST_SUITE_P(Dims, CliDim, testing::Values(1, 2, 3, 4), [](const auto& param_info) {
+  return "d" + std::to_string(param_info.param);
+});
 
 TEST_F(CliTest, SpecSelectsVariant) {
-  const ProcessResult r = run({"render", "-o", "a.npy", "--size", "64x32", "--spec", "d2-edge-pcg-cubic-compute"});
+  const ProcessResult r =
+      run({"render", "-o", "a.npy", "--size", "64x32", "--spec", "d2-edge-pcg-cubic-compute"});
   ASSERT_EQ(r.exitStatus, 0) << describe(r);
   EXPECT_TRUE(contains(r.out, "d2-edge-pcg-cubic-compute")) << describe(r);
   Npy npy;
@@ -210,8 +218,9 @@ TEST_F(CliTest, SpecSelectsVariant) {
 }
 
 TEST_F(CliTest, AxisOptionsOverridePreset) {
-  const ProcessResult r = run({"render", "-o", "a.npy", "--size", "64x32", "--preset", "improved",
-                               "--dim", "2", "--gradient", "corner", "--hash", "mod289", "--fade", "cubic"});
+  const ProcessResult r =
+      run({"render", "-o", "a.npy", "--size", "64x32", "--preset", "improved", "--dim", "2",
+           "--gradient", "corner", "--hash", "mod289", "--fade", "cubic"});
   ASSERT_EQ(r.exitStatus, 0) << describe(r);
   EXPECT_TRUE(contains(r.out, "d2-corner-mod289-cubic-compute")) << describe(r);
 }
@@ -229,10 +238,10 @@ TEST_F(CliTest, SeedChangesImageAndName) {
 
 TEST_F(CliTest, SpecSeedSuffixEqualsSeedOption) {
   const std::vector<float> bySeed = renderNpy({"--size", "64x32", "--seed", "7"}, "a.npy");
-  const std::vector<float> bySpec =
+  const std::vector<float> byVariant =
       renderNpy({"--size", "64x32", "--spec", "d3-corner-mod61-quintic-compute-s7"}, "b.npy");
   EXPECT_FALSE(bySeed.empty());
-  EXPECT_EQ(bySeed, bySpec);
+  EXPECT_EQ(bySeed, byVariant);
 }
 
 TEST_F(CliTest, LargestSeedIsAccepted) {
@@ -245,8 +254,8 @@ class CliLatticeRender : public CliTest, public testing::WithParamInterface<std:
 
 // Scale 1 puts every pixel on a lattice point, where every variant is 0.
 TEST_P(CliLatticeRender, IntegerPixelsAreZero) {
-  const std::vector<float> values =
-      renderNpy({"--size", "16x8", "--dim", "2", "--scale", "1", "--origin", "3,-5", "--preset", GetParam()});
+  const std::vector<float> values = renderNpy(
+      {"--size", "16x8", "--dim", "2", "--scale", "1", "--origin", "3,-5", "--preset", GetParam()});
   ASSERT_EQ(values.size(), 16u * 8u);
   for (float v : values) EXPECT_EQ(v, 0.0f);
 }
@@ -257,8 +266,10 @@ INSTANTIATE_TEST_SUITE_P(Presets, CliLatticeRender, testing::ValuesIn(kPresetNam
 // Pixel (i, j) lies at origin + scale * (i, j): moving the origin one cell
 // along x moves the image 1 / scale pixels to the left, exactly.
 TEST_F(CliTest, OriginShiftsImage) {
-  const std::vector<float> a = renderNpy({"--size", "64x32", "--dim", "2", "--scale", "0.25", "--origin", "0,0"}, "a.npy");
-  const std::vector<float> b = renderNpy({"--size", "64x32", "--dim", "2", "--scale", "0.25", "--origin", "1,0"}, "b.npy");
+  const std::vector<float> a =
+      renderNpy({"--size", "64x32", "--dim", "2", "--scale", "0.25", "--origin", "0,0"}, "a.npy");
+  const std::vector<float> b =
+      renderNpy({"--size", "64x32", "--dim", "2", "--scale", "0.25", "--origin", "1,0"}, "b.npy");
   ASSERT_EQ(a.size(), 64u * 32u);
   ASSERT_EQ(b.size(), 64u * 32u);
   for (std::size_t y = 0; y < 32; ++y) {
@@ -272,8 +283,10 @@ TEST_F(CliTest, OriginShiftsImage) {
 // Halving the scale doubles the image: pixel (2i, 2j) at scale s/2 is pixel
 // (i, j) at scale s.
 TEST_F(CliTest, ScaleZoomsImage) {
-  const std::vector<float> coarse = renderNpy({"--size", "32x16", "--dim", "2", "--scale", "0.25", "--origin", "0,0"}, "c.npy");
-  const std::vector<float> fine = renderNpy({"--size", "64x32", "--dim", "2", "--scale", "0.125", "--origin", "0,0"}, "f.npy");
+  const std::vector<float> coarse =
+      renderNpy({"--size", "32x16", "--dim", "2", "--scale", "0.25", "--origin", "0,0"}, "c.npy");
+  const std::vector<float> fine =
+      renderNpy({"--size", "64x32", "--dim", "2", "--scale", "0.125", "--origin", "0,0"}, "f.npy");
   ASSERT_EQ(coarse.size(), 32u * 16u);
   ASSERT_EQ(fine.size(), 64u * 32u);
   for (std::size_t y = 0; y < 16; ++y) {
@@ -410,7 +423,8 @@ TEST_F(CliTest, OutputOntoDirectoryFails) {
 
 TEST_F(CliTest, FailedOutputKeepsEarlierExistingFile) {
   write("keep.png", "previous contents\n");
-  const ProcessResult r = run({"render", "-o", "keep.png", "-o", "missing_dir/x.exr", "--size", "64x32"});
+  const ProcessResult r =
+      run({"render", "-o", "keep.png", "-o", "missing_dir/x.exr", "--size", "64x32"});
   EXPECT_EQ(r.exitStatus, 2) << describe(r);
   expectOneErrorLine(r, {"-o", "missing_dir/x.exr"});
   EXPECT_EQ(read("keep.png"), "previous contents\n");
@@ -419,7 +433,8 @@ TEST_F(CliTest, FailedOutputKeepsEarlierExistingFile) {
 
 TEST_F(CliTest, FailedOutputKeepsLaterExistingFile) {
   write("keep.png", "previous contents\n");
-  const ProcessResult r = run({"render", "-o", "missing_dir/x.exr", "-o", "keep.png", "--size", "64x32"});
+  const ProcessResult r =
+      run({"render", "-o", "missing_dir/x.exr", "-o", "keep.png", "--size", "64x32"});
   EXPECT_EQ(r.exitStatus, 2) << describe(r);
   expectOneErrorLine(r, {"-o", "missing_dir/x.exr"});
   EXPECT_EQ(read("keep.png"), "previous contents\n");
@@ -458,8 +473,10 @@ TEST_F(CliTest, EvalCpuMatchesSecondPerlinReference) {
 }
 
 TEST_F(CliTest, EvalVulkanMatchesCpu) {
-  const ProcessResult cpu = run({"eval", "--preset", "improved", "--backend", "cpu"}, kPerlinPoints);
-  const ProcessResult gpu = run({"eval", "--preset", "improved", "--backend", "vulkan"}, kPerlinPoints);
+  const ProcessResult cpu =
+      run({"eval", "--preset", "improved", "--backend", "cpu"}, kPerlinPoints);
+  const ProcessResult gpu =
+      run({"eval", "--preset", "improved", "--backend", "vulkan"}, kPerlinPoints);
   ASSERT_EQ(cpu.exitStatus, 0) << describe(cpu);
   ASSERT_EQ(gpu.exitStatus, 0) << describe(gpu);
   const std::vector<double> a = parseValues(cpu);
@@ -471,15 +488,18 @@ TEST_F(CliTest, EvalVulkanMatchesCpu) {
 
 TEST_F(CliTest, EvalDefaultBackendIsVulkan) {
   const ProcessResult byDefault = run({"eval", "--preset", "improved"}, kPerlinPoints);
-  const ProcessResult vulkan = run({"eval", "--preset", "improved", "--backend", "vulkan"}, kPerlinPoints);
+  const ProcessResult vulkan =
+      run({"eval", "--preset", "improved", "--backend", "vulkan"}, kPerlinPoints);
   ASSERT_EQ(byDefault.exitStatus, 0) << describe(byDefault);
   EXPECT_EQ(byDefault.out, vulkan.out);
 }
 
 TEST_F(CliTest, EvalIgnoresCommentsAndBlankLines) {
-  const ProcessResult plain = run({"eval", "--preset", "improved", "--backend", "cpu"}, kPerlinPoints);
-  const ProcessResult commented = run({"eval", "--preset", "improved", "--backend", "cpu"},
-                                      "# Perlin's points\n\n0.3\t1.7  -2.2   # first\n \t \n3.14, 42, 7\n#\n");
+  const ProcessResult plain =
+      run({"eval", "--preset", "improved", "--backend", "cpu"}, kPerlinPoints);
+  const ProcessResult commented =
+      run({"eval", "--preset", "improved", "--backend", "cpu"},
+          "# Perlin's points\n\n0.3\t1.7  -2.2   # first\n \t \n3.14, 42, 7\n#\n");
   ASSERT_EQ(plain.exitStatus, 0) << describe(plain);
   ASSERT_EQ(commented.exitStatus, 0) << describe(commented);
   EXPECT_EQ(commented.out, plain.out);
@@ -516,20 +536,25 @@ TEST_P(CliEvalBadPoints, ExitsTwoAndPrintsNothing) {
 
 INSTANTIATE_TEST_SUITE_P(
     Points, CliEvalBadPoints,
-    testing::Values(BadPoints{"malformed_cpu", "cpu", "0.3 1.7 -2.2\n3.14 42 7\nfoo 1 2\n", {"line 3", "foo"}},
-                    BadPoints{"malformed_vulkan", "vulkan", "0.3 1.7 -2.2\n3.14 42 7\nfoo 1 2\n", {"line 3", "foo"}},
-                    BadPoints{"too_few", "cpu", "1 2\n", {"line 1"}},
-                    BadPoints{"too_many", "cpu", "0 0 0\n1 2 3 4\n", {"line 2"}},
-                    BadPoints{"nan", "cpu", "0.5 nan 0.5\n", {"line 1", "nan"}},
-                    BadPoints{"inf", "vulkan", "0.5 0.5 inf\n", {"line 1", "inf"}},
-                    BadPoints{"out_of_range", "cpu", "1e999 0 0\n", {"line 1"}}),
+    testing::Values(
+        BadPoints{"malformed_cpu", "cpu", "0.3 1.7 -2.2\n3.14 42 7\nfoo 1 2\n", {"line 3", "foo"}},
+        BadPoints{
+            "malformed_vulkan", "vulkan", "0.3 1.7 -2.2\n3.14 42 7\nfoo 1 2\n", {"line 3", "foo"}},
+        BadPoints{"too_few", "cpu", "1 2\n", {"line 1"}},
+        BadPoints{"too_many", "cpu", "0 0 0\n1 2 3 4\n", {"line 2"}},
+        BadPoints{"nan", "cpu", "0.5 nan 0.5\n", {"line 1", "nan"}},
+        BadPoints{"inf", "vulkan", "0.5 0.5 inf\n", {"line 1", "inf"}},
+        BadPoints{"out_of_range", "cpu", "1e999 0 0\n", {"line 1"}}),
     [](const auto& param_info) { return param_info.param.name; });
 
 TEST_F(CliTest, EvalReadsInputFile) {
   write("points.txt", kPerlinPoints);
-  const ProcessResult fromStdin = run({"eval", "--preset", "improved", "--backend", "cpu"}, kPerlinPoints);
-  const ProcessResult fromFile = run({"eval", "--preset", "improved", "--backend", "cpu", "--input", "points.txt"});
-  const ProcessResult shortOption = run({"eval", "--preset", "improved", "--backend", "cpu", "-i", "points.txt"});
+  const ProcessResult fromStdin =
+      run({"eval", "--preset", "improved", "--backend", "cpu"}, kPerlinPoints);
+  const ProcessResult fromFile =
+      run({"eval", "--preset", "improved", "--backend", "cpu", "--input", "points.txt"});
+  const ProcessResult shortOption =
+      run({"eval", "--preset", "improved", "--backend", "cpu", "-i", "points.txt"});
   ASSERT_EQ(fromFile.exitStatus, 0) << describe(fromFile);
   EXPECT_EQ(fromFile.out, fromStdin.out);
   EXPECT_EQ(shortOption.out, fromStdin.out);
@@ -564,7 +589,8 @@ TEST_F(CliTest, EvalDimensionOneAndFour) {
 // Corner gradients with a nested hash: noise_2(x, y) == noise_3(x, y, 0).
 TEST_F(CliTest, EvalSliceProperty) {
   const ProcessResult d2 = run({"eval", "--backend", "cpu", "--dim", "2"}, "0.3 0.7\n-2.6 5.1\n");
-  const ProcessResult d3 = run({"eval", "--backend", "cpu", "--dim", "3"}, "0.3 0.7 0\n-2.6 5.1 0\n");
+  const ProcessResult d3 =
+      run({"eval", "--backend", "cpu", "--dim", "3"}, "0.3 0.7 0\n-2.6 5.1 0\n");
   ASSERT_EQ(d2.exitStatus, 0) << describe(d2);
   ASSERT_EQ(d3.exitStatus, 0) << describe(d3);
   EXPECT_EQ(d2.out, d3.out);
@@ -578,9 +604,8 @@ TEST_F(CliTest, EvalSeedChangesValues) {
   EXPECT_NE(seed0.out, seed5.out);
 }
 
-class CliEvalLattice
-    : public CliTest,
-      public testing::WithParamInterface<std::tuple<std::string, std::string>> {};
+class CliEvalLattice : public CliTest,
+                       public testing::WithParamInterface<std::tuple<std::string, std::string>> {};
 
 TEST_P(CliEvalLattice, IntegerPointsAreExactlyZero) {
   const auto& [preset, backend] = GetParam();
@@ -592,10 +617,13 @@ TEST_P(CliEvalLattice, IntegerPointsAreExactlyZero) {
   for (double v : values) EXPECT_EQ(v, 0.0) << describe(r);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    PresetsAndBackends, CliEvalLattice,
-    testing::Combine(testing::ValuesIn(kPresetNames), testing::Values("cpu", "vulkan")),
-    [](const auto& param_info) { return std::get<0>(param_info.param) + "_" + std::get<1>(param_info.param); });
+INSTANTIATE_TEST_SUITE_P(PresetsAndBackends, CliEvalLattice,
+                         testing::Combine(testing::ValuesIn(kPresetNames),
+                                          testing::Values("cpu", "vulkan")),
+                         [](const auto& param_info) {
+                           return std::get<0>(param_info.param) + "_" +
+                                  std::get<1>(param_info.param);
+                         });
 
 // --- list ------------------------------------------------------------------------
 
@@ -653,7 +681,8 @@ TEST_F(CliTest, ListDevicesMarksDefault) {
 // --- no Vulkan driver: exit 1 with the install hint -----------------------------
 
 TEST_F(CliTest, NoDriverRenderFails) {
-  const ProcessResult r = run({"render", "-o", "a.exr", "-o", "a.png", "--size", "64x32"}, "", kNoVulkan);
+  const ProcessResult r =
+      run({"render", "-o", "a.exr", "-o", "a.png", "--size", "64x32"}, "", kNoVulkan);
   EXPECT_EQ(r.exitStatus, 1) << describe(r);
   expectOneErrorLine(r, {"no Vulkan device", "mesa-vulkan-drivers"});
   EXPECT_EQ(r.out, "") << describe(r);
@@ -668,7 +697,8 @@ TEST_F(CliTest, NoDriverEvalVulkanFails) {
 }
 
 TEST_F(CliTest, NoDriverEvalCpuWorks) {
-  const ProcessResult r = run({"eval", "--preset", "improved", "--backend", "cpu"}, kPerlinPoints, kNoVulkan);
+  const ProcessResult r =
+      run({"eval", "--preset", "improved", "--backend", "cpu"}, kPerlinPoints, kNoVulkan);
   EXPECT_EQ(r.exitStatus, 0) << describe(r);
   EXPECT_EQ(splitLines(r.out).size(), 2u) << describe(r);
 }
@@ -701,21 +731,23 @@ namespace {
 
 // Tiles rendered by separate runs assemble into exactly the full image.
 TEST_F(CliTest, RegionTilesAssembleIntoTheFullImageBitForBit) {
-  const std::vector<std::string> common{"--size", "200x120", "--scale", "0.0173", "--origin",
-                                        "-3.7,2.2,0.5"};
+  const std::vector<std::string> common{"--size", "200x120",  "--scale",
+                                        "0.0173", "--origin", "-3.7,2.2,0.5"};
   const std::vector<float> full = renderNpy(common, "full.npy");
   ASSERT_EQ(full.size(), 200u * 120u);
   std::vector<float> assembled(full.size(), -9.0f);
   const int tiles[4][4] = {{0, 0, 120, 50}, {120, 0, 80, 50}, {0, 50, 120, 70}, {120, 50, 80, 70}};
   for (const auto& tile : tiles) {
     std::vector<std::string> args = common;
-    args.insert(args.end(), {"--region", std::to_string(tile[0]) + "," + std::to_string(tile[1]) + "," +
-                                             std::to_string(tile[2]) + "," + std::to_string(tile[3])});
+    args.insert(args.end(),
+                {"--region", std::to_string(tile[0]) + "," + std::to_string(tile[1]) + "," +
+                                 std::to_string(tile[2]) + "," + std::to_string(tile[3])});
     const std::vector<float> part = renderNpy(args, "tile.npy");
     ASSERT_EQ(part.size(), std::size_t(tile[2] * tile[3]));
     for (int j = 0; j < tile[3]; ++j) {
       for (int i = 0; i < tile[2]; ++i) {
-        assembled[std::size_t((tile[1] + j) * 200 + tile[0] + i)] = part[std::size_t(j * tile[2] + i)];
+        assembled[std::size_t((tile[1] + j) * 200 + tile[0] + i)] =
+            part[std::size_t(j * tile[2] + i)];
       }
     }
   }
@@ -740,7 +772,9 @@ TEST_F(CliTest, MaxPixelsRefusesBeforeAllocating) {
   EXPECT_EQ(r.exitStatus, 2) << describe(r);
   expectOneErrorLine(r, {"--max-pixels 999999", "1000000"});
   EXPECT_EQ(workEntries().size(), 0u);
-  EXPECT_EQ(run({"render", "--size", "1000x1000", "--max-pixels", "1000000", "-o", "a.npy"}).exitStatus, 0);
+  EXPECT_EQ(
+      run({"render", "--size", "1000x1000", "--max-pixels", "1000000", "-o", "a.npy"}).exitStatus,
+      0);
 }
 
 }  // namespace
@@ -761,8 +795,9 @@ TEST_F(CliTest, CompareWritesTheFigure) {
 
 // A whole command line (subcommand first) that must be refused: exit 2, one
 // error line naming the option, nothing written.
-class CliRefused : public CliTest,
-                   public testing::WithParamInterface<std::pair<std::vector<std::string>, std::string>> {};
+class CliRefused
+    : public CliTest,
+      public testing::WithParamInterface<std::pair<std::vector<std::string>, std::string>> {};
 
 TEST_P(CliRefused, WithOneLineAndNoFile) {
   const auto r = run(GetParam().first);
@@ -773,15 +808,23 @@ TEST_P(CliRefused, WithOneLineAndNoFile) {
 
 INSTANTIATE_TEST_SUITE_P(
     Compare, CliRefused,
-    testing::Values(std::make_pair(std::vector<std::string>{"compare"}, std::string("--output")),
-                    std::make_pair(std::vector<std::string>{"compare", "-o", "c.txt"}, std::string("-o")),
-                    std::make_pair(std::vector<std::string>{"compare", "--panel", "8", "-o", "c.png"}, std::string("--panel")),
-                    std::make_pair(std::vector<std::string>{"compare", "--panel", "5000", "-o", "c.png"}, std::string("--panel")),
-                    std::make_pair(std::vector<std::string>{"compare", "--panel", "x", "-o", "c.png"}, std::string("--panel")),
-                    std::make_pair(std::vector<std::string>{"compare", "--scale", "0", "-o", "c.png"}, std::string("--scale")),
-                    std::make_pair(std::vector<std::string>{"compare", "--scale", "nan", "-o", "c.png"}, std::string("--scale")),
-                    std::make_pair(std::vector<std::string>{"compare", "--origin", "1,inf", "-o", "c.png"}, std::string("--origin")),
-                    std::make_pair(std::vector<std::string>{"compare", "--device", "42", "-o", "c.png"}, std::string("--device"))));
+    testing::Values(
+        std::make_pair(std::vector<std::string>{"compare"}, std::string("--output")),
+        std::make_pair(std::vector<std::string>{"compare", "-o", "c.txt"}, std::string("-o")),
+        std::make_pair(std::vector<std::string>{"compare", "--panel", "8", "-o", "c.png"},
+                       std::string("--panel")),
+        std::make_pair(std::vector<std::string>{"compare", "--panel", "5000", "-o", "c.png"},
+                       std::string("--panel")),
+        std::make_pair(std::vector<std::string>{"compare", "--panel", "x", "-o", "c.png"},
+                       std::string("--panel")),
+        std::make_pair(std::vector<std::string>{"compare", "--scale", "0", "-o", "c.png"},
+                       std::string("--scale")),
+        std::make_pair(std::vector<std::string>{"compare", "--scale", "nan", "-o", "c.png"},
+                       std::string("--scale")),
+        std::make_pair(std::vector<std::string>{"compare", "--origin", "1,inf", "-o", "c.png"},
+                       std::string("--origin")),
+        std::make_pair(std::vector<std::string>{"compare", "--device", "42", "-o", "c.png"},
+                       std::string("--device"))));
 
 }  // namespace
 }  // namespace noisegen::test
@@ -791,13 +834,17 @@ namespace {
 
 INSTANTIATE_TEST_SUITE_P(
     Bench, CliRefused,
-    testing::Values(std::make_pair(std::vector<std::string>{"bench", "--size", "0x5"}, std::string("--size")),
-                    std::make_pair(std::vector<std::string>{"bench", "--repeat", "0"}, std::string("--repeat")),
-                    std::make_pair(std::vector<std::string>{"bench", "--custom", "nope.glsl", "--entry", "f"},
-                                   std::string("--custom")),
-                    std::make_pair(std::vector<std::string>{"bench", "--json", "nope/x.json"}, std::string("--json")),
-                    std::make_pair(std::vector<std::string>{"bench", "--matrix", "nope.json"}, std::string("--matrix")),
-                    std::make_pair(std::vector<std::string>{"bench", "--spec", "bogus"}, std::string("--spec"))));
+    testing::Values(
+        std::make_pair(std::vector<std::string>{"bench", "--size", "0x5"}, std::string("--size")),
+        std::make_pair(std::vector<std::string>{"bench", "--repeat", "0"}, std::string("--repeat")),
+        std::make_pair(std::vector<std::string>{"bench", "--custom", "nope.glsl", "--entry", "f"},
+                       std::string("--custom")),
+        std::make_pair(std::vector<std::string>{"bench", "--json", "nope/x.json"},
+                       std::string("--json")),
+        std::make_pair(std::vector<std::string>{"bench", "--matrix", "nope.json"},
+                       std::string("--matrix")),
+        std::make_pair(std::vector<std::string>{"bench", "--spec", "bogus"},
+                       std::string("--spec"))));
 
 }  // namespace
 }  // namespace noisegen::test

@@ -13,7 +13,8 @@ using EmitTest = CliTest;
 
 std::uint32_t littleEndian32(const std::string& bytes, std::size_t at) {
   std::uint32_t value = 0;
-  for (std::size_t i = 0; i < 4; ++i) value |= std::uint32_t(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
+  for (std::size_t i = 0; i < 4; ++i)
+    value |= std::uint32_t(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
   return value;
 }
 
@@ -91,19 +92,21 @@ TEST_F(EmitTest, DepfileListsEveryTemplateRead) {
   ASSERT_EQ(r.exitStatus, 0) << describe(r);
   const std::string depfile = read("n.spv.d");
   EXPECT_EQ(depfile.rfind("n.spv:", 0), 0u) << depfile;
-  for (const char* name : {"templates/fade.glsl", "templates/hash/mod61.glsl",
-                           "templates/gradient/corner.glsl", "templates/noise/noise3.glsl",
-                           "templates/main/render.comp"}) {
+  for (const char* name :
+       {"templates/fade.glsl", "templates/hash/mod61.glsl", "templates/gradient/corner.glsl",
+        "templates/noise/noise3.glsl", "templates/main/render.comp"}) {
     EXPECT_TRUE(contains(depfile, kRepository + "/" + name)) << name << "\n" << depfile;
   }
   EXPECT_FALSE(contains(depfile, "perm.glsl"));
   // A depfile into a missing folder is refused before anything is written.
-  const auto missing = run({"emit", "-MF", "deps/x.d", "--template-dir", kRepository, "-o", "m.spv"});
+  const auto missing =
+      run({"emit", "-MF", "deps/x.d", "--template-dir", kRepository, "-o", "m.spv"});
   ASSERT_EQ(missing.exitStatus, 2);
   expectOneErrorLine(missing, {"-MF", "deps"});
   EXPECT_FALSE(fs::exists(work() / "m.spv"));
   fs::create_directories(work() / "deps");
-  ASSERT_EQ(run({"emit", "-MF", "deps/x.d", "--template-dir", kRepository, "-o", "m.spv"}).exitStatus, 0);
+  ASSERT_EQ(
+      run({"emit", "-MF", "deps/x.d", "--template-dir", kRepository, "-o", "m.spv"}).exitStatus, 0);
   EXPECT_EQ(read("deps/x.d").rfind("m.spv:", 0), 0u);
 }
 
@@ -169,21 +172,30 @@ INSTANTIATE_TEST_SUITE_P(
         BadManifest{"number_overflow", "{\"outputs\": [], \"x\": 1e999}", "number overflow"},
         BadManifest{"no_outputs", "{}", "outputs"},
         BadManifest{"entry_not_object", "{\"outputs\": [3]}", "outputs[0]"},
-        BadManifest{"missing_output", R"({"outputs": [{"spec": "d3-corner-mod61-quintic-compute"}]})",
-                    "required"},
+        BadManifest{"missing_output",
+                    R"({"outputs": [{"spec": "d3-corner-mod61-quintic-compute"}]})", "required"},
         BadManifest{"bad_spec_second",
                     R"({"outputs": [{"spec": "d3-corner-mod61-quintic-compute", "output": "a.spv"},
                                     {"spec": "d9-x", "output": "b.spv"}]})",
                     "outputs[1].spec"},
-        BadManifest{"unknown_key", R"({"outputs": [{"spec": "d3-corner-mod61-quintic-compute", "output": "a.spv", "colour": "red"}]})",
-                    "colour"},
-        BadManifest{"wrong_type", R"({"outputs": [{"spec": 3, "output": "a.spv"}]})", "outputs[0].spec"},
-        BadManifest{"library_spirv", R"({"outputs": [{"spec": "d3-corner-mod61-quintic-compute", "output": "a.spv", "as": "library"}]})",
-                    "library"},
-        BadManifest{"bad_target", R"({"outputs": [{"spec": "d3-corner-mod61-quintic-compute", "output": "a.spv", "target_env": "vulkan9"}]})",
-                    "target_env"},
-        BadManifest{"unknown_format", R"({"outputs": [{"spec": "d3-corner-mod61-quintic-compute", "output": "a.txt"}]})",
-                    "format"}),
+        BadManifest{
+            "unknown_key",
+            R"({"outputs": [{"spec": "d3-corner-mod61-quintic-compute", "output": "a.spv", "colour": "red"}]})",
+            "colour"},
+        BadManifest{"wrong_type", R"({"outputs": [{"spec": 3, "output": "a.spv"}]})",
+                    "outputs[0].spec"},
+        BadManifest{
+            "library_spirv",
+            R"({"outputs": [{"spec": "d3-corner-mod61-quintic-compute", "output": "a.spv", "as": "library"}]})",
+            "library"},
+        BadManifest{
+            "bad_target",
+            R"({"outputs": [{"spec": "d3-corner-mod61-quintic-compute", "output": "a.spv", "target_env": "vulkan9"}]})",
+            "target_env"},
+        BadManifest{
+            "unknown_format",
+            R"({"outputs": [{"spec": "d3-corner-mod61-quintic-compute", "output": "a.txt"}]})",
+            "format"}),
     [](const testing::TestParamInfo<BadManifest>& param) { return param.param.name; });
 
 struct BadEmit {
@@ -205,22 +217,22 @@ TEST_P(EmitBadUsage, IsRefusedAndWritesNothing) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, EmitBadUsage,
-    testing::Values(BadEmit{"no_output", {}, "-o"},
-                    BadEmit{"unknown_extension", {"-o", "x.txt"}, "-o"},
-                    BadEmit{"output_missing_folder", {"-o", "nope/x.spv"}, "-o"},
-                    BadEmit{"json_missing_folder", {"-o", "x.spv", "--json", "nope/x.json"}, "--json"},
-                    BadEmit{"bad_format", {"--format", "dxil", "-o", "x.spv"}, "--format"},
-                    BadEmit{"bad_as", {"--as", "kernel", "-o", "x.spv"}, "--as"},
-                    BadEmit{"library_spirv", {"--as", "library", "-o", "x.spv"}, "--as library"},
-                    BadEmit{"bad_target", {"--target-env", "vulkan2.0", "-o", "x.spv"}, "--target-env"},
-                    BadEmit{"bad_name", {"--name", "9lives", "-o", "x.h"}, "--name"},
-                    BadEmit{"bad_prefix", {"--as", "library", "--prefix", "a-b", "-o", "x.glsl"}, "--prefix"},
-                    BadEmit{"missing_template_dir", {"--template-dir", "nowhere", "-o", "x.spv"},
-                            "--template-dir"},
-                    BadEmit{"missing_manifest", {"--manifest", "nope.json"}, "--manifest"},
-                    BadEmit{"manifest_and_output", {"--manifest", "m.json", "-o", "x.spv"}, "--manifest"},
-                    BadEmit{"bad_spec", {"--spec", "d3-corner", "-o", "x.spv"}, "--spec"},
-                    BadEmit{"unsupported_split", {"--split", "texture", "-o", "x.spv"}, "--split"}),
+    testing::Values(
+        BadEmit{"no_output", {}, "-o"}, BadEmit{"unknown_extension", {"-o", "x.txt"}, "-o"},
+        BadEmit{"output_missing_folder", {"-o", "nope/x.spv"}, "-o"},
+        BadEmit{"json_missing_folder", {"-o", "x.spv", "--json", "nope/x.json"}, "--json"},
+        BadEmit{"bad_format", {"--format", "dxil", "-o", "x.spv"}, "--format"},
+        BadEmit{"bad_as", {"--as", "kernel", "-o", "x.spv"}, "--as"},
+        BadEmit{"library_spirv", {"--as", "library", "-o", "x.spv"}, "--as library"},
+        BadEmit{"bad_target", {"--target-env", "vulkan2.0", "-o", "x.spv"}, "--target-env"},
+        BadEmit{"bad_name", {"--name", "9lives", "-o", "x.h"}, "--name"},
+        BadEmit{"bad_prefix", {"--as", "library", "--prefix", "a-b", "-o", "x.glsl"}, "--prefix"},
+        BadEmit{
+            "missing_template_dir", {"--template-dir", "nowhere", "-o", "x.spv"}, "--template-dir"},
+        BadEmit{"missing_manifest", {"--manifest", "nope.json"}, "--manifest"},
+        BadEmit{"manifest_and_output", {"--manifest", "m.json", "-o", "x.spv"}, "--manifest"},
+        BadEmit{"bad_spec", {"--spec", "d3-corner", "-o", "x.spv"}, "--spec"},
+        BadEmit{"unsupported_split", {"--split", "texture", "-o", "x.spv"}, "--split"}),
     [](const testing::TestParamInfo<BadEmit>& param) { return param.param.name; });
 
 }  // namespace

@@ -44,7 +44,8 @@ inline std::string readWholeFile(const std::filesystem::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-inline ProcessResult runProcess(const std::vector<std::string>& argv, const ProcessOptions& options) {
+inline ProcessResult runProcess(const std::vector<std::string>& argv,
+                                const ProcessOptions& options) {
   namespace fs = std::filesystem;
   ProcessResult result;
   for (const std::string& arg : argv) result.command += (result.command.empty() ? "" : " ") + arg;

@@ -61,7 +61,8 @@ Vulkan open() {
   return vk;
 }
 
-std::vector<float> render(const Vulkan& vk, const uint32_t* code, size_t bytes, const Params& params) {
+std::vector<float> render(const Vulkan& vk, const uint32_t* code, size_t bytes,
+                          const Params& params) {
   const VkDeviceSize size = VkDeviceSize(params.width) * params.rows * sizeof(float);
   VkBufferCreateInfo bufferInfo{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
   bufferInfo.size = size;
@@ -192,7 +193,8 @@ void print(const char* label, const std::vector<float>& values, const Params& pa
 
 int main() {
   Vulkan vk = open();
-  Params params{{-3, 2, 0, 0}, {0.25f, 0.5f, 0.5f, 0.0f}, {0.125f, 0, 0, 0}, {0, 0.125f, 0, 0}, 32, 16, 0, 0};
+  Params params{
+      {-3, 2, 0, 0}, {0.25f, 0.5f, 0.5f, 0.0f}, {0.125f, 0, 0, 0}, {0, 0.125f, 0, 0}, 32, 16, 0, 0};
 
   std::ifstream file(MODIFIED3_SPV, std::ios::binary);
   std::vector<char> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());

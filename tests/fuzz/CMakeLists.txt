@@ -34,7 +34,7 @@ add_link_options(-fsanitize=address,undefined)
 get_filename_component(noisegen_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
 add_subdirectory("${noisegen_root}" noisegen EXCLUDE_FROM_ALL)
 
-foreach(fuzzer spec_fuzzer points_fuzzer)
+foreach(fuzzer variant_fuzzer points_fuzzer)
   add_executable(${fuzzer} ${fuzzer}.cpp)
   target_link_libraries(${fuzzer} PRIVATE noisegen::core)
   target_link_options(${fuzzer} PRIVATE -fsanitize=fuzzer)

@@ -259,8 +259,8 @@ vec4 ng_cell_row(NgCell c, vec4 f) {
 }
 
 float ng_noise_lattice(ivec4 cell, vec4 f) { return ng_cell_eval(ng_cell_setup(cell), f); }
-// ---- templates/using/lattice.glsl
-// Lattice noise for the shaped variants (docs/using.md): the noise of
+// ---- templates/shaping/lattice.glsl
+// Lattice noise for the shaped variants (docs/shaping.md): the noise of
 // templates/noise/, with each corner coordinate reduced mod the tiling period
 // (NG_PERIODIC) before hashing, and its analytic gradient (NG_DERIVATIVES).
 // The cell is reduced once; a corner then only wraps P to 0.
@@ -382,8 +382,8 @@ NgValueGradient ng_lattice_vg(ivec4 cell, vec4 f) {
 #endif
   return r;
 }
-// ---- templates/using/fractal.glsl
-// Fractal sums of octaves (docs/using.md "Fractals"). Octave k samples the
+// ---- templates/shaping/fractal.glsl
+// Fractal sums of octaves (docs/shaping.md "Fractals"). Octave k samples the
 // lattice noise at L^k p + k * NG_OCTAVE_SHIFT * e_x with weight gain^k:
 //   fbm         sum g^k n_k / sum g^k                   in [-N, N]
 //   turbulence  sum g^k |n_k| / sum g^k                 in [0, N]
@@ -486,8 +486,8 @@ NgValueGradient ng_fractal(ivec4 cell0, vec4 f0) {
   return sum;
 #endif
 }
-// ---- templates/using/pattern.glsl
-// Wood and marble (docs/using.md "Patterns"), colours in [0, 1]; v is the
+// ---- templates/shaping/pattern.glsl
+// Wood and marble (docs/shaping.md "Patterns"), colours in [0, 1]; v is the
 // fractal stage's value at the point.
 //   wood:   t = fract(frequency * |p.xy| + strength * v), rings around the z
 //           axis; colour from light to dark wood by t^2.
@@ -529,7 +529,7 @@ void ng_shaped_sample(ivec4 cell, vec4 f, out vec4 c, out float c4) {
 #endif
 }
 // ---- templates/main/library_shaped.glsl
-// Library form, shaped variants (docs/using.md): the public entry points.
+// Library form, shaped variants (docs/shaping.md): the public entry points.
 //   float NG_ENTRY(vecN p)                       the fractal stage's value at p
 //                                                (noise, fBm, turbulence, ridged)
 //   float NG_ENTRY_CELL(ivecN cell, vecN frac)   the same at cell + frac

@@ -258,8 +258,8 @@ vec4 ng_cell_row(NgCell c, vec4 f) {
 }
 
 float ng_noise_lattice(ivec4 cell, vec4 f) { return ng_cell_eval(ng_cell_setup(cell), f); }
-#line 1 "templates/using/lattice.glsl"
-// Lattice noise for the shaped variants (docs/using.md): the noise of
+#line 1 "templates/shaping/lattice.glsl"
+// Lattice noise for the shaped variants (docs/shaping.md): the noise of
 // templates/noise/, with each corner coordinate reduced mod the tiling period
 // (NG_PERIODIC) before hashing, and its analytic gradient (NG_DERIVATIVES).
 // The cell is reduced once; a corner then only wraps P to 0.
@@ -381,8 +381,8 @@ NgValueGradient ng_lattice_vg(ivec4 cell, vec4 f) {
 #endif
   return r;
 }
-#line 1 "templates/using/fractal.glsl"
-// Fractal sums of octaves (docs/using.md "Fractals"). Octave k samples the
+#line 1 "templates/shaping/fractal.glsl"
+// Fractal sums of octaves (docs/shaping.md "Fractals"). Octave k samples the
 // lattice noise at L^k p + k * NG_OCTAVE_SHIFT * e_x with weight gain^k:
 //   fbm         sum g^k n_k / sum g^k                   in [-N, N]
 //   turbulence  sum g^k |n_k| / sum g^k                 in [0, N]
@@ -485,8 +485,8 @@ NgValueGradient ng_fractal(ivec4 cell0, vec4 f0) {
   return sum;
 #endif
 }
-#line 1 "templates/using/pattern.glsl"
-// Wood and marble (docs/using.md "Patterns"), colours in [0, 1]; v is the
+#line 1 "templates/shaping/pattern.glsl"
+// Wood and marble (docs/shaping.md "Patterns"), colours in [0, 1]; v is the
 // fractal stage's value at the point.
 //   wood:   t = fract(frequency * |p.xy| + strength * v), rings around the z
 //           axis; colour from light to dark wood by t^2.
@@ -528,7 +528,7 @@ void ng_shaped_sample(ivec4 cell, vec4 f, out vec4 c, out float c4) {
 #endif
 }
 #line 1 "templates/main/render_shaped.comp"
-// Render, shaped variants (docs/using.md): NG_CHANNELS values per pixel of a
+// Render, shaped variants (docs/shaping.md): NG_CHANNELS values per pixel of a
 // W x H plane through nD space (fractal, pattern colour, derivatives). The
 // plane arithmetic is render.comp's, so both sample the same points.
 // Pixel (i, j) samples origin + i * stepX + j * stepY. The origin arrives

@@ -12,7 +12,7 @@
 #include "run/comparison.h"
 #include "run/evaluator.h"
 #include "run/renderer.h"
-#include "spec/registry.h"
+#include "variant/registry.h"
 
 namespace noisegen {
 namespace {
@@ -40,27 +40,29 @@ std::vector<ref::LatticePoint> randomPoints(int count, double range, std::uint64
 
 TEST(Gpu, RenderOf256x256MatchesReference) {
   for (const char* presetName : {"modified", "improved"}) {
-    const Spec spec = specFromPreset(*findPreset(presetName), 3);
-    auto renderer = Renderer::create(vulkan(), spec);
+    const Variant variant = variantFromPreset(*findPreset(presetName), 3);
+    auto renderer = Renderer::create(vulkan(), variant);
     ASSERT_TRUE(renderer.ok()) << renderer.error().message;
     Plane plane;
     plane.width = 256;
     plane.height = 256;
     plane.origin = {-3.25, 1.5, 0.5, 0.0};
     plane.scale = 1.0 / 32.0;
-    const PlaneParams params = planeParams(plane, spec.dim);
+    const PlaneParams params = planeParams(plane, variant.dim);
     double maxError = 0;
     int rowsSeen = 0;
-    const Status status = renderer->render(plane, [&](int y, int rows, std::span<const float> values) {
-      for (int j = 0; j < rows; ++j) {
-        for (int i = 0; i < plane.width; ++i) {
-          const double expected = ref::noise(spec, samplePoint(params, i, y + j));
-          maxError = std::max(maxError, std::abs(double(values[std::size_t(j * plane.width + i)]) - expected));
-        }
-      }
-      rowsSeen += rows;
-      return okStatus();
-    });
+    const Status status =
+        renderer->render(plane, [&](int y, int rows, std::span<const float> values) {
+          for (int j = 0; j < rows; ++j) {
+            for (int i = 0; i < plane.width; ++i) {
+              const double expected = ref::noise(variant, samplePoint(params, i, y + j));
+              maxError = std::max(
+                  maxError, std::abs(double(values[std::size_t(j * plane.width + i)]) - expected));
+            }
+          }
+          rowsSeen += rows;
+          return okStatus();
+        });
     ASSERT_TRUE(status.ok()) << status.error().message;
     EXPECT_EQ(rowsSeen, plane.height);
     EXPECT_LE(maxError, 1e-6) << presetName;
@@ -72,21 +74,22 @@ TEST(Gpu, RenderOf256x256MatchesReference) {
 TEST(Gpu, EveryVariantMatchesReferenceAtRandomPoints) {
   const auto points = randomPoints(4096, 1e4, 11);
   double worst[5] = {0, 0, 0, 0, 0};
-  for (Spec spec : allVariants()) {
+  for (Variant variant : allVariants()) {
     // Texture-based approximations have their own bounds (tests/gpu/splits_test.cpp).
-    if (!info(spec.split).exact) continue;
+    if (!info(variant.split).exact) continue;
     for (std::uint32_t seed : {0u, 5u}) {
-      spec.seed = seed;
-      auto evaluator = Evaluator::create(vulkan(), spec);
+      variant.seed = seed;
+      auto evaluator = Evaluator::create(vulkan(), variant);
       ASSERT_TRUE(evaluator.ok()) << evaluator.error().message;
       auto values = evaluator->evaluate(points);
       ASSERT_TRUE(values.ok()) << values.error().message;
       double maxError = 0;
       for (std::size_t i = 0; i < points.size(); ++i) {
-        maxError = std::max(maxError, std::abs(double((*values)[i]) - ref::noise(spec, points[i])));
+        maxError =
+            std::max(maxError, std::abs(double((*values)[i]) - ref::noise(variant, points[i])));
       }
-      EXPECT_LE(maxError, toleranceFor(spec.dim)) << canonicalName(spec);
-      worst[spec.dim] = std::max(worst[spec.dim], maxError);
+      EXPECT_LE(maxError, toleranceFor(variant.dim)) << canonicalName(variant);
+      worst[variant.dim] = std::max(worst[variant.dim], maxError);
     }
   }
   for (int dim = 1; dim <= 4; ++dim) {
@@ -97,16 +100,17 @@ TEST(Gpu, EveryVariantMatchesReferenceAtRandomPoints) {
 
 TEST(Gpu, IntegerHashesAreBitExact) {
   std::vector<ref::LatticePoint> cells = randomPoints(4096, 1e6, 12);
-  for (int x = -70; x <= 70; ++x) cells.push_back({glm::ivec4(x, -x, 2 * x, x * x), glm::dvec4(0.0)});
+  for (int x = -70; x <= 70; ++x)
+    cells.push_back({glm::ivec4(x, -x, 2 * x, x * x), glm::dvec4(0.0)});
   cells.push_back({glm::ivec4(2147483647, -2147483647 - 1, 0, 1), glm::dvec4(0.0)});
   for (const HashInfo& hash : hashes()) {
     for (int dim = 1; dim <= 4; ++dim) {
       for (std::uint32_t seed : {0u, 1u, 300u, 4294967295u}) {
-        Spec spec;
-        spec.dim = dim;
-        spec.hash = hash.value;
-        spec.seed = seed;
-        auto probe = Evaluator::create(vulkan(), spec, ShaderForm::hashProbe);
+        Variant variant;
+        variant.dim = dim;
+        variant.hash = hash.value;
+        variant.seed = seed;
+        auto probe = Evaluator::create(vulkan(), variant, ShaderForm::hashProbe);
         ASSERT_TRUE(probe.ok()) << probe.error().message;
         auto words = probe->evaluateWords(cells);
         ASSERT_TRUE(words.ok()) << words.error().message;
@@ -114,19 +118,19 @@ TEST(Gpu, IntegerHashesAreBitExact) {
         for (std::size_t i = 0; i < cells.size(); ++i) {
           glm::ivec4 cell = cells[i].cell;
           for (int axis = dim; axis < 4; ++axis) cell[axis] = 0;
-          const std::uint32_t expected = ref::hash(spec, cell);
+          const std::uint32_t expected = ref::hash(variant, cell);
           mismatches += (*words)[i] != expected;
           ASSERT_LT(expected, hash.range);
         }
-        EXPECT_EQ(mismatches, 0) << canonicalName(spec);
+        EXPECT_EQ(mismatches, 0) << canonicalName(variant);
       }
     }
   }
 }
 
 TEST(Gpu, ImprovedMatchesPerlinsPublishedValues) {
-  const Spec spec = specFromPreset(*findPreset("improved"), 3);
-  auto evaluator = Evaluator::create(vulkan(), spec);
+  const Variant variant = variantFromPreset(*findPreset("improved"), 3);
+  auto evaluator = Evaluator::create(vulkan(), variant);
   ASSERT_TRUE(evaluator.ok()) << evaluator.error().message;
   const std::vector<ref::LatticePoint> points{ref::splitPoint({3.14, 42, 7, 0}),
                                               ref::splitPoint({-4.2, 10, 6, 0})};
@@ -138,15 +142,16 @@ TEST(Gpu, ImprovedMatchesPerlinsPublishedValues) {
 
 TEST(Gpu, ZeroAtEveryLatticePoint) {
   std::vector<ref::LatticePoint> lattice;
-  for (int i = -20; i <= 20; ++i) lattice.push_back({glm::ivec4(i, 3 - i, i * 7, -i), glm::dvec4(0.0)});
-  for (Spec spec : allVariants()) {
+  for (int i = -20; i <= 20; ++i)
+    lattice.push_back({glm::ivec4(i, 3 - i, i * 7, -i), glm::dvec4(0.0)});
+  for (Variant variant : allVariants()) {
     // Filtered textures land within about 1e-6 of 0 (tests/gpu/splits_test.cpp).
-    if (!info(spec.split).exact) continue;
-    auto evaluator = Evaluator::create(vulkan(), spec);
+    if (!info(variant.split).exact) continue;
+    auto evaluator = Evaluator::create(vulkan(), variant);
     ASSERT_TRUE(evaluator.ok());
     auto values = evaluator->evaluate(lattice);
     ASSERT_TRUE(values.ok());
-    for (float value : *values) ASSERT_EQ(value, 0.0f) << canonicalName(spec);
+    for (float value : *values) ASSERT_EQ(value, 0.0f) << canonicalName(variant);
   }
 }
 
@@ -156,11 +161,11 @@ TEST(Gpu, SlicePropertyHoldsExactly) {
   for (const HashInfo& hash : hashes()) {
     for (int n = 1; n + 1 <= hash.sliceMaxDim; ++n) {
       for (std::uint32_t seed : {0u, 7u}) {
-        Spec lower;
+        Variant lower;
         lower.dim = n;
         lower.hash = hash.value;
         lower.seed = seed;
-        Spec higher = lower;
+        Variant higher = lower;
         higher.dim = n + 1;
         std::vector<ref::LatticePoint> sliced = points;
         for (auto& point : sliced) {
@@ -182,7 +187,7 @@ TEST(Gpu, SlicePropertyHoldsExactly) {
 }
 
 TEST(Gpu, RepeatedRendersAreByteIdentical) {
-  auto renderer = Renderer::create(vulkan(), Spec{});
+  auto renderer = Renderer::create(vulkan(), Variant{});
   ASSERT_TRUE(renderer.ok());
   Plane plane;
   plane.width = 300;
@@ -224,14 +229,16 @@ TEST(Gpu, ComparisonFigureHoldsOnePanelPerPreset) {
   plane.scale = options.scale;
   const PlaneParams params = planeParams(plane, 3);
   for (std::size_t index = 0; index < presets().size(); ++index) {
-    const Spec spec = specFromPreset(presets()[index], 3);
+    const Variant variant = variantFromPreset(presets()[index], 3);
     const int left = 8 + int(index) * 40;
     double maxError = 0;
     for (int j = 0; j < 32; ++j) {
       for (int i = 0; i < 32; ++i) {
-        const float value = figure->pixels[std::size_t(labelHeight + j) * std::size_t(figure->width) +
-                                           std::size_t(left + i)];
-        maxError = std::max(maxError, std::abs(double(value) - ref::noise(spec, samplePoint(params, i, j))));
+        const float value =
+            figure->pixels[std::size_t(labelHeight + j) * std::size_t(figure->width) +
+                           std::size_t(left + i)];
+        maxError = std::max(
+            maxError, std::abs(double(value) - ref::noise(variant, samplePoint(params, i, j))));
       }
     }
     EXPECT_LE(maxError, 1e-6) << presets()[index].name;

@@ -13,7 +13,7 @@
 #include "gpu/vulkan_fixture.h"
 #include "ref/reference.h"
 #include "run/renderer.h"
-#include "spec/registry.h"
+#include "variant/registry.h"
 
 namespace noisegen {
 namespace {
@@ -37,23 +37,24 @@ constexpr PlaneCase kPlanes[] = {
 };
 
 // The largest |gpu - cpu| over every pixel of the plane.
-double maxErrorOfRender(Renderer& renderer, const Spec& spec, const PlaneParams& params,
+double maxErrorOfRender(Renderer& renderer, const Variant& variant, const PlaneParams& params,
                         int height) {
   double maxError = 0;
   int rowsSeen = 0;
   const auto width = static_cast<int>(params.width);
-  const Status status = renderer.render(params, height, [&](int y, int rows, std::span<const float> values) {
-    EXPECT_EQ(values.size(), std::size_t(rows) * std::size_t(width));
-    for (int j = 0; j < rows; ++j) {
-      for (int i = 0; i < width; ++i) {
-        const double expected = ref::noise(spec, samplePoint(params, i, y + j));
-        const double actual = values[std::size_t(j) * std::size_t(width) + std::size_t(i)];
-        maxError = std::max(maxError, std::abs(actual - expected));
-      }
-    }
-    rowsSeen += rows;
-    return okStatus();
-  });
+  const Status status =
+      renderer.render(params, height, [&](int y, int rows, std::span<const float> values) {
+        EXPECT_EQ(values.size(), std::size_t(rows) * std::size_t(width));
+        for (int j = 0; j < rows; ++j) {
+          for (int i = 0; i < width; ++i) {
+            const double expected = ref::noise(variant, samplePoint(params, i, y + j));
+            const double actual = values[std::size_t(j) * std::size_t(width) + std::size_t(i)];
+            maxError = std::max(maxError, std::abs(actual - expected));
+          }
+        }
+        rowsSeen += rows;
+        return okStatus();
+      });
   EXPECT_TRUE(status.ok()) << status.error().message;
   EXPECT_EQ(rowsSeen, height);
   return maxError;
@@ -61,10 +62,10 @@ double maxErrorOfRender(Renderer& renderer, const Spec& spec, const PlaneParams&
 
 TEST(RenderRuns, EveryPixelMatchesTheReferenceWhereRunsCrossCells) {
   double worst = 0;
-  for (const Spec& spec : allVariants()) {
+  for (const Variant& variant : allVariants()) {
     // Filtered-texture splits render per pixel; tests/gpu/splits_test.cpp checks them.
-    if (!info(spec.split).exact) continue;
-    auto renderer = Renderer::create(vulkan(), spec);
+    if (!info(variant.split).exact) continue;
+    auto renderer = Renderer::create(vulkan(), variant);
     ASSERT_TRUE(renderer.ok()) << renderer.error().message;
     for (const PlaneCase& planeCase : kPlanes) {
       Plane plane;
@@ -75,8 +76,9 @@ TEST(RenderRuns, EveryPixelMatchesTheReferenceWhereRunsCrossCells) {
       plane.regionX = planeCase.regionX;
       plane.regionY = planeCase.regionY;
       const double error =
-          maxErrorOfRender(*renderer, spec, planeParams(plane, spec.dim), plane.height);
-      EXPECT_LE(error, toleranceFor(spec.dim)) << canonicalName(spec) << ", " << planeCase.name;
+          maxErrorOfRender(*renderer, variant, planeParams(plane, variant.dim), plane.height);
+      EXPECT_LE(error, toleranceFor(variant.dim))
+          << canonicalName(variant) << ", " << planeCase.name;
       worst = std::max(worst, error);
     }
   }
@@ -87,23 +89,23 @@ TEST(RenderRuns, EveryPixelMatchesTheReferenceWhereRunsCrossCells) {
 // pixel's cell coefficients afresh) and a row along x that starts mid-cell.
 TEST(RenderRuns, ObliqueRowsMatchTheReference) {
   double worst = 0;
-  for (const Spec& spec : allVariants()) {
-    if (!info(spec.split).exact) continue;  // as above
-    auto renderer = Renderer::create(vulkan(), spec);
+  for (const Variant& variant : allVariants()) {
+    if (!info(variant.split).exact) continue;  // as above
+    auto renderer = Renderer::create(vulkan(), variant);
     ASSERT_TRUE(renderer.ok()) << renderer.error().message;
     Plane plane;
     plane.width = 40;
     plane.height = 3;
     plane.origin = {1.3, -0.6, 2.2, -1.1};
-    PlaneParams params = planeParams(plane, spec.dim);
+    PlaneParams params = planeParams(plane, variant.dim);
     const glm::vec4 oblique(0.11f, 0.07f, -0.05f, 0.03f);
     const glm::vec4 across(-0.02f, 0.13f, 0.09f, 0.05f);
-    for (int axis = 0; axis < spec.dim; ++axis) {
+    for (int axis = 0; axis < variant.dim; ++axis) {
       params.stepX[axis] = oblique[axis];
       params.stepY[axis] = across[axis];
     }
-    const double error = maxErrorOfRender(*renderer, spec, params, plane.height);
-    EXPECT_LE(error, toleranceFor(spec.dim)) << canonicalName(spec);
+    const double error = maxErrorOfRender(*renderer, variant, params, plane.height);
+    EXPECT_LE(error, toleranceFor(variant.dim)) << canonicalName(variant);
     worst = std::max(worst, error);
   }
   std::printf("oblique rows, every variant: max |gpu - cpu| = %.3g\n", worst);

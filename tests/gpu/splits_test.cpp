@@ -17,17 +17,17 @@
 #include "run/evaluator.h"
 #include "run/lookup_textures.h"
 #include "run/renderer.h"
-#include "spec/registry.h"
+#include "variant/registry.h"
 
 namespace noisegen {
 namespace {
 
 using testing::vulkan;
 
-Spec parsed(const char* name) {
-  auto spec = parseSpec(name);
-  EXPECT_TRUE(spec.ok()) << name;
-  return *spec;
+Variant parsed(const char* name) {
+  auto variant = parseVariant(name);
+  EXPECT_TRUE(variant.ok()) << name;
+  return *variant;
 }
 
 std::vector<ref::LatticePoint> randomPoints(int dim, int count, int range, std::uint64_t seed) {
@@ -44,10 +44,10 @@ std::vector<ref::LatticePoint> randomPoints(int dim, int count, int range, std::
   return points;
 }
 
-std::vector<float> evaluate(const Spec& spec, const SplitOptions& options,
+std::vector<float> evaluate(const Variant& variant, const SplitOptions& options,
                             const std::vector<ref::LatticePoint>& points) {
-  auto evaluator = Evaluator::create(vulkan(), spec, ShaderForm::evaluator, options);
-  EXPECT_TRUE(evaluator.ok()) << canonicalName(spec) << ": " << evaluator.error().message;
+  auto evaluator = Evaluator::create(vulkan(), variant, ShaderForm::evaluator, options);
+  EXPECT_TRUE(evaluator.ok()) << canonicalName(variant) << ": " << evaluator.error().message;
   if (!evaluator) return {};
   auto values = evaluator->evaluate(points);
   EXPECT_TRUE(values.ok()) << values.error().message;
@@ -64,13 +64,14 @@ double maxDifference(const std::vector<float>& a, const std::vector<float>& b) {
 
 // The GPU bake against the CPU reference of the same texel function.
 TEST(SplitsGpu, BakedTexelsMatchTheReference) {
-  for (const char* name : {"d3-corner-mod61-quintic-factorized", "d4-edge-mod289-cubic-factorized",
-                           "d3-sphere-mod61-quintic-factorized-s9", "d2-corner-mod61-quintic-texture",
-                           "d1-edge-perm-quintic-texture-s3", "d1-corner-mod289-cubic-texture"}) {
-    const Spec spec = parsed(name);
+  for (const char* name :
+       {"d3-corner-mod61-quintic-factorized", "d4-edge-mod289-cubic-factorized",
+        "d3-sphere-mod61-quintic-factorized-s9", "d2-corner-mod61-quintic-texture",
+        "d1-edge-perm-quintic-texture-s3", "d1-corner-mod289-cubic-texture"}) {
+    const Variant variant = parsed(name);
     SplitOptions options;
     options.texelsPerUnit = 3;  // not a power of two: fractions are rounded to float
-    auto baked = bakeLookups(vulkan(), spec, options);
+    auto baked = bakeLookups(vulkan(), variant, options);
     ASSERT_TRUE(baked.ok()) << baked.error().message;
     ASSERT_EQ(baked->size(), 1u);
     const LookupData& data = (*baked)[0];
@@ -82,15 +83,17 @@ TEST(SplitsGpu, BakedTexelsMatchTheReference) {
         const glm::ivec2 cell{i / k, j / k};
         const glm::dvec2 f{double(float(i % k) / float(k)), double(float(j % k) / float(k))};
         glm::dvec3 expected{0.0};
-        if (spec.split == Split::factorized) {
-          expected = ref::factorTexel(spec, cell, f);
+        if (variant.split == Split::factorized) {
+          expected = ref::factorTexel(variant, cell, f);
         } else {
-          expected.x = ref::noise(desc.bakeSpec, ref::LatticePoint{{cell.x, cell.y, 0, 0}, {f.x, f.y, 0, 0}});
+          expected.x = ref::noise(desc.bakeVariant,
+                                  ref::LatticePoint{{cell.x, cell.y, 0, 0}, {f.x, f.y, 0, 0}});
         }
         const std::size_t texel = std::size_t(j) * std::size_t(desc.pitch()) + std::size_t(i);
         for (int c = 0; c < int(desc.named.size()); ++c) {
           float value;
-          std::memcpy(&value, &data.words[texel * std::size_t(desc.channels) + std::size_t(c)], sizeof value);
+          std::memcpy(&value, &data.words[texel * std::size_t(desc.channels) + std::size_t(c)],
+                      sizeof value);
           worst = std::max(worst, std::abs(double(value) - expected[c]));
         }
       }
@@ -114,22 +117,22 @@ TEST(SplitsGpu, ErrorAgainstComputeFallsWithTexelDensity) {
     const char* name;
     double c;
   } cases[] = {
-      {"d1-corner-mod61-quintic-texture", 1.5},  {"d1-edge-mod289-quintic-texture", 1.5},
-      {"d2-corner-mod61-quintic-texture", 4.0},  {"d2-edge-perm-quintic-texture", 4.0},
+      {"d1-corner-mod61-quintic-texture", 1.5},    {"d1-edge-mod289-quintic-texture", 1.5},
+      {"d2-corner-mod61-quintic-texture", 4.0},    {"d2-edge-perm-quintic-texture", 4.0},
       {"d3-corner-mod61-quintic-factorized", 4.0}, {"d3-edge-mod289-quintic-factorized", 4.0},
       {"d4-corner-mod61-quintic-factorized", 4.0}, {"d4-corner-mod289-cubic-factorized-s5", 4.0},
   };
   for (const auto& test : cases) {
-    const Spec spec = parsed(test.name);
-    Spec compute = spec;
+    const Variant variant = parsed(test.name);
+    Variant compute = variant;
     compute.split = Split::compute;
-    const auto points = randomPoints(spec.dim, 20000, 100000, 7);
+    const auto points = randomPoints(variant.dim, 20000, 100000, 7);
     const auto exact = evaluate(compute, {}, points);
     std::vector<Density> measured;
     for (int k : {4, 8, 16}) {
       SplitOptions options;
       options.texelsPerUnit = k;
-      const double error = maxDifference(evaluate(spec, options, points), exact);
+      const double error = maxDifference(evaluate(variant, options, points), exact);
       measured.push_back({k, error});
       EXPECT_LE(error, test.c / (k * k)) << test.name << " at " << k << " texels per unit";
     }
@@ -143,8 +146,8 @@ TEST(SplitsGpu, ErrorAgainstComputeFallsWithTexelDensity) {
 // Half floats round each texel to 11 significant bits: the error stops
 // falling with density near 1e-3 (|noise| < 2).
 TEST(SplitsGpu, HalfFloatTexturesStayNearTheFloatError) {
-  const Spec spec = parsed("d3-corner-mod61-quintic-factorized");
-  Spec compute = spec;
+  const Variant variant = parsed("d3-corner-mod61-quintic-factorized");
+  Variant compute = variant;
   compute.split = Split::compute;
   const auto points = randomPoints(3, 20000, 1000, 8);
   const auto exact = evaluate(compute, {}, points);
@@ -153,8 +156,8 @@ TEST(SplitsGpu, HalfFloatTexturesStayNearTheFloatError) {
     single.texelsPerUnit = k;
     SplitOptions half = single;
     half.format = TextureFormat::float16;
-    const double singleError = maxDifference(evaluate(spec, single, points), exact);
-    const double halfError = maxDifference(evaluate(spec, half, points), exact);
+    const double singleError = maxDifference(evaluate(variant, single, points), exact);
+    const double halfError = maxDifference(evaluate(variant, half, points), exact);
     EXPECT_LE(halfError, singleError + 4e-3) << k;
     std::printf("d3 factorized k=%d: float32 %.5f, float16 %.5f\n", k, singleError, halfError);
   }
@@ -162,8 +165,8 @@ TEST(SplitsGpu, HalfFloatTexturesStayNearTheFloatError) {
 
 // 'One 2D texture for both 1D and 2D': 1D reads row 0 of the 2D texture.
 TEST(SplitsGpu, OneDimensionalTextureIsRowZeroOfTheTwoDimensional) {
-  const Spec line = parsed("d1-corner-mod61-quintic-texture-s4");
-  Spec plane = line;
+  const Variant line = parsed("d1-corner-mod61-quintic-texture-s4");
+  Variant plane = line;
   plane.dim = 2;
   auto points = randomPoints(1, 5000, 10000, 9);
   const auto a = evaluate(line, {}, points);
@@ -177,18 +180,20 @@ TEST(SplitsGpu, OneDimensionalTextureIsRowZeroOfTheTwoDimensional) {
 // N 2^-24 of the neighbour (N up to 4624 here): near 0, not exactly 0.
 TEST(SplitsGpu, NearZeroAtLatticePoints) {
   std::vector<ref::LatticePoint> lattice;
-  for (int i = -30; i <= 30; ++i) lattice.push_back({glm::ivec4(i, 5 - i, i * 7, -i), glm::dvec4(0.0)});
-  for (const Spec& spec : allVariants()) {
-    if (info(spec.split).exact) continue;
-    for (float value : evaluate(spec, {}, lattice)) ASSERT_LE(std::abs(value), 1e-4f) << canonicalName(spec);
+  for (int i = -30; i <= 30; ++i)
+    lattice.push_back({glm::ivec4(i, 5 - i, i * 7, -i), glm::dvec4(0.0)});
+  for (const Variant& variant : allVariants()) {
+    if (info(variant.split).exact) continue;
+    for (float value : evaluate(variant, {}, lattice))
+      ASSERT_LE(std::abs(value), 1e-4f) << canonicalName(variant);
   }
 }
 
 // The render path binds the same textures: a factorized render against the
 // compute render of the same plane.
 TEST(SplitsGpu, FactorizedRenderIsWithinTheBoundOfTheComputeRender) {
-  const Spec spec = parsed("d3-corner-mod61-quintic-factorized");
-  Spec compute = spec;
+  const Variant variant = parsed("d3-corner-mod61-quintic-factorized");
+  Variant compute = variant;
   compute.split = Split::compute;
   Plane plane;
   plane.width = 200;
@@ -196,17 +201,20 @@ TEST(SplitsGpu, FactorizedRenderIsWithinTheBoundOfTheComputeRender) {
   plane.origin = {-1e6 + 0.3, 12.5, 7.25, 0.0};
   plane.scale = 1.0 / 37.0;
   std::vector<std::vector<float>> images;
-  for (const Spec& variant : {spec, compute}) {
+  for (const Variant& each : {variant, compute}) {
     SplitOptions options;
     options.texelsPerUnit = 8;
-    auto renderer = Renderer::create(vulkan(), variant, {}, options);
+    auto renderer = Renderer::create(vulkan(), each, {}, options);
     ASSERT_TRUE(renderer.ok()) << renderer.error().message;
     std::vector<float> values;
-    ASSERT_TRUE(renderer->render(plane, [&](int, int, std::span<const float> band) {
-      values.insert(values.end(), band.begin(), band.end());
-      return okStatus();
-    }).ok());
-    if (variant.split != Split::compute) {
+    ASSERT_TRUE(renderer
+                    ->render(plane,
+                             [&](int, int, std::span<const float> band) {
+                               values.insert(values.end(), band.begin(), band.end());
+                               return okStatus();
+                             })
+                    .ok());
+    if (each.split != Split::compute) {
       EXPECT_GT(renderer->timings().bakeMs, 0.0);
     }
     images.push_back(std::move(values));
@@ -221,11 +229,12 @@ TEST(SplitsGpu, FactorizedRenderIsWithinTheBoundOfTheComputeRender) {
 // multiple of 16, regions and oblique rows give the evaluator's values at
 // the same points.
 TEST(SplitsGpu, PerPixelRenderEqualsTheEvaluatorAtThePixels) {
-  for (const char* name : {"d1-edge-perm-quintic-texture", "d2-corner-mod61-quintic-texture-s3",
-                           "d3-corner-mod289-cubic-factorized", "d4-sphere-mod61-quintic-factorized-s2"}) {
-    const Spec spec = parsed(name);
-    auto renderer = Renderer::create(vulkan(), spec);
-    auto evaluator = Evaluator::create(vulkan(), spec);
+  for (const char* name :
+       {"d1-edge-perm-quintic-texture", "d2-corner-mod61-quintic-texture-s3",
+        "d3-corner-mod289-cubic-factorized", "d4-sphere-mod61-quintic-factorized-s2"}) {
+    const Variant variant = parsed(name);
+    auto renderer = Renderer::create(vulkan(), variant);
+    auto evaluator = Evaluator::create(vulkan(), variant);
     ASSERT_TRUE(renderer.ok() && evaluator.ok()) << name;
     for (int shape = 0; shape < 3; ++shape) {
       Plane plane;
@@ -237,20 +246,21 @@ TEST(SplitsGpu, PerPixelRenderEqualsTheEvaluatorAtThePixels) {
         plane.regionX = 3;
         plane.regionY = 2;
       }
-      PlaneParams params = planeParams(plane, spec.dim);
+      PlaneParams params = planeParams(plane, variant.dim);
       if (shape == 2) {
         const glm::vec4 oblique(0.11f, 0.07f, -0.05f, 0.03f);
         const glm::vec4 across(-0.02f, 0.13f, 0.09f, 0.05f);
-        for (int axis = 0; axis < spec.dim; ++axis) {
+        for (int axis = 0; axis < variant.dim; ++axis) {
           params.stepX[axis] = oblique[axis];
           params.stepY[axis] = across[axis];
         }
       }
       std::vector<float> rendered;
-      const Status status = renderer->render(params, plane.height, [&](int, int, std::span<const float> band) {
-        rendered.insert(rendered.end(), band.begin(), band.end());
-        return okStatus();
-      });
+      const Status status =
+          renderer->render(params, plane.height, [&](int, int, std::span<const float> band) {
+            rendered.insert(rendered.end(), band.begin(), band.end());
+            return okStatus();
+          });
       ASSERT_TRUE(status.ok()) << status.error().message;
       std::vector<ref::LatticePoint> points;
       for (int j = 0; j < plane.height; ++j) {
@@ -274,33 +284,34 @@ TEST(SplitsGpu, PerPixelRenderEqualsTheEvaluatorAtThePixels) {
 // corner and edge gradients (0 to 255 and +-1), not for sphere gradients.
 TEST(SplitsGpu, TableEqualsComputeExactly) {
   int compared = 0;
-  for (const Spec& base : allVariants()) {
+  for (const Variant& base : allVariants()) {
     if (base.split != Split::table) continue;
     const auto points = randomPoints(base.dim, 4096, 10000, 12);
     for (std::uint32_t seed : {0u, 5u}) {
-      Spec spec = base;
-      spec.seed = seed;
-      Spec compute = spec;
+      Variant variant = base;
+      variant.seed = seed;
+      Variant compute = variant;
       compute.split = Split::compute;
       const auto expected = evaluate(compute, {}, points);
       for (TableLayout layout : {TableLayout::gems, TableLayout::plain}) {
         for (TextureFormat format : {TextureFormat::float32, TextureFormat::float16}) {
-          if (format == TextureFormat::float16 && spec.gradient == Gradient::sphere) continue;
+          if (format == TextureFormat::float16 && variant.gradient == Gradient::sphere) continue;
           SplitOptions options;
           options.tableLayout = layout;
           options.format = format;
-          const auto values = evaluate(spec, options, points);
+          const auto values = evaluate(variant, options, points);
           ASSERT_EQ(values.size(), expected.size());
           int mismatches = 0;
           for (std::size_t i = 0; i < values.size(); ++i) mismatches += values[i] != expected[i];
-          EXPECT_EQ(mismatches, 0) << canonicalName(spec) << " " << tableLayoutName(layout) << " "
-                                   << textureFormatName(format);
+          EXPECT_EQ(mismatches, 0) << canonicalName(variant) << " " << tableLayoutName(layout)
+                                   << " " << textureFormatName(format);
           ++compared;
         }
       }
     }
   }
-  EXPECT_EQ(compared, 4 * 2 * 2 * (2 * 2 + 1) * 2);  // dims, fades, seeds, (corner+edge) x 2 formats + sphere, layouts
+  EXPECT_EQ(compared, 4 * 2 * 2 * (2 * 2 + 1) *
+                          2);  // dims, fades, seeds, (corner+edge) x 2 formats + sphere, layouts
 }
 
 // bake output round-trips: the EXR read back holds the GPU buffer's words bit
@@ -309,34 +320,37 @@ TEST(SplitsGpu, TableEqualsComputeExactly) {
 TEST(SplitsGpu, BakedExrReadsBackBitExactly) {
   const auto folder = std::filesystem::path(::testing::TempDir()) / "ng-bake-roundtrip";
   std::filesystem::create_directories(folder);
-  for (const char* name : {"d3-corner-mod61-quintic-factorized", "d4-edge-mod289-cubic-factorized-s2",
-                           "d1-edge-mod61-quintic-texture", "d2-corner-perm-quintic-texture-s8",
-                           "d3-edge-perm-quintic-table-s4", "d2-sphere-perm-cubic-table"}) {
+  for (const char* name :
+       {"d3-corner-mod61-quintic-factorized", "d4-edge-mod289-cubic-factorized-s2",
+        "d1-edge-mod61-quintic-texture", "d2-corner-perm-quintic-texture-s8",
+        "d3-edge-perm-quintic-table-s4", "d2-sphere-perm-cubic-table"}) {
     for (TextureFormat format : {TextureFormat::float32, TextureFormat::float16}) {
-      const Spec spec = parsed(name);
+      const Variant variant = parsed(name);
       SplitOptions options;
       options.texelsPerUnit = 3;
       options.format = format;
-      auto baked = bakeLookups(vulkan(), spec, options);
+      auto baked = bakeLookups(vulkan(), variant, options);
       ASSERT_TRUE(baked.ok()) << baked.error().message;
-      const auto path = folder / (std::string(name) + "-" + std::string(textureFormatName(format)) + ".exr");
-      const Status written = writeBake(path, spec, options, *baked);
+      const auto path =
+          folder / (std::string(name) + "-" + std::string(textureFormatName(format)) + ".exr");
+      const Status written = writeBake(path, variant, options, *baked);
       ASSERT_TRUE(written.ok()) << written.error().message;
       EXPECT_TRUE(std::filesystem::exists(sidecarPath(path)));
-      auto back = readBake(path, spec);
+      auto back = readBake(path, variant);
       ASSERT_TRUE(back.ok()) << back.error().message;
-      EXPECT_EQ(back->variant, canonicalName(spec));
+      EXPECT_EQ(back->variant, canonicalName(variant));
       EXPECT_EQ(back->options.texelsPerUnit, 3);
       EXPECT_EQ(back->options.format, format);
       ASSERT_EQ(back->lookups.size(), baked->size());
       for (std::size_t i = 0; i < baked->size(); ++i) {
-        EXPECT_EQ(back->lookups[i].words, (*baked)[i].words) << name << " " << textureFormatName(format);
+        EXPECT_EQ(back->lookups[i].words, (*baked)[i].words)
+            << name << " " << textureFormatName(format);
       }
 
       auto uploaded = LookupTextures::upload(vulkan(), back->lookups);
       ASSERT_TRUE(uploaded.ok()) << uploaded.error().message;
-      auto fromFile = Renderer::create(vulkan(), spec, {}, options, std::move(*uploaded));
-      auto inPlace = Renderer::create(vulkan(), spec, {}, options);
+      auto fromFile = Renderer::create(vulkan(), variant, {}, options, std::move(*uploaded));
+      auto inPlace = Renderer::create(vulkan(), variant, {}, options);
       ASSERT_TRUE(fromFile.ok() && inPlace.ok());
       Plane plane;
       plane.width = 64;
@@ -346,10 +360,13 @@ TEST(SplitsGpu, BakedExrReadsBackBitExactly) {
       std::vector<float> a;
       std::vector<float> b;
       for (auto [renderer, out] : {std::pair{&*fromFile, &a}, std::pair{&*inPlace, &b}}) {
-        ASSERT_TRUE(renderer->render(plane, [&, out = out](int, int, std::span<const float> band) {
-          out->insert(out->end(), band.begin(), band.end());
-          return okStatus();
-        }).ok());
+        ASSERT_TRUE(renderer
+                        ->render(plane,
+                                 [&, out = out](int, int, std::span<const float> band) {
+                                   out->insert(out->end(), band.begin(), band.end());
+                                   return okStatus();
+                                 })
+                        .ok());
       }
       EXPECT_EQ(a, b) << name;
     }

@@ -13,7 +13,7 @@
 #include "bench/matrix.h"
 #include "bench/report.h"
 #include "gpu/vulkan_fixture.h"
-#include "spec/registry.h"
+#include "variant/registry.h"
 
 namespace noisegen::bench {
 namespace {
@@ -175,33 +175,34 @@ TEST(BenchReport, CsvQuotesFieldsAndRepeatsTheMachine) {
 }
 
 TEST(BenchMatrix, DefaultIsEveryPresetDimAndSplitThatValidates) {
-  const std::vector<Spec> matrix = defaultMatrix();
+  const std::vector<Variant> matrix = defaultMatrix();
   std::size_t expected = 0;
   for (const Preset& preset : presets()) {
     for (int dim = kMinDim; dim <= kMaxDim; ++dim) {
       for (const SplitInfo& split : splits()) {
-        Spec spec = specFromPreset(preset, dim);
-        spec.split = split.value;
-        const bool inMatrix = std::find(matrix.begin(), matrix.end(), spec) != matrix.end();
-        EXPECT_EQ(inMatrix, validate(spec).ok()) << canonicalName(spec);
-        expected += validate(spec).ok() ? 1 : 0;
+        Variant variant = variantFromPreset(preset, dim);
+        variant.split = split.value;
+        const bool inMatrix = std::find(matrix.begin(), matrix.end(), variant) != matrix.end();
+        EXPECT_EQ(inMatrix, validate(variant).ok()) << canonicalName(variant);
+        expected += validate(variant).ok() ? 1 : 0;
       }
     }
   }
   EXPECT_EQ(matrix.size(), expected);
   EXPECT_GE(matrix.size(), presets().size() * 4);  // split compute is always valid
-  for (const Spec& spec : matrix) EXPECT_TRUE(validate(spec).ok()) << canonicalName(spec);
-  const Spec defaultVariant;
+  for (const Variant& variant : matrix)
+    EXPECT_TRUE(validate(variant).ok()) << canonicalName(variant);
+  const Variant defaultVariant;
   EXPECT_NE(std::find(matrix.begin(), matrix.end(), defaultVariant), matrix.end());
 }
 
 TEST(BenchMatrix, ParsesNamesAndRefusesBadEntries) {
-  auto specs = parseMatrix(R"(["d3-corner-mod61-quintic-compute", "d2-edge-perm-quintic-compute"])",
-                           "--matrix m.json");
-  ASSERT_TRUE(specs.ok()) << specs.error().message;
-  ASSERT_EQ(specs->size(), 2u);
-  EXPECT_EQ((*specs)[1].dim, 2);
-  EXPECT_EQ((*specs)[1].gradient, Gradient::edge);
+  auto variants = parseMatrix(
+      R"(["d3-corner-mod61-quintic-compute", "d2-edge-perm-quintic-compute"])", "--matrix m.json");
+  ASSERT_TRUE(variants.ok()) << variants.error().message;
+  ASSERT_EQ(variants->size(), 2u);
+  EXPECT_EQ((*variants)[1].dim, 2);
+  EXPECT_EQ((*variants)[1].gradient, Gradient::edge);
 
   const auto refused = [](std::string_view json, std::string_view needle) {
     auto result = parseMatrix(json, "--matrix m.json");
@@ -216,16 +217,16 @@ TEST(BenchMatrix, ParsesNamesAndRefusesBadEntries) {
   refused("[3]", "entry 0 is not a string");
   refused(R"(["d3-corner-mod61-quintic-compute", "d9-corner"])", "entry 1 'd9-corner'");
   // A well-formed name whose combination validate() refuses.
-  Spec refusedSpec;
-  refusedSpec.split = Split::factorized;
-  refusedSpec.hash = Hash::pcg;
-  ASSERT_FALSE(validate(refusedSpec).ok());
-  refused("[\"" + canonicalName(refusedSpec) + "\"]", "entry 0");
+  Variant refusedVariant;
+  refusedVariant.split = Split::factorized;
+  refusedVariant.hash = Hash::pcg;
+  ASSERT_FALSE(validate(refusedVariant).ok());
+  refused("[\"" + canonicalName(refusedVariant) + "\"]", "entry 0");
   EXPECT_FALSE(readMatrixFile("/nonexistent/matrix.json").ok());
 }
 
 TEST(BenchGpu, TinyRunOfTheDefaultVariantOnLavapipe) {
-  auto row = benchVariant(vulkan(), Spec{}, tinyOptions());
+  auto row = benchVariant(vulkan(), Variant{}, tinyOptions());
   ASSERT_TRUE(row.ok()) << row.error().message;
   EXPECT_EQ(row->name, "d3-corner-mod61-quintic-compute");
   EXPECT_EQ(row->backend, Backend::gpu);

@@ -7,28 +7,28 @@
 #include "compile/compile.h"
 #include "gen/embedded_templates.h"
 #include "gen/generate.h"
-#include "spec/registry.h"
+#include "variant/registry.h"
 
 namespace noisegen {
 namespace {
 
 TEST(Generate, EveryVariantCompilesAndValidates) {
   int compiled = 0;
-  for (const Spec& spec : allVariants()) {
-    auto glsl = generateGlsl(spec, ShaderForm::shader);
-    ASSERT_TRUE(glsl.ok()) << canonicalName(spec) << ": " << glsl.error().message;
+  for (const Variant& variant : allVariants()) {
+    auto glsl = generateGlsl(variant, ShaderForm::shader);
+    ASSERT_TRUE(glsl.ok()) << canonicalName(variant) << ": " << glsl.error().message;
     auto spirv = compileCompute(glsl->source, glsl->name);
-    ASSERT_TRUE(spirv.ok()) << canonicalName(spec) << ": " << spirv.error().message;
-    EXPECT_TRUE(validateSpirv(*spirv, TargetEnv::vulkan1_0).ok()) << canonicalName(spec);
+    ASSERT_TRUE(spirv.ok()) << canonicalName(variant) << ": " << spirv.error().message;
+    EXPECT_TRUE(validateSpirv(*spirv, TargetEnv::vulkan1_0).ok()) << canonicalName(variant);
     ++compiled;
   }
   EXPECT_EQ(compiled, int(allVariants().size()));
 }
 
 TEST(Generate, HeaderNamesTheVariantAndTheCommand) {
-  Spec spec;
-  spec.seed = 9;
-  auto glsl = generateGlsl(spec, ShaderForm::shader);
+  Variant variant;
+  variant.seed = 9;
+  auto glsl = generateGlsl(variant, ShaderForm::shader);
   ASSERT_TRUE(glsl.ok());
   EXPECT_EQ(glsl->source.rfind("#version 450\n", 0), 0u);
   EXPECT_NE(glsl->source.find("d3-corner-mod61-quintic-compute-s9"), std::string::npos);
@@ -39,11 +39,11 @@ TEST(Generate, HeaderNamesTheVariantAndTheCommand) {
 }
 
 TEST(Generate, ReadsOnlyTheTemplatesOfTheVariant) {
-  Spec spec;
-  spec.hash = Hash::pcg;
-  spec.gradient = Gradient::edge;
-  spec.dim = 2;
-  const auto names = templatesFor(spec, ShaderForm::shader);
+  Variant variant;
+  variant.hash = Hash::pcg;
+  variant.gradient = Gradient::edge;
+  variant.dim = 2;
+  const auto names = templatesFor(variant, ShaderForm::shader);
   EXPECT_NE(std::find(names.begin(), names.end(), "templates/hash/pcg.glsl"), names.end());
   EXPECT_NE(std::find(names.begin(), names.end(), "templates/gradient/edge.glsl"), names.end());
   EXPECT_NE(std::find(names.begin(), names.end(), "templates/noise/noise2.glsl"), names.end());
@@ -51,24 +51,24 @@ TEST(Generate, ReadsOnlyTheTemplatesOfTheVariant) {
 }
 
 TEST(Generate, OutputIsByteIdenticalAcrossRuns) {
-  for (const Spec& spec : allVariants()) {
-    auto first = generateGlsl(spec, ShaderForm::shader);
-    auto second = generateGlsl(spec, ShaderForm::shader);
+  for (const Variant& variant : allVariants()) {
+    auto first = generateGlsl(variant, ShaderForm::shader);
+    auto second = generateGlsl(variant, ShaderForm::shader);
     ASSERT_TRUE(first.ok() && second.ok());
     EXPECT_EQ(first->source, second->source);
     auto a = compileCompute(first->source, first->name, {TargetEnv::vulkan1_0, true});
     auto b = compileCompute(second->source, second->name, {TargetEnv::vulkan1_0, true});
     ASSERT_TRUE(a.ok() && b.ok());
-    EXPECT_EQ(a->words, b->words) << canonicalName(spec);
-    if (spec.dim == 3) break;  // the optimized compile is slow; one per dim is enough
+    EXPECT_EQ(a->words, b->words) << canonicalName(variant);
+    if (variant.dim == 3) break;  // the optimized compile is slow; one per dim is enough
   }
 }
 
 TEST(Generate, UnsupportedVariantIsRefused) {
-  Spec spec;
-  spec.split = Split::factorized;
-  spec.hash = Hash::pcg;
-  auto glsl = generateGlsl(spec, ShaderForm::shader);
+  Variant variant;
+  variant.split = Split::factorized;
+  variant.hash = Hash::pcg;
+  auto glsl = generateGlsl(variant, ShaderForm::shader);
   ASSERT_FALSE(glsl.ok());
   EXPECT_EQ(glsl.error().kind, ErrorKind::usage);
 }
@@ -91,7 +91,7 @@ TEST(Compile, ErrorsNameTheTemplateAndLine) {
     for (std::string line; std::getline(in, line);) ++count;
     return count;
   }();
-  auto glsl = generateGlsl(Spec{}, ShaderForm::shader, TemplateSource::directory(root));
+  auto glsl = generateGlsl(Variant{}, ShaderForm::shader, TemplateSource::directory(root));
   ASSERT_TRUE(glsl.ok());
   auto spirv = compileCompute(glsl->source, glsl->name);
   ASSERT_FALSE(spirv.ok());
@@ -102,8 +102,8 @@ TEST(Compile, ErrorsNameTheTemplateAndLine) {
 
 TEST(Templates, EveryListedTemplateIsEmbedded) {
   EXPECT_GE(embeddedTemplates().size(), 13u);
-  for (const Spec& spec : allVariants()) {
-    for (const std::string& name : templatesFor(spec, ShaderForm::shader)) {
+  for (const Variant& variant : allVariants()) {
+    for (const std::string& name : templatesFor(variant, ShaderForm::shader)) {
       EXPECT_TRUE(TemplateSource::embedded().read(name).ok()) << name;
     }
   }

@@ -16,24 +16,27 @@
 #include <utility>
 
 #include "ref/reference.h"
-#include "spec/registry.h"
-#include "spec/spec.h"
-#include "spec/sphere_table.h"
+#include "variant/registry.h"
+#include "variant/sphere_table.h"
+#include "variant/variant.h"
 
 namespace noisegen::ref {
 namespace {
 
-Spec makeSpec(int dim, Gradient gradient, Hash hashKind, Fade fadeKind, std::uint32_t seed = 0) {
-  Spec spec;
-  spec.dim = dim;
-  spec.gradient = gradient;
-  spec.hash = hashKind;
-  spec.fade = fadeKind;
-  spec.seed = seed;
-  return spec;
+Variant makeVariant(int dim, Gradient gradient, Hash hashKind, Fade fadeKind,
+                    std::uint32_t seed = 0) {
+  Variant variant;
+  variant.dim = dim;
+  variant.gradient = gradient;
+  variant.hash = hashKind;
+  variant.fade = fadeKind;
+  variant.seed = seed;
+  return variant;
 }
 
-Spec presetSpec(const char* name, int dim) { return specFromPreset(*findPreset(name), dim); }
+Variant presetVariant(const char* name, int dim) {
+  return variantFromPreset(*findPreset(name), dim);
+}
 
 // Uniform doubles from mt19937_64 by an explicit formula:
 // std::uniform_real_distribution differs between standard libraries, and the
@@ -124,12 +127,14 @@ class PerlinImprovedNoise {
   std::array<int, 512> p_ = perlinDoubledPermutation();
 };
 
-std::uint32_t hash1D(const Spec& spec, int x) { return hash(spec, glm::ivec4{x, 0, 0, 0}); }
+std::uint32_t hash1D(const Variant& variant, int x) {
+  return hash(variant, glm::ivec4{x, 0, 0, 0});
+}
 
 // ---------------------------------------------------------------- published
 
 TEST(Improved, MatchesPerlinsPublishedValues) {
-  const Spec improved = presetSpec("improved", 3);
+  const Variant improved = presetVariant("improved", 3);
   EXPECT_NEAR(noise(improved, glm::dvec4{3.14, 42, 7, 0}), 0.13691995878400012, 1e-15);
   EXPECT_NEAR(noise(improved, glm::dvec4{-4.2, 10, 6, 0}), 0.14208000000000043, 1e-15);
   EXPECT_EQ(fade(Fade::quintic, 0.75), 0.896484375);
@@ -139,7 +144,7 @@ TEST(Improved, MatchesPerlinsPublishedValues) {
 
 // Beyond the two published points: every cell corner hash, every h & 15.
 TEST(Improved, MatchesATranscriptionOfImprovedNoiseJava) {
-  const Spec improved = presetSpec("improved", 3);
+  const Variant improved = presetVariant("improved", 3);
   const PerlinImprovedNoise perlin;
   Sampler sampler(10);
   for (int i = 0; i < 20000; ++i) {
@@ -152,7 +157,7 @@ TEST(Improved, MatchesATranscriptionOfImprovedNoiseJava) {
 // table in docs/variants.md lists (1,-1,0) and (-1,-1,0) there, which
 // contradicts the decoding stated next to it and ImprovedNoise.java.
 TEST(EdgeGradient, MatchesPerlinsDecodingOfTheLowFourBits) {
-  const Spec improved = presetSpec("improved", 3);
+  const Variant improved = presetVariant("improved", 3);
   for (int h = 0; h < 256; ++h) {
     const glm::dvec4 g = gradient(improved, static_cast<std::uint32_t>(h));
     const glm::dvec4 expected{PerlinImprovedNoise::grad(h, 1, 0, 0),
@@ -179,14 +184,14 @@ TEST(EveryVariant, IsZeroAtLatticePoints) {
   const auto variants = allVariants();
   ASSERT_FALSE(variants.empty());
   Sampler sampler(1);
-  for (Spec spec : variants) {
+  for (Variant variant : variants) {
     for (std::uint32_t seed : {0u, 1u, 7u, 123456u, 4294967295u}) {
-      spec.seed = seed;
+      variant.seed = seed;
       for (int trial = 0; trial < 40; ++trial) {
         glm::dvec4 p{0.0};
-        for (int i = 0; i < spec.dim; ++i) p[i] = sampler.integer(-100000, 100000);
+        for (int i = 0; i < variant.dim; ++i) p[i] = sampler.integer(-100000, 100000);
         if (trial == 0) p = glm::dvec4{-1.0};
-        EXPECT_EQ(noise(spec, p), 0.0) << canonicalName(spec) << " at " << describe(p);
+        EXPECT_EQ(noise(variant, p), 0.0) << canonicalName(variant) << " at " << describe(p);
       }
     }
   }
@@ -194,13 +199,14 @@ TEST(EveryVariant, IsZeroAtLatticePoints) {
 
 TEST(EveryVariant, ReadsOnlyDimComponents) {
   Sampler sampler(2);
-  for (const Spec& spec : allVariants()) {
-    if (spec.dim == 4) continue;
+  for (const Variant& variant : allVariants()) {
+    if (variant.dim == 4) continue;
     for (int trial = 0; trial < 20; ++trial) {
-      const glm::dvec4 p = sampler.point(spec.dim, 300);
+      const glm::dvec4 p = sampler.point(variant.dim, 300);
       glm::dvec4 padded = p;
-      for (int i = spec.dim; i < 4; ++i) padded[i] = sampler.uniform(-300, 300);
-      EXPECT_EQ(noise(spec, padded), noise(spec, p)) << canonicalName(spec) << describe(padded);
+      for (int i = variant.dim; i < 4; ++i) padded[i] = sampler.uniform(-300, 300);
+      EXPECT_EQ(noise(variant, padded), noise(variant, p))
+          << canonicalName(variant) << describe(padded);
     }
   }
 }
@@ -215,8 +221,8 @@ TEST(SplitPoint, FractionStaysBelowOne) {
 
 // Counts points where noise_n(p) != noise_{n+1}(p, 0), exact comparison.
 int sliceMismatches(Hash hashKind, std::uint32_t seed, int dim, int samples) {
-  const Spec lower = makeSpec(dim, Gradient::corner, hashKind, Fade::quintic, seed);
-  const Spec upper = makeSpec(dim + 1, Gradient::corner, hashKind, Fade::quintic, seed);
+  const Variant lower = makeVariant(dim, Gradient::corner, hashKind, Fade::quintic, seed);
+  const Variant upper = makeVariant(dim + 1, Gradient::corner, hashKind, Fade::quintic, seed);
   Sampler sampler(0x51ce + static_cast<std::uint64_t>(dim));
   int mismatches = 0;
   for (int i = 0; i < samples; ++i) {
@@ -261,25 +267,25 @@ TEST(SliceProperty, DoesNotHoldForPermOrPcg4D) {
 // ---------------------------------------------------------------- hashes
 
 TEST(Mod61, OneDimensionalHashIsSquareMod61) {
-  const Spec spec = makeSpec(1, Gradient::corner, Hash::mod61, Fade::quintic);
-  EXPECT_EQ(hash1D(spec, 7), 49u);
-  EXPECT_EQ(hash1D(spec, 8), 3u);
-  EXPECT_EQ(hash1D(spec, 10), 39u);
-  EXPECT_EQ(hash1D(spec, 30), 46u);
-  EXPECT_EQ(hash1D(spec, 31), 46u);
-  EXPECT_EQ(hash1D(spec, -1), 1u);  // mod(-1, 61) = 60, 3600 mod 61 = 1
+  const Variant variant = makeVariant(1, Gradient::corner, Hash::mod61, Fade::quintic);
+  EXPECT_EQ(hash1D(variant, 7), 49u);
+  EXPECT_EQ(hash1D(variant, 8), 3u);
+  EXPECT_EQ(hash1D(variant, 10), 39u);
+  EXPECT_EQ(hash1D(variant, 30), 46u);
+  EXPECT_EQ(hash1D(variant, 31), 46u);
+  EXPECT_EQ(hash1D(variant, -1), 1u);  // mod(-1, 61) = 60, 3600 mod 61 = 1
   for (int x = -300; x <= 300; ++x) {
     const int residue = ((x % 61) + 61) % 61;
-    EXPECT_EQ(hash1D(spec, x), static_cast<std::uint32_t>(residue * residue % 61)) << x;
+    EXPECT_EQ(hash1D(variant, x), static_cast<std::uint32_t>(residue * residue % 61)) << x;
   }
 }
 
 TEST(Mod61, TwoDimensionalChainIsOlanos) {
-  const Spec spec = makeSpec(2, Gradient::corner, Hash::mod61, Fade::quintic);
+  const Variant variant = makeVariant(2, Gradient::corner, Hash::mod61, Fade::quintic);
   const auto h = [](int x) { return x * x % 61; };
   for (int x = 0; x < 61; ++x) {
     for (int y = 0; y < 61; ++y) {
-      EXPECT_EQ(hash(spec, glm::ivec4{x, y, 0, 0}), static_cast<std::uint32_t>(h(x + h(y))));
+      EXPECT_EQ(hash(variant, glm::ivec4{x, y, 0, 0}), static_cast<std::uint32_t>(h(x + h(y))));
     }
   }
 }
@@ -289,8 +295,8 @@ TEST(Mod61, TwoDimensionalChainIsOlanos) {
 TEST(Mod61, SeedsSAnd61MinusSCoincideUpTo3D) {
   Sampler sampler(3);
   for (int dim = 1; dim <= 3; ++dim) {
-    const Spec seed5 = makeSpec(dim, Gradient::corner, Hash::mod61, Fade::quintic, 5);
-    const Spec seed56 = makeSpec(dim, Gradient::corner, Hash::mod61, Fade::quintic, 56);
+    const Variant seed5 = makeVariant(dim, Gradient::corner, Hash::mod61, Fade::quintic, 5);
+    const Variant seed56 = makeVariant(dim, Gradient::corner, Hash::mod61, Fade::quintic, 56);
     for (int i = 0; i < 100; ++i) {
       const glm::dvec4 p = sampler.point(dim, 100);
       EXPECT_EQ(noise(seed5, p), noise(seed56, p)) << describe(p);
@@ -299,13 +305,13 @@ TEST(Mod61, SeedsSAnd61MinusSCoincideUpTo3D) {
 }
 
 TEST(Mod289, HashIsThePermutationPolynomial) {
-  const Spec spec = makeSpec(1, Gradient::corner, Hash::mod289, Fade::quintic);
+  const Variant variant = makeVariant(1, Gradient::corner, Hash::mod289, Fade::quintic);
   std::set<std::uint32_t> values;
   for (int x = -289; x < 289; ++x) {
     const std::int64_t residue = ((x % 289) + 289) % 289;
-    EXPECT_EQ(hash1D(spec, x),
+    EXPECT_EQ(hash1D(variant, x),
               static_cast<std::uint32_t>((34 * residue * residue + 10 * residue) % 289));
-    values.insert(hash1D(spec, x));
+    values.insert(hash1D(variant, x));
   }
   // A permutation polynomial: every residue is hit once per period.
   EXPECT_EQ(values.size(), 289u);
@@ -313,14 +319,14 @@ TEST(Mod289, HashIsThePermutationPolynomial) {
 
 // noise(p + period * e_i) == noise(p): shifting the integer cell keeps the
 // fraction bit for bit, so the comparison is exact.
-int periodMismatches(const Spec& spec, int period, int axis) {
+int periodMismatches(const Variant& variant, int period, int axis) {
   Sampler sampler(4);
   int mismatches = 0;
   for (int i = 0; i < 500; ++i) {
-    const LatticePoint point = splitPoint(sampler.point(spec.dim, 2000));
+    const LatticePoint point = splitPoint(sampler.point(variant.dim, 2000));
     LatticePoint shifted = point;
     shifted.cell[axis] += period;
-    if (noise(spec, shifted) != noise(spec, point)) ++mismatches;
+    if (noise(variant, shifted) != noise(variant, point)) ++mismatches;
   }
   return mismatches;
 }
@@ -330,11 +336,11 @@ TEST(Periods, NoiseRepeatsWithTheRegistryPeriod) {
     const int period = info(hashKind).period;
     for (int dim = 1; dim <= 4; ++dim) {
       for (std::uint32_t seed : {0u, 9u}) {
-        const Spec spec = makeSpec(dim, Gradient::corner, hashKind, Fade::quintic, seed);
+        const Variant variant = makeVariant(dim, Gradient::corner, hashKind, Fade::quintic, seed);
         for (int axis = 0; axis < dim; ++axis) {
-          EXPECT_EQ(periodMismatches(spec, period, axis), 0)
-              << canonicalName(spec) << " axis " << axis;
-          EXPECT_GT(periodMismatches(spec, period - 1, axis), 0) << canonicalName(spec);
+          EXPECT_EQ(periodMismatches(variant, period, axis), 0)
+              << canonicalName(variant) << " axis " << axis;
+          EXPECT_GT(periodMismatches(variant, period - 1, axis), 0) << canonicalName(variant);
         }
       }
     }
@@ -348,21 +354,23 @@ TEST(Periods, NoiseRepeatsWithTheRegistryPeriod) {
 //   x += y*z; y += z*x; z += x*y = (0xfa9f79a6, 0x48f2f44c, 0x596f5ab1)
 // The hash is the first word.
 TEST(Pcg, KnownVectors) {
-  EXPECT_EQ(hash(makeSpec(3, Gradient::corner, Hash::pcg, Fade::quintic), glm::ivec4{1, 2, 3, 0}),
-            0xfa9f79a6u);
+  EXPECT_EQ(
+      hash(makeVariant(3, Gradient::corner, Hash::pcg, Fade::quintic), glm::ivec4{1, 2, 3, 0}),
+      0xfa9f79a6u);
   // pcg4d(1, 2, 3, 4).x and pcg3d(uvec3(1, -2, 0) + 1 * seed offsets).x,
   // from the same formulas evaluated in a script.
-  EXPECT_EQ(hash(makeSpec(4, Gradient::corner, Hash::pcg, Fade::quintic), glm::ivec4{1, 2, 3, 4}),
-            0x3622cd16u);
   EXPECT_EQ(
-      hash(makeSpec(2, Gradient::corner, Hash::pcg, Fade::quintic, 1), glm::ivec4{1, -2, 0, 0}),
+      hash(makeVariant(4, Gradient::corner, Hash::pcg, Fade::quintic), glm::ivec4{1, 2, 3, 4}),
+      0x3622cd16u);
+  EXPECT_EQ(
+      hash(makeVariant(2, Gradient::corner, Hash::pcg, Fade::quintic, 1), glm::ivec4{1, -2, 0, 0}),
       0xa5ab32d5u);
 }
 
 // Every corner of a cell against ImprovedNoise.java's own index expressions.
 TEST(Perm, Hash3DIsPerlinsChain) {
   const std::array<int, 512> p = perlinDoubledPermutation();
-  const Spec spec = presetSpec("improved", 3);
+  const Variant variant = presetVariant("improved", 3);
   Sampler sampler(5);
   for (int trial = 0; trial < 2000; ++trial) {
     const glm::ivec4 cell{sampler.integer(-1000, 1000), sampler.integer(-1000, 1000),
@@ -374,7 +382,7 @@ TEST(Perm, Hash3DIsPerlinsChain) {
                                       p[aa + 1], p[ba + 1], p[ab + 1], p[bb + 1]};
     for (int c = 0; c < 8; ++c) {
       const glm::ivec4 corner = cell + glm::ivec4{c & 1, (c >> 1) & 1, (c >> 2) & 1, 0};
-      EXPECT_EQ(hash(spec, corner),
+      EXPECT_EQ(hash(variant, corner),
                 static_cast<std::uint32_t>(expected[static_cast<std::size_t>(c)]));
     }
   }
@@ -383,10 +391,10 @@ TEST(Perm, Hash3DIsPerlinsChain) {
 TEST(Perm, SeedAddsOneOuterLookup) {
   const std::array<int, 512> p = perlinDoubledPermutation();
   const glm::ivec4 corner{3, -7, 12, 0};
-  const Spec seed0 = makeSpec(3, Gradient::corner, Hash::perm, Fade::quintic, 0);
+  const Variant seed0 = makeVariant(3, Gradient::corner, Hash::perm, Fade::quintic, 0);
   const std::uint32_t unseeded = hash(seed0, corner);
   for (std::uint32_t seed : {1u, 2u, 255u, 256u, 1000u}) {
-    const Spec seeded = makeSpec(3, Gradient::corner, Hash::perm, Fade::quintic, seed);
+    const Variant seeded = makeVariant(3, Gradient::corner, Hash::perm, Fade::quintic, seed);
     const int offset = 1 + static_cast<int>((seed - 1) % 255);
     EXPECT_EQ(hash(seeded, corner),
               static_cast<std::uint32_t>(p[unseeded + static_cast<std::uint32_t>(offset)]));
@@ -395,8 +403,8 @@ TEST(Perm, SeedAddsOneOuterLookup) {
   Sampler sampler(6);
   for (int i = 0; i < 100; ++i) {
     const glm::dvec4 point = sampler.point(3, 100);
-    EXPECT_EQ(noise(makeSpec(3, Gradient::corner, Hash::perm, Fade::quintic, 256), point),
-              noise(makeSpec(3, Gradient::corner, Hash::perm, Fade::quintic, 1), point));
+    EXPECT_EQ(noise(makeVariant(3, Gradient::corner, Hash::perm, Fade::quintic, 256), point),
+              noise(makeVariant(3, Gradient::corner, Hash::perm, Fade::quintic, 1), point));
   }
 }
 
@@ -405,12 +413,13 @@ TEST(EveryHash, StaysInItsRange) {
   for (const auto& hashInfo : hashes()) {
     for (int dim = 1; dim <= 4; ++dim) {
       for (std::uint32_t seed : {0u, 1u, 4294967295u}) {
-        const Spec spec = makeSpec(dim, Gradient::corner, hashInfo.value, Fade::quintic, seed);
+        const Variant variant =
+            makeVariant(dim, Gradient::corner, hashInfo.value, Fade::quintic, seed);
         for (int i = 0; i < 200; ++i) {
           const glm::ivec4 corner{
               sampler.integer(-1000000, 1000000), sampler.integer(-1000000, 1000000),
               sampler.integer(-1000000, 1000000), sampler.integer(-1000000, 1000000)};
-          EXPECT_LT(std::uint64_t{hash(spec, corner)}, hashInfo.range) << canonicalName(spec);
+          EXPECT_LT(std::uint64_t{hash(variant, corner)}, hashInfo.range) << canonicalName(variant);
         }
       }
     }
@@ -421,30 +430,30 @@ TEST(EveryHash, StaysInItsRange) {
 
 TEST(CornerGradient, AxisIReadsDigitIPlusOne) {
   // mod61: top(v, k) = floor(v * 2^k / 61). v = 40: 40/61 = 0.1010... in binary.
-  const Spec spec = makeSpec(4, Gradient::corner, Hash::mod61, Fade::quintic);
-  EXPECT_EQ(gradient(spec, 40), (glm::dvec4{-1, 1, -1, 1}));
-  EXPECT_EQ(gradient(spec, 0), (glm::dvec4{1, 1, 1, 1}));
+  const Variant variant = makeVariant(4, Gradient::corner, Hash::mod61, Fade::quintic);
+  EXPECT_EQ(gradient(variant, 40), (glm::dvec4{-1, 1, -1, 1}));
+  EXPECT_EQ(gradient(variant, 0), (glm::dvec4{1, 1, 1, 1}));
   // pcg reads the top bits of the word.
-  const Spec pcg = makeSpec(2, Gradient::corner, Hash::pcg, Fade::quintic);
+  const Variant pcg = makeVariant(2, Gradient::corner, Hash::pcg, Fade::quintic);
   EXPECT_EQ(gradient(pcg, 0x40000000u), (glm::dvec4{1, -1, 0, 0}));
   EXPECT_EQ(gradient(pcg, 0x80000000u), (glm::dvec4{-1, 1, 0, 0}));
 }
 
 TEST(EdgeGradient, FourDimensionalSetHas32Edges) {
-  const Spec spec = makeSpec(4, Gradient::edge, Hash::perm, Fade::quintic);
+  const Variant variant = makeVariant(4, Gradient::edge, Hash::perm, Fade::quintic);
   std::set<std::array<double, 4>> distinct;
   for (std::uint32_t k = 0; k < 32; ++k) {
-    const glm::dvec4 g = gradient(spec, k);
+    const glm::dvec4 g = gradient(variant, k);
     EXPECT_EQ(g[static_cast<int>(k >> 3)], 0.0) << k;
     EXPECT_EQ(glm::dot(g, g), 3.0) << k;
     distinct.insert({g.x, g.y, g.z, g.w});
   }
   EXPECT_EQ(distinct.size(), 32u);
-  EXPECT_EQ(gradient(spec, 8 + 1), (glm::dvec4{-1, 0, 1, 1}));
+  EXPECT_EQ(gradient(variant, 8 + 1), (glm::dvec4{-1, 0, 1, 1}));
 }
 
 TEST(EdgeGradient, LowerDimensionsAreSlicesWithZeroGradients) {
-  const Spec edge1 = makeSpec(1, Gradient::edge, Hash::perm, Fade::quintic);
+  const Variant edge1 = makeVariant(1, Gradient::edge, Hash::perm, Fade::quintic);
   EXPECT_EQ(gradient(edge1, 8), glm::dvec4{0.0});   // (0, 1, 1) projects to 0
   EXPECT_EQ(gradient(edge1, 13), glm::dvec4{0.0});  // (0, -1, 1) too
   EXPECT_EQ(gradient(edge1, 14), (glm::dvec4{-1, 0, 0, 0}));
@@ -453,15 +462,15 @@ TEST(EdgeGradient, LowerDimensionsAreSlicesWithZeroGradients) {
   int zeros = 0;
   for (std::uint32_t h = 0; h < 16; ++h) zeros += gradient(edge1, h) == glm::dvec4{0.0};
   EXPECT_EQ(zeros, 6);
-  const Spec edge2 = makeSpec(2, Gradient::edge, Hash::perm, Fade::quintic);
+  const Variant edge2 = makeVariant(2, Gradient::edge, Hash::perm, Fade::quintic);
   EXPECT_EQ(gradient(edge2, 4), (glm::dvec4{1, 0, 0, 0}));  // (1, 0, 1): short in 2D
 }
 
 TEST(SphereGradient, ReadsThePinnedTable) {
   for (int dim = 1; dim <= 4; ++dim) {
     const auto& table = sphereGradients(dim);
-    const Spec perm = makeSpec(dim, Gradient::sphere, Hash::perm, Fade::cubic);
-    const Spec mod61 = makeSpec(dim, Gradient::sphere, Hash::mod61, Fade::cubic);
+    const Variant perm = makeVariant(dim, Gradient::sphere, Hash::perm, Fade::cubic);
+    const Variant mod61 = makeVariant(dim, Gradient::sphere, Hash::mod61, Fade::cubic);
     for (std::uint32_t v = 0; v < 256; ++v) EXPECT_EQ(gradient(perm, v), glm::dvec4{table[v]});
     for (std::uint32_t v = 0; v < 61; ++v) {
       EXPECT_EQ(gradient(mod61, v), glm::dvec4{table[v * 256u / 61u]});
@@ -475,18 +484,18 @@ TEST(Range, CornerNoiseIsBoundedByDim) {
   Sampler sampler(8);
   for (const auto& hashInfo : hashes()) {
     for (int dim = 1; dim <= 4; ++dim) {
-      const Spec spec = makeSpec(dim, Gradient::corner, hashInfo.value, Fade::quintic);
+      const Variant variant = makeVariant(dim, Gradient::corner, hashInfo.value, Fade::quintic);
       double largest = 0;
       for (int i = 0; i < 100000; ++i)
-        largest = std::max(largest, std::abs(noise(spec, sampler.point(dim, 1000))));
-      EXPECT_LE(largest, dim) << canonicalName(spec);
-      RecordProperty(canonicalName(spec) + "_max_abs", std::to_string(largest));
+        largest = std::max(largest, std::abs(noise(variant, sampler.point(dim, 1000))));
+      EXPECT_LE(largest, dim) << canonicalName(variant);
+      RecordProperty(canonicalName(variant) + "_max_abs", std::to_string(largest));
     }
   }
 }
 
 TEST(Range, ImprovedStaysBelowThePublishedMaximum) {
-  const Spec improved = presetSpec("improved", 3);
+  const Variant improved = presetVariant("improved", 3);
   Sampler sampler(9);
   double largest = 0;
   for (int i = 0; i < 100000; ++i)
@@ -501,9 +510,9 @@ TEST(Range, ImprovedStaysBelowThePublishedMaximum) {
 // Largest change of the second derivative across the faces x = X of 1D corner
 // noise: central differences at X - 2h and X + 2h, both stencils inside one cell.
 double largestSecondDerivativeJump(Fade fadeKind, double offset) {
-  const Spec spec = makeSpec(1, Gradient::corner, Hash::mod61, fadeKind);
+  const Variant variant = makeVariant(1, Gradient::corner, Hash::mod61, fadeKind);
   constexpr double h = 1e-3;
-  const auto value = [&](double x) { return noise(spec, glm::dvec4{x, 0, 0, 0}); };
+  const auto value = [&](double x) { return noise(variant, glm::dvec4{x, 0, 0, 0}); };
   const auto secondDerivative = [&](double x) {
     return (value(x + h) - 2 * value(x) + value(x - h)) / (h * h);
   };
@@ -545,13 +554,13 @@ struct Moments {
 // Mean of noise(p) and Pearson correlation of noise(p) with noise(p + (2.5, 0, 0)),
 // two and a half cells apart, so no corner is shared.
 Moments measureMoments(Hash hashKind, int samples) {
-  const Spec spec = makeSpec(3, Gradient::corner, hashKind, Fade::quintic);
+  const Variant variant = makeVariant(3, Gradient::corner, hashKind, Fade::quintic);
   Sampler sampler(0x5eed);
   double sumA = 0, sumB = 0, sumAA = 0, sumBB = 0, sumAB = 0;
   for (int i = 0; i < samples; ++i) {
     const glm::dvec4 p = sampler.point(3, 1e4);
-    const double a = noise(spec, p);
-    const double b = noise(spec, p + glm::dvec4{2.5, 0, 0, 0});
+    const double a = noise(variant, p);
+    const double b = noise(variant, p + glm::dvec4{2.5, 0, 0, 0});
     sumA += a;
     sumB += b;
     sumAA += a * a;
@@ -593,7 +602,7 @@ TEST(Presets, SampleValuesFor3DCrossCheck) {
       {"modified", 0.27095458269286421},
   }};
   for (const auto& [name, value] : expected) {
-    const double measured = noise(presetSpec(name, 3), p);
+    const double measured = noise(presetVariant(name, 3), p);
     std::ostringstream text;
     text << std::setprecision(17) << measured;
     std::cout << "[ sample   ] " << name << " d3 at (0.3, 1.7, -2.2) = " << text.str() << "\n";

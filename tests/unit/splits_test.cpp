@@ -12,15 +12,15 @@
 #include "ref/factorized.h"
 #include "ref/reference.h"
 #include "run/lookup_textures.h"
-#include "spec/registry.h"
+#include "variant/registry.h"
 
 namespace noisegen {
 namespace {
 
-std::vector<Spec> factorizedSpecs() {
-  std::vector<Spec> out;
-  for (const Spec& spec : allVariants()) {
-    if (spec.split == Split::factorized) out.push_back(spec);
+std::vector<Variant> factorizedVariants() {
+  std::vector<Variant> out;
+  for (const Variant& variant : allVariants()) {
+    if (variant.split == Split::factorized) out.push_back(variant);
   }
   return out;
 }
@@ -32,28 +32,28 @@ glm::ivec4 randomCell(std::mt19937_64& rng, int range) {
 
 TEST(Factorized, EveryNestedVariantOfDim3And4Factorizes) {
   // 2 nested hashes x 3 gradients x 2 fades x dims 3, 4.
-  EXPECT_EQ(factorizedSpecs().size(), 24u);
-  for (const Spec& spec : factorizedSpecs()) EXPECT_TRUE(info(spec.hash).nested);
+  EXPECT_EQ(factorizedVariants().size(), 24u);
+  for (const Variant& variant : factorizedVariants()) EXPECT_TRUE(info(variant.hash).nested);
 }
 
 // The identity the split rests on, on integers: H(X, Y, Z, W) == H2(X, Y + o(Z, W)).
 TEST(Factorized, CornerHashIsTheSeedZero2DHashShiftedInY) {
   std::mt19937_64 rng(41);
-  for (const Spec& base : factorizedSpecs()) {
+  for (const Variant& base : factorizedVariants()) {
     for (std::uint32_t seed : {0u, 1u, 60u, 4294967295u}) {
-      Spec spec = base;
-      spec.seed = seed;
-      Spec plane = spec;
+      Variant variant = base;
+      variant.seed = seed;
+      Variant plane = variant;
       plane.dim = 2;
       plane.seed = 0;
       int mismatches = 0;
       for (int i = 0; i < 2000; ++i) {
         glm::ivec4 cell = randomCell(rng, i < 1000 ? 100 : 1000000);
-        if (spec.dim == 3) cell.w = 0;
-        const int offset = static_cast<int>(ref::factorOffset(spec, cell.z, cell.w));
-        mismatches += ref::hash(spec, cell) != ref::hash(plane, {cell.x, cell.y + offset, 0, 0});
+        if (variant.dim == 3) cell.w = 0;
+        const int offset = static_cast<int>(ref::factorOffset(variant, cell.z, cell.w));
+        mismatches += ref::hash(variant, cell) != ref::hash(plane, {cell.x, cell.y + offset, 0, 0});
       }
-      EXPECT_EQ(mismatches, 0) << canonicalName(spec);
+      EXPECT_EQ(mismatches, 0) << canonicalName(variant);
     }
   }
 }
@@ -64,21 +64,21 @@ TEST(Factorized, CornerHashIsTheSeedZero2DHashShiftedInY) {
 TEST(Factorized, ByArithmeticEqualsDirectExactlyWhereDoubleIsExact) {
   std::mt19937_64 rng(42);
   int compared = 0;
-  for (const Spec& base : factorizedSpecs()) {
+  for (const Variant& base : factorizedVariants()) {
     if (base.gradient == Gradient::sphere) continue;  // float table entries: see the next test
     // Bits needed: 3D on the 1/8 grid 3 + 3 * 15 + 2; 4D on the 1/4 grid 2 + 4 * 10 + 3; < 53.
     const int steps = base.dim == 3 ? 8 : 4;
     std::uniform_int_distribution<int> step(0, steps - 1);
     for (std::uint32_t seed : {0u, 7u}) {
-      Spec spec = base;
-      spec.seed = seed;
+      Variant variant = base;
+      variant.seed = seed;
       for (int i = 0; i < 3000; ++i) {
         ref::LatticePoint point;
         point.cell = randomCell(rng, 1000);
-        if (spec.dim == 3) point.cell.w = 0;
-        for (int axis = 0; axis < spec.dim; ++axis) point.frac[axis] = double(step(rng)) / steps;
-        ASSERT_EQ(ref::factorizedNoise(spec, point), ref::noise(spec, point))
-            << canonicalName(spec) << " at cell " << point.cell.x << "," << point.cell.y << ","
+        if (variant.dim == 3) point.cell.w = 0;
+        for (int axis = 0; axis < variant.dim; ++axis) point.frac[axis] = double(step(rng)) / steps;
+        ASSERT_EQ(ref::factorizedNoise(variant, point), ref::noise(variant, point))
+            << canonicalName(variant) << " at cell " << point.cell.x << "," << point.cell.y << ","
             << point.cell.z << "," << point.cell.w;
         ++compared;
       }
@@ -93,19 +93,21 @@ TEST(Factorized, ByArithmeticEqualsDirectToDoubleRoundingAnywhere) {
   std::mt19937_64 rng(43);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   double worst = 0;
-  for (Spec spec : factorizedSpecs()) {
-    spec.seed = 3;
+  for (Variant variant : factorizedVariants()) {
+    variant.seed = 3;
     for (int i = 0; i < 3000; ++i) {
       ref::LatticePoint point;
       point.cell = randomCell(rng, 100000);
-      if (spec.dim == 3) point.cell.w = 0;
-      for (int axis = 0; axis < spec.dim; ++axis) point.frac[axis] = unit(rng);
-      const double difference = std::abs(ref::factorizedNoise(spec, point) - ref::noise(spec, point));
-      ASSERT_LE(difference, 1e-14) << canonicalName(spec);
+      if (variant.dim == 3) point.cell.w = 0;
+      for (int axis = 0; axis < variant.dim; ++axis) point.frac[axis] = unit(rng);
+      const double difference =
+          std::abs(ref::factorizedNoise(variant, point) - ref::noise(variant, point));
+      ASSERT_LE(difference, 1e-14) << canonicalName(variant);
       worst = std::max(worst, difference);
     }
   }
-  std::printf("factorized by arithmetic vs direct, random points: max |difference| = %.3g\n", worst);
+  std::printf("factorized by arithmetic vs direct, random points: max |difference| = %.3g\n",
+              worst);
   RecordProperty("max_difference", std::to_string(worst));
 }
 
@@ -113,48 +115,50 @@ TEST(Factorized, ByArithmeticEqualsDirectToDoubleRoundingAnywhere) {
 TEST(Factorized, ZconstIsTheTwoDimensionalNoiseWithCornerGradients) {
   std::mt19937_64 rng(44);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (const Spec& spec : factorizedSpecs()) {
-    if (spec.gradient != Gradient::corner) continue;
-    Spec plane = spec;
+  for (const Variant& variant : factorizedVariants()) {
+    if (variant.gradient != Gradient::corner) continue;
+    Variant plane = variant;
     plane.dim = 2;
     for (int i = 0; i < 2000; ++i) {
       const glm::ivec4 cell = randomCell(rng, 5000);
       const glm::dvec2 f{unit(rng), unit(rng)};
-      const double direct = ref::noise(plane, ref::LatticePoint{{cell.x, cell.y, 0, 0}, {f.x, f.y, 0, 0}});
-      ASSERT_NEAR(ref::factorTexel(spec, {cell.x, cell.y}, f).x, direct, 1e-15) << canonicalName(spec);
+      const double direct =
+          ref::noise(plane, ref::LatticePoint{{cell.x, cell.y, 0, 0}, {f.x, f.y, 0, 0}});
+      ASSERT_NEAR(ref::factorTexel(variant, {cell.x, cell.y}, f).x, direct, 1e-15)
+          << canonicalName(variant);
     }
   }
 }
 
 TEST(Lookups, WhatEachSplitReads) {
   SplitOptions options;
-  Spec spec;  // modified 3D
-  EXPECT_TRUE(lookupsFor(spec, options)->empty());
-  spec.split = Split::factorized;
-  auto factor = lookupsFor(spec, options);
+  Variant variant;  // modified 3D
+  EXPECT_TRUE(lookupsFor(variant, options)->empty());
+  variant.split = Split::factorized;
+  auto factor = lookupsFor(variant, options);
   ASSERT_TRUE(factor.ok());
   ASSERT_EQ(factor->size(), 1u);
   EXPECT_EQ((*factor)[0].width, 61 * 4);
   EXPECT_EQ((*factor)[0].height, 61 * 4);
   EXPECT_EQ((*factor)[0].channels, 2);
   EXPECT_EQ((*factor)[0].vkFormat(), VK_FORMAT_R32G32_SFLOAT);
-  spec.dim = 4;
-  spec.hash = Hash::mod289;
+  variant.dim = 4;
+  variant.hash = Hash::mod289;
   options.format = TextureFormat::float16;
-  factor = lookupsFor(spec, options);
+  factor = lookupsFor(variant, options);
   ASSERT_TRUE(factor.ok());
   EXPECT_EQ((*factor)[0].named.size(), 3u);
   EXPECT_EQ((*factor)[0].vkFormat(), VK_FORMAT_R16G16B16A16_SFLOAT);
   EXPECT_EQ((*factor)[0].imageBytes(), 1156u * 1156u * 8u);
 
   // 1D reads the 2D texture's row 0 when corner gradients make it a slice.
-  Spec line;
+  Variant line;
   line.dim = 1;
   line.split = Split::texture;
   auto shared = lookupsFor(line, {});
   ASSERT_TRUE(shared.ok());
   EXPECT_EQ((*shared)[0].height, (*shared)[0].width);
-  EXPECT_EQ((*shared)[0].bakeSpec.dim, 2);
+  EXPECT_EQ((*shared)[0].bakeVariant.dim, 2);
   line.gradient = Gradient::edge;
   auto own = lookupsFor(line, {});
   ASSERT_TRUE(own.ok());
@@ -166,25 +170,25 @@ TEST(Lookups, WhatEachSplitReads) {
 }
 
 TEST(Lookups, DensityOutsideTheRangeOrTheMemoryLimitIsBadUsage) {
-  Spec spec;
-  spec.split = Split::factorized;
+  Variant variant;
+  variant.split = Split::factorized;
   for (int k : {0, -1, 33}) {
     SplitOptions options;
     options.texelsPerUnit = k;
-    auto refused = lookupsFor(spec, options);
+    auto refused = lookupsFor(variant, options);
     ASSERT_FALSE(refused.ok()) << k;
     EXPECT_EQ(refused.error().kind, ErrorKind::usage);
     EXPECT_EQ(refused.error().message.rfind("--texels-per-unit", 0), 0u) << refused.error().message;
   }
-  spec.dim = 4;
-  spec.hash = Hash::mod289;
+  variant.dim = 4;
+  variant.hash = Hash::mod289;
   SplitOptions dense;
   dense.texelsPerUnit = 32;  // 9248^2 RGBA32F = 1.3 GiB
-  auto big = lookupsFor(spec, dense);
+  auto big = lookupsFor(variant, dense);
   ASSERT_FALSE(big.ok());
   EXPECT_NE(big.error().message.find("MiB limit"), std::string::npos) << big.error().message;
   dense.format = TextureFormat::float16;  // 0.64 GiB
-  EXPECT_TRUE(lookupsFor(spec, dense).ok());
+  EXPECT_TRUE(lookupsFor(variant, dense).ok());
 }
 
 // The library form of every texture-based split, included into a user's
@@ -192,25 +196,27 @@ TEST(Lookups, DensityOutsideTheRangeOrTheMemoryLimitIsBadUsage) {
 // after the tables (library form: 1, 2).
 TEST(Splits, LibraryFormCompilesInsideAUserShader) {
   int compiled = 0;
-  for (const Spec& spec : allVariants()) {
-    if (spec.split == Split::compute) continue;
+  for (const Variant& variant : allVariants()) {
+    if (variant.split == Split::compute) continue;
     for (TableLayout layout : {TableLayout::gems, TableLayout::plain}) {
-      if (layout == TableLayout::plain && spec.split != Split::table) continue;
+      if (layout == TableLayout::plain && variant.split != Split::table) continue;
       GlslOptions options;
       options.form = ShaderForm::library;
       options.tableLayout = layout;
-      auto library = generateGlsl(spec, options);
-      ASSERT_TRUE(library.ok()) << canonicalName(spec) << ": " << library.error().message;
+      auto library = generateGlsl(variant, options);
+      ASSERT_TRUE(library.ok()) << canonicalName(variant) << ": " << library.error().message;
       EXPECT_NE(library->source.find("binding = NG_LOOKUP_BINDING"), std::string::npos);
-      const char* argument[] = {"", "0.25", "vec2(0.25, 1.5)", "vec3(0.25, 1.5, -2.0)", "vec4(0.25, 1.5, -2.0, 3.0)"};
-      const std::string user = "#version 450\n" + library->source +
-                               "layout(local_size_x = 1) in;\n"
-                               "layout(std430, set = 1, binding = 0) writeonly buffer Out { float value; } out_;\n"
-                               "void main() { out_.value = ng_noise" + std::to_string(spec.dim) + "(" +
-                               argument[spec.dim] + "); }\n";
-      auto spirv = compileCompute(user, canonicalName(spec) + " in a user shader");
-      ASSERT_TRUE(spirv.ok()) << canonicalName(spec) << ": " << spirv.error().message;
-      EXPECT_TRUE(validateSpirv(*spirv, TargetEnv::vulkan1_0).ok()) << canonicalName(spec);
+      const char* argument[] = {"", "0.25", "vec2(0.25, 1.5)", "vec3(0.25, 1.5, -2.0)",
+                                "vec4(0.25, 1.5, -2.0, 3.0)"};
+      const std::string user =
+          "#version 450\n" + library->source +
+          "layout(local_size_x = 1) in;\n"
+          "layout(std430, set = 1, binding = 0) writeonly buffer Out { float value; } out_;\n"
+          "void main() { out_.value = ng_noise" +
+          std::to_string(variant.dim) + "(" + argument[variant.dim] + "); }\n";
+      auto spirv = compileCompute(user, canonicalName(variant) + " in a user shader");
+      ASSERT_TRUE(spirv.ok()) << canonicalName(variant) << ": " << spirv.error().message;
+      EXPECT_TRUE(validateSpirv(*spirv, TargetEnv::vulkan1_0).ok()) << canonicalName(variant);
       ++compiled;
     }
   }
@@ -218,23 +224,23 @@ TEST(Splits, LibraryFormCompilesInsideAUserShader) {
 }
 
 TEST(Splits, CombinationsThatCannotFactorizeSayWhy) {
-  Spec spec;
-  spec.split = Split::factorized;
+  Variant variant;
+  variant.split = Split::factorized;
   for (Hash hash : {Hash::perm, Hash::pcg}) {
-    spec.hash = hash;
-    const auto status = validate(spec);
+    variant.hash = hash;
+    const auto status = validate(variant);
     ASSERT_FALSE(status.ok());
     EXPECT_NE(status.error().message.find("nested"), std::string::npos);
   }
-  spec.hash = Hash::mod61;
+  variant.hash = Hash::mod61;
   for (int dim : {1, 2}) {
-    spec.dim = dim;
-    EXPECT_NE(validate(spec).error().message.find("dim 3 and 4"), std::string::npos);
+    variant.dim = dim;
+    EXPECT_NE(validate(variant).error().message.find("dim 3 and 4"), std::string::npos);
   }
-  spec.split = Split::texture;
-  spec.dim = 2;
-  spec.hash = Hash::pcg;
-  EXPECT_NE(validate(spec).error().message.find("period"), std::string::npos);
+  variant.split = Split::texture;
+  variant.dim = 2;
+  variant.hash = Hash::pcg;
+  EXPECT_NE(validate(variant).error().message.find("period"), std::string::npos);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "spec/registry.h"
+#include "variant/registry.h"
 
 #include <algorithm>
 #include <array>
@@ -109,24 +109,24 @@ std::string joinedPresetNames() {
   return out;
 }
 
-Spec specFromPreset(const Preset& preset, int dim) {
-  Spec spec;
-  spec.dim = dim;
-  spec.gradient = preset.gradient;
-  spec.hash = preset.hash;
-  spec.fade = preset.fade;
-  return spec;
+Variant variantFromPreset(const Preset& preset, int dim) {
+  Variant variant;
+  variant.dim = dim;
+  variant.gradient = preset.gradient;
+  variant.hash = preset.hash;
+  variant.fade = preset.fade;
+  return variant;
 }
 
-std::vector<Spec> allVariants() {
-  std::vector<Spec> out;
+std::vector<Variant> allVariants() {
+  std::vector<Variant> out;
   for (int dim = kMinDim; dim <= kMaxDim; ++dim) {
     for (const auto& gradient : kGradients) {
       for (const auto& hash : kHashes) {
         for (const auto& fade : kFades) {
           for (const auto& split : kSplits) {
-            Spec spec{dim, gradient.value, hash.value, fade.value, split.value, 0};
-            if (validate(spec)) out.push_back(spec);
+            Variant variant{dim, gradient.value, hash.value, fade.value, split.value, 0};
+            if (validate(variant)) out.push_back(variant);
           }
         }
       }

@@ -1,12 +1,12 @@
-#include "spec/shaping.h"
+#include "variant/shaping.h"
 
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <string>
 
-#include "spec/registry.h"
-#include "spec/spec.h"
+#include "variant/registry.h"
+#include "variant/variant.h"
 
 namespace noisegen {
 namespace {
@@ -34,7 +34,8 @@ bool parseCanonicalNumber(std::string_view text, double& out) {
 
 std::string periodText(const Shaping& shaping, int dim) {
   bool uniform = true;
-  for (int axis = 1; axis < dim; ++axis) uniform = uniform && shaping.period[axis] == shaping.period[0];
+  for (int axis = 1; axis < dim; ++axis)
+    uniform = uniform && shaping.period[axis] == shaping.period[0];
   std::string text = std::to_string(shaping.period[0]);
   if (!uniform) {
     for (int axis = 1; axis < dim; ++axis) text += "x" + std::to_string(shaping.period[axis]);
@@ -48,8 +49,12 @@ Error suffixError(std::string_view token, const std::string& why) {
 
 }  // namespace
 
-std::string_view fractalName(Fractal fractal) { return kFractalNames[static_cast<std::size_t>(fractal)]; }
-std::string_view patternName(Pattern pattern) { return kPatternNames[static_cast<std::size_t>(pattern)]; }
+std::string_view fractalName(Fractal fractal) {
+  return kFractalNames[static_cast<std::size_t>(fractal)];
+}
+std::string_view patternName(Pattern pattern) {
+  return kPatternNames[static_cast<std::size_t>(pattern)];
+}
 
 std::optional<Fractal> findFractal(std::string_view name) {
   for (std::size_t i = 0; i < kFractalNames.size(); ++i) {
@@ -121,16 +126,16 @@ std::string formatNumber(double value) {
   return std::string(buffer, ptr);
 }
 
-int maxPeriod(const Spec& spec) {
-  const int period = info(spec.hash).period;
+int maxPeriod(const Variant& variant) {
+  const int period = info(variant.hash).period;
   return period > 0 ? period : kMaxPcgPeriod;
 }
 
-Status validateShaping(const Spec& spec) {
-  const Shaping& s = spec.shaping;
+Status validateShaping(const Variant& variant) {
+  const Shaping& s = variant.shaping;
   if (!isShaped(s)) return okStatus();
-  if (spec.split != Split::compute) {
-    return usageError("--split " + std::string(info(spec.split).name) +
+  if (variant.split != Split::compute) {
+    return usageError("--split " + std::string(info(variant.split).name) +
                       ": fractal, pattern, period and derivatives need split 'compute'");
   }
   if (s.fractal != Fractal::none) {
@@ -141,7 +146,8 @@ Status validateShaping(const Spec& spec) {
       return usageError("--lacunarity " + formatNumber(s.lacunarity) + ": must be 1 to 16");
     }
     if (!(s.gain > 0.0 && s.gain <= kMaxGain)) {
-      return usageError("--gain " + formatNumber(s.gain) + ": must be greater than 0 and at most 1");
+      return usageError("--gain " + formatNumber(s.gain) +
+                        ": must be greater than 0 and at most 1");
     }
   } else if (!(s.octaves == 4 && s.lacunarity == 2.0 && s.gain == 0.5)) {
     return usageError("--octaves/--lacunarity/--gain: need --fractal fbm, turbulence or ridged");
@@ -161,16 +167,18 @@ Status validateShaping(const Spec& spec) {
     return usageError("--pattern-frequency/--pattern-strength: need --pattern wood or marble");
   }
   if (hasPeriod(s)) {
-    const int limit = maxPeriod(spec);
+    const int limit = maxPeriod(variant);
     for (int axis = 0; axis < 4; ++axis) {
       const int p = s.period[axis];
-      if (axis >= spec.dim) {
-        if (p != 0) return usageError("--period: give 1 or dim (" + std::to_string(spec.dim) + ") values");
+      if (axis >= variant.dim) {
+        if (p != 0)
+          return usageError("--period: give 1 or dim (" + std::to_string(variant.dim) + ") values");
         continue;
       }
       if (p < 1 || p > limit) {
-        return usageError("--period " + std::to_string(p) + ": must be 1 to " + std::to_string(limit) +
-                          " for hash '" + std::string(info(spec.hash).name) + "'");
+        return usageError("--period " + std::to_string(p) + ": must be 1 to " +
+                          std::to_string(limit) + " for hash '" +
+                          std::string(info(variant.hash).name) + "'");
       }
     }
     if (s.fractal != Fractal::none && s.octaves > 1 && integerLacunarity(s) == 0) {
@@ -207,7 +215,8 @@ Status parseShapingSuffix(std::span<const std::string_view> tokens, int dim, Sha
     if (i >= tokens.size() || tokens[i].size() < 2 || tokens[i][0] != prefix ||
         !parseCanonicalNumber(tokens[i].substr(1), value)) {
       const std::string_view token = i < tokens.size() ? tokens[i] : std::string_view("(end)");
-      return suffixError(token, std::string("expected ") + prefix + "<number>, e.g. " + prefix + "2");
+      return suffixError(token,
+                         std::string("expected ") + prefix + "<number>, e.g. " + prefix + "2");
     }
     ++i;
     return okStatus();
@@ -241,7 +250,8 @@ Status parseShapingSuffix(std::span<const std::string_view> tokens, int dim, Sha
       const std::size_t x = text.find('x', start);
       const std::string_view part = text.substr(start, x == std::string_view::npos ? x : x - start);
       if (axis >= dim || !parseCanonicalInt(part, s.period[static_cast<std::size_t>(axis)])) {
-        return suffixError(tokens[i], "expected p<period> or one period per axis, e.g. p16 or p16x8");
+        return suffixError(tokens[i],
+                           "expected p<period> or one period per axis, e.g. p16 or p16x8");
       }
       ++axis;
       if (x == std::string_view::npos) break;
@@ -250,7 +260,8 @@ Status parseShapingSuffix(std::span<const std::string_view> tokens, int dim, Sha
     if (axis == 1) {
       for (int k = 1; k < dim; ++k) s.period[static_cast<std::size_t>(k)] = s.period[0];
     } else if (axis != dim) {
-      return suffixError(tokens[i], "give one period, or one per axis (" + std::to_string(dim) + ")");
+      return suffixError(tokens[i],
+                         "give one period, or one per axis (" + std::to_string(dim) + ")");
     }
     ++i;
     // The canonical spelling is p<P> when every axis agrees.

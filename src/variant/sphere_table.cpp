@@ -1,4 +1,4 @@
-#include "spec/sphere_table.h"
+#include "variant/sphere_table.h"
 
 #include <cmath>
 #include <cstdint>

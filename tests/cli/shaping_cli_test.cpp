@@ -1,5 +1,5 @@
-// CLI tests of the shaping options (docs/using.md): --fractal, --pattern,
-// --period, --derivatives, compare --using, and their bad usage.
+// CLI tests of the shaping options (docs/shaping.md): --fractal, --pattern,
+// --period, --derivatives, compare --shaping, and their bad usage.
 #include "cli/cli_fixture.h"
 
 namespace noisegen::test {
@@ -13,8 +13,8 @@ std::vector<double> numbersOf(const std::string& line) {
 }
 
 TEST_F(CliTest, FractalRenderNamesTheVariant) {
-  const ProcessResult r = run({"render", "--fractal", "fbm", "--octaves", "6", "--gain", "0.4", "-o", "a.npy",
-                               "--size", "32x16"});
+  const ProcessResult r = run({"render", "--fractal", "fbm", "--octaves", "6", "--gain", "0.4",
+                               "-o", "a.npy", "--size", "32x16"});
   ASSERT_EQ(r.exitStatus, 0) << describe(r);
   EXPECT_TRUE(contains(r.out, "d3-corner-mod61-quintic-compute-fbm-o6-l2-g0.4")) << describe(r);
   Npy npy;
@@ -25,15 +25,18 @@ TEST_F(CliTest, FractalRenderNamesTheVariant) {
 }
 
 TEST_F(CliTest, SpecSuffixEqualsTheOptions) {
-  const auto a = renderNpy({"--fractal", "ridged", "--octaves", "3", "--period", "8", "--size", "16x16"}, "a.npy");
-  const auto b = renderNpy({"--spec", "d3-corner-mod61-quintic-compute-ridged-o3-l2-g0.5-p8", "--size", "16x16"}, "b.npy");
+  const auto a = renderNpy(
+      {"--fractal", "ridged", "--octaves", "3", "--period", "8", "--size", "16x16"}, "a.npy");
+  const auto b = renderNpy(
+      {"--spec", "d3-corner-mod61-quintic-compute-ridged-o3-l2-g0.5-p8", "--size", "16x16"},
+      "b.npy");
   EXPECT_EQ(a, b);
   for (float v : a) EXPECT_TRUE(v >= 0.0f && v <= 1.0f) << v;  // ridged is in [0, 1]
 }
 
 TEST_F(CliTest, DerivativesAddChannels) {
-  const ProcessResult r = run({"render", "--derivatives", "--dim", "2", "--size", "24x8", "-o", "d.npy", "-o",
-                               "d.exr", "-o", "d.png"});
+  const ProcessResult r = run({"render", "--derivatives", "--dim", "2", "--size", "24x8", "-o",
+                               "d.npy", "-o", "d.exr", "-o", "d.png"});
   ASSERT_EQ(r.exitStatus, 0) << describe(r);
   Npy npy;
   ASSERT_TRUE(parseNpy(read("d.npy"), npy));
@@ -51,7 +54,8 @@ TEST_F(CliTest, DerivativesAddChannels) {
 
 TEST_F(CliTest, PatternsAreRgb) {
   for (const char* pattern : {"wood", "marble"}) {
-    const ProcessResult r = run({"render", "--pattern", pattern, "--size", "16x8", "-o", "p.npy", "-o", "p.png"});
+    const ProcessResult r =
+        run({"render", "--pattern", pattern, "--size", "16x8", "-o", "p.npy", "-o", "p.png"});
     ASSERT_EQ(r.exitStatus, 0) << describe(r);
     Npy npy;
     ASSERT_TRUE(parseNpy(read("p.npy"), npy));
@@ -68,8 +72,8 @@ TEST_F(CliTest, PatternsAreRgb) {
 
 TEST_F(CliTest, TiledRenderRepeatsAtTheEdges) {
   // 4 cells in 64 pixels: pixel 64 is the start of the next tile.
-  const auto v = renderNpy({"--period", "4", "--fractal", "fbm", "--octaves", "5", "--scale", "0.0625", "--size",
-                            "65x65", "--origin", "0,0,0.5"});
+  const auto v = renderNpy({"--period", "4", "--fractal", "fbm", "--octaves", "5", "--scale",
+                            "0.0625", "--size", "65x65", "--origin", "0,0,0.5"});
   ASSERT_EQ(v.size(), 65u * 65u);
   for (int k = 0; k < 65; ++k) {
     EXPECT_EQ(v[std::size_t(k) * 65], v[std::size_t(k) * 65 + 64]) << "row " << k;
@@ -112,8 +116,8 @@ TEST_F(CliTest, EmitLibraryWithDerivatives) {
   EXPECT_TRUE(contains(r.out, "d3-corner-mod61-quintic-compute-deriv")) << describe(r);
 }
 
-TEST_F(CliTest, CompareUsingWritesFourRgbPanels) {
-  const auto r = run({"compare", "--using", "--panel", "32", "-o", "u.png"});
+TEST_F(CliTest, CompareShapingWritesFourRgbPanels) {
+  const auto r = run({"compare", "--shaping", "--panel", "32", "-o", "u.png"});
   ASSERT_EQ(r.exitStatus, 0) << describe(r);
   EXPECT_TRUE(contains(r.out, "noise, turbulence, wood, marble")) << describe(r);
   const std::string png = read("u.png");
@@ -122,7 +126,7 @@ TEST_F(CliTest, CompareUsingWritesFourRgbPanels) {
   EXPECT_EQ(png[25], 2) << "RGB";
 }
 
-struct UsingBadCase {
+struct ShapingBadCase {
   std::string name;
   std::vector<std::string> args;
   std::string mention;
@@ -134,46 +138,58 @@ std::vector<std::string> render(std::vector<std::string> extra) {
   return args;
 }
 
-const std::vector<UsingBadCase> kUsingBadCases = {
+const std::vector<ShapingBadCase> kShapingBadCases = {
     {"octaves_0", render({"--fractal", "fbm", "--octaves", "0"}), "--octaves 0: must be 1 to 16"},
-    {"octaves_17", render({"--fractal", "fbm", "--octaves", "17"}), "--octaves 17: must be 1 to 16"},
+    {"octaves_17", render({"--fractal", "fbm", "--octaves", "17"}),
+     "--octaves 17: must be 1 to 16"},
     {"octaves_x", render({"--fractal", "fbm", "--octaves", "x"}), "--octaves"},
     {"octaves_without_fractal", render({"--octaves", "3"}), "--octaves: needs --fractal"},
-    {"lacunarity_half", render({"--fractal", "fbm", "--lacunarity", "0.5"}), "--lacunarity 0.5: must be 1 to 16"},
-    {"lacunarity_huge", render({"--fractal", "fbm", "--lacunarity", "1e99"}), "--lacunarity 1e99: must be 1 to 16"},
+    {"lacunarity_half", render({"--fractal", "fbm", "--lacunarity", "0.5"}),
+     "--lacunarity 0.5: must be 1 to 16"},
+    {"lacunarity_huge", render({"--fractal", "fbm", "--lacunarity", "1e99"}),
+     "--lacunarity 1e99: must be 1 to 16"},
     {"lacunarity_nan", render({"--fractal", "fbm", "--lacunarity", "nan"}), "--lacunarity"},
-    {"gain_0", render({"--fractal", "fbm", "--gain", "0"}), "--gain 0: must be greater than 0 and at most 1"},
+    {"gain_0", render({"--fractal", "fbm", "--gain", "0"}),
+     "--gain 0: must be greater than 0 and at most 1"},
     {"gain_2", render({"--fractal", "turbulence", "--gain", "2"}), "--gain 2"},
     {"gain_without_fractal", render({"--gain", "0.3"}), "--gain: needs --fractal"},
     {"fractal_bogus", render({"--fractal", "bogus"}), "--fractal 'bogus'"},
     {"pattern_bogus", render({"--pattern", "bogus"}), "--pattern 'bogus'"},
-    {"pattern_frequency_0", render({"--pattern", "wood", "--pattern-frequency", "0"}), "--pattern-frequency 0"},
-    {"pattern_strength_negative", render({"--pattern", "wood", "--pattern-strength", "-1"}), "--pattern-strength -1"},
-    {"pattern_frequency_without_pattern", render({"--pattern-frequency", "2"}), "--pattern-frequency: needs --pattern"},
+    {"pattern_frequency_0", render({"--pattern", "wood", "--pattern-frequency", "0"}),
+     "--pattern-frequency 0"},
+    {"pattern_strength_negative", render({"--pattern", "wood", "--pattern-strength", "-1"}),
+     "--pattern-strength -1"},
+    {"pattern_frequency_without_pattern", render({"--pattern-frequency", "2"}),
+     "--pattern-frequency: needs --pattern"},
     {"derivatives_with_pattern", render({"--pattern", "marble", "--derivatives"}), "--derivatives"},
     {"period_0", render({"--period", "0"}), "--period 0: must be 1 to 61 for hash 'mod61'"},
     {"period_62", render({"--period", "62"}), "--period 62: must be 1 to 61"},
-    {"period_290_mod289", render({"--hash", "mod289", "--period", "290"}), "--period 290: must be 1 to 289"},
-    {"period_perm_257", render({"--preset", "improved", "--period", "257"}), "--period 257: must be 1 to 256"},
+    {"period_290_mod289", render({"--hash", "mod289", "--period", "290"}),
+     "--period 290: must be 1 to 289"},
+    {"period_perm_257", render({"--preset", "improved", "--period", "257"}),
+     "--period 257: must be 1 to 256"},
     {"period_two_of_three", render({"--period", "4,4"}), "--period '4,4'"},
     {"period_abc", render({"--period", "abc"}), "--period 'abc'"},
-    {"period_fractional_lacunarity", render({"--period", "8", "--fractal", "fbm", "--lacunarity", "2.5"}),
+    {"period_fractional_lacunarity",
+     render({"--period", "8", "--fractal", "fbm", "--lacunarity", "2.5"}),
      "--period: a fractal sum tiles only with an integer --lacunarity"},
-    {"fractal_with_split_table", render({"--preset", "improved", "--split", "table", "--fractal", "fbm"}), "--split"},
-    {"spec_bad_suffix", render({"--spec", "d3-corner-mod61-quintic-compute-fbm-o99-l2-g0.5"}), "--spec"},
+    {"fractal_with_split_table",
+     render({"--preset", "improved", "--split", "table", "--fractal", "fbm"}), "--split"},
+    {"spec_bad_suffix", render({"--spec", "d3-corner-mod61-quintic-compute-fbm-o99-l2-g0.5"}),
+     "--spec"},
     {"eval_octaves_0", {"eval", "--fractal", "ridged", "--octaves", "0"}, "--octaves 0"},
     {"emit_period_62", {"emit", "-o", "x.glsl", "--period", "62"}, "--period 62"},
-    {"compare_using_txt", {"compare", "--using", "-o", "c.txt"}, "-o"},
+    {"compare_shaping_txt", {"compare", "--shaping", "-o", "c.txt"}, "-o"},
 };
 
-void PrintTo(const UsingBadCase& bad, std::ostream* os) {
+void PrintTo(const ShapingBadCase& bad, std::ostream* os) {
   *os << "noisegen";
   for (const std::string& arg : bad.args) *os << " " << arg;
 }
 
-class CliUsingBadUsage : public CliTest, public testing::WithParamInterface<UsingBadCase> {};
+class CliShapingBadUsage : public CliTest, public testing::WithParamInterface<ShapingBadCase> {};
 
-TEST_P(CliUsingBadUsage, ExitsTwoWithOneLineAndWritesNothing) {
+TEST_P(CliShapingBadUsage, ExitsTwoWithOneLineAndWritesNothing) {
   const ProcessResult r = run(GetParam().args);
   EXPECT_EQ(r.exitStatus, 2) << describe(r);
   expectOneErrorLine(r, {GetParam().mention});
@@ -181,7 +197,7 @@ TEST_P(CliUsingBadUsage, ExitsTwoWithOneLineAndWritesNothing) {
   EXPECT_TRUE(workEntries().empty()) << describe(r);
 }
 
-INSTANTIATE_TEST_SUITE_P(Options, CliUsingBadUsage, testing::ValuesIn(kUsingBadCases),
+INSTANTIATE_TEST_SUITE_P(Options, CliShapingBadUsage, testing::ValuesIn(kShapingBadCases),
                          [](const auto& param_info) { return param_info.param.name; });
 
 }  // namespace

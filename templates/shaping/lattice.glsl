@@ -1,4 +1,4 @@
-// Lattice noise for the shaped variants (docs/using.md): the noise of
+// Lattice noise for the shaped variants (docs/shaping.md): the noise of
 // templates/noise/, with each corner coordinate reduced mod the tiling period
 // (NG_PERIODIC) before hashing, and its analytic gradient (NG_DERIVATIVES).
 // The cell is reduced once; a corner then only wraps P to 0.

@@ -2,39 +2,39 @@
 
 #include <set>
 
-#include "spec/registry.h"
-#include "spec/sphere_table.h"
-#include "spec/spec.h"
+#include "variant/registry.h"
+#include "variant/sphere_table.h"
+#include "variant/variant.h"
 
 namespace noisegen {
 namespace {
 
-TEST(Spec, DefaultIsModified3D) {
-  const Spec spec;
-  EXPECT_EQ(canonicalName(spec), "d3-corner-mod61-quintic-compute");
+TEST(Variant, DefaultIsModified3D) {
+  const Variant variant;
+  EXPECT_EQ(canonicalName(variant), "d3-corner-mod61-quintic-compute");
   const Preset* modified = findPreset("modified");
   ASSERT_NE(modified, nullptr);
-  EXPECT_EQ(specFromPreset(*modified, 3), spec);
+  EXPECT_EQ(variantFromPreset(*modified, 3), variant);
 }
 
-TEST(Spec, EveryVariantNameParsesBackExactly) {
+TEST(Variant, EveryVariantNameParsesBackExactly) {
   const auto variants = allVariants();
   ASSERT_FALSE(variants.empty());
   std::set<std::string> names;
-  for (Spec spec : variants) {
+  for (Variant variant : variants) {
     for (std::uint32_t seed : {0u, 1u, 4294967295u}) {
-      spec.seed = seed;
-      const std::string name = canonicalName(spec);
+      variant.seed = seed;
+      const std::string name = canonicalName(variant);
       EXPECT_TRUE(names.insert(name).second) << name;
-      const auto parsed = parseSpec(name);
+      const auto parsed = parseVariant(name);
       ASSERT_TRUE(parsed.ok()) << name << ": " << parsed.error().message;
-      EXPECT_EQ(*parsed, spec) << name;
+      EXPECT_EQ(*parsed, variant) << name;
       EXPECT_EQ(canonicalName(*parsed), name);
     }
   }
 }
 
-TEST(Spec, RejectsMalformedNamesWithAReason) {
+TEST(Variant, RejectsMalformedNamesWithAReason) {
   for (const char* bad :
        {"", "d3", "d5-corner-mod61-quintic-compute", "d0-corner-mod61-quintic-compute",
         "d03-corner-mod61-quintic-compute", "d3-cube-mod61-quintic-compute",
@@ -43,28 +43,28 @@ TEST(Spec, RejectsMalformedNamesWithAReason) {
         "d3-corner-mod61-quintic-compute-s01", "d3-corner-mod61-quintic-compute-s4294967296",
         "d3-corner-mod61-quintic-compute-x", "d3-corner-mod61-quintic-compute-s1-s2",
         "d3-corner-mod61-quintic-compute-s-1"}) {
-    const auto parsed = parseSpec(bad);
+    const auto parsed = parseVariant(bad);
     ASSERT_FALSE(parsed.ok()) << bad;
     EXPECT_EQ(parsed.error().kind, ErrorKind::usage);
     EXPECT_NE(parsed.error().message.find("--spec"), std::string::npos) << parsed.error().message;
   }
 }
 
-TEST(Spec, UnsupportedSplitsSayWhy) {
-  Spec spec;
-  spec.split = Split::factorized;
-  spec.hash = Hash::pcg;
-  const auto status = validate(spec);
+TEST(Variant, UnsupportedSplitsSayWhy) {
+  Variant variant;
+  variant.split = Split::factorized;
+  variant.hash = Hash::pcg;
+  const auto status = validate(variant);
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.error().message.find("nested"), std::string::npos);
-  spec.hash = Hash::perm;
-  spec.split = Split::texture;
-  EXPECT_NE(validate(spec).error().message.find("dim 1 or 2"), std::string::npos);
+  variant.hash = Hash::perm;
+  variant.split = Split::texture;
+  EXPECT_NE(validate(variant).error().message.find("dim 1 or 2"), std::string::npos);
 }
 
 TEST(Registry, EnumeratesEveryComputeCombination) {
   std::size_t compute = 0;
-  for (const Spec& spec : allVariants()) compute += spec.split == Split::compute;
+  for (const Variant& variant : allVariants()) compute += variant.split == Split::compute;
   EXPECT_EQ(compute, 4u * gradients().size() * hashes().size() * fades().size());
 }
 
@@ -101,8 +101,8 @@ TEST(SphereTable, IsPinnedAndWellFormed) {
       }
     }
     RecordProperty("checksum" + std::to_string(dim), std::to_string(checksum));
-    static const double kPinned[4] = {855.19753868388943, 597.804428268224,
-                                         -12134.686524571851, 5034.5390849513933};
+    static const double kPinned[4] = {855.19753868388943, 597.804428268224, -12134.686524571851,
+                                      5034.5390849513933};
     EXPECT_DOUBLE_EQ(checksum, kPinned[dim - 1]) << "dim " << dim;
   }
 }

@@ -1,11 +1,11 @@
-#include "spec/spec.h"
+#include "variant/variant.h"
 
 #include <charconv>
 #include <span>
 #include <string>
 #include <vector>
 
-#include "spec/registry.h"
+#include "variant/registry.h"
 
 namespace noisegen {
 namespace {
@@ -35,22 +35,22 @@ bool parseCanonicalUnsigned(std::string_view text, Int& out) {
 
 }  // namespace
 
-std::string canonicalName(const Spec& spec) {
-  std::string name = "d" + std::to_string(spec.dim);
+std::string canonicalName(const Variant& variant) {
+  std::string name = "d" + std::to_string(variant.dim);
   name += '-';
-  name += info(spec.gradient).name;
+  name += info(variant.gradient).name;
   name += '-';
-  name += info(spec.hash).name;
+  name += info(variant.hash).name;
   name += '-';
-  name += info(spec.fade).name;
+  name += info(variant.fade).name;
   name += '-';
-  name += info(spec.split).name;
-  if (spec.seed != 0) name += "-s" + std::to_string(spec.seed);
-  name += shapingSuffix(spec.shaping, spec.dim);
+  name += info(variant.split).name;
+  if (variant.seed != 0) name += "-s" + std::to_string(variant.seed);
+  name += shapingSuffix(variant.shaping, variant.dim);
   return name;
 }
 
-Result<Spec> parseSpec(std::string_view name) {
+Result<Variant> parseVariant(std::string_view name) {
   const std::string shown(name);
   const auto parts = splitOn(name, '-');
   if (parts.size() < 5) {
@@ -58,10 +58,10 @@ Result<Spec> parseSpec(std::string_view name) {
                       "': expected d<dim>-<gradient>-<hash>-<fade>-<split>[-s<seed>][shaping], "
                       "e.g. d3-corner-mod61-quintic-compute");
   }
-  Spec spec;
+  Variant variant;
   if (parts[0].size() < 2 || parts[0][0] != 'd' ||
-      !parseCanonicalUnsigned(parts[0].substr(1), spec.dim) || spec.dim < kMinDim ||
-      spec.dim > kMaxDim) {
+      !parseCanonicalUnsigned(parts[0].substr(1), variant.dim) || variant.dim < kMinDim ||
+      variant.dim > kMaxDim) {
     return usageError("--spec '" + shown + "': dimension must be d1 to d4");
   }
   const auto gradient = findGradient(parts[1]);
@@ -84,57 +84,58 @@ Result<Spec> parseSpec(std::string_view name) {
     return usageError("--spec '" + shown + "': unknown split '" + std::string(parts[4]) +
                       "' (allowed: " + joinedSplitNames() + ")");
   }
-  spec.gradient = *gradient;
-  spec.hash = *hash;
-  spec.fade = *fade;
-  spec.split = *split;
+  variant.gradient = *gradient;
+  variant.hash = *hash;
+  variant.fade = *fade;
+  variant.split = *split;
   std::size_t next = 5;
   if (parts.size() > next && !parts[next].empty() && parts[next][0] == 's') {
     const auto seedText = parts[next++];
-    if (seedText.size() < 2 ||
-        !parseCanonicalUnsigned(seedText.substr(1), spec.seed) || spec.seed == 0) {
+    if (seedText.size() < 2 || !parseCanonicalUnsigned(seedText.substr(1), variant.seed) ||
+        variant.seed == 0) {
       return usageError("--spec '" + shown +
                         "': seed suffix must be s1 to s4294967295 (seed 0 has no suffix)");
     }
   }
   const std::span<const std::string_view> rest(parts.data() + next, parts.size() - next);
-  if (const Status shaped = parseShapingSuffix(rest, spec.dim, spec.shaping); !shaped) {
+  if (const Status shaped = parseShapingSuffix(rest, variant.dim, variant.shaping); !shaped) {
     return usageError("--spec '" + shown + "': " + shaped.error().message);
   }
-  const Status status = validate(spec);
+  const Status status = validate(variant);
   if (!status) return usageError("--spec '" + shown + "': " + status.error().message);
-  return spec;
+  return variant;
 }
 
-Status validate(const Spec& spec) {
-  if (spec.dim < kMinDim || spec.dim > kMaxDim) {
-    return usageError("--dim " + std::to_string(spec.dim) + ": dimension must be 1 to 4");
+Status validate(const Variant& variant) {
+  if (variant.dim < kMinDim || variant.dim > kMaxDim) {
+    return usageError("--dim " + std::to_string(variant.dim) + ": dimension must be 1 to 4");
   }
-  NG_TRY(validateShaping(spec));
-  switch (spec.split) {
+  NG_TRY(validateShaping(variant));
+  switch (variant.split) {
     case Split::compute:
       return okStatus();
     case Split::table:
-      if (spec.hash != Hash::perm) {
+      if (variant.hash != Hash::perm) {
         return usageError("split 'table' reads permutation tables and needs hash 'perm'");
       }
       return okStatus();
     case Split::texture:
-      if (spec.dim > 2) {
+      if (variant.dim > 2) {
         return usageError("split 'texture' bakes 1D/2D noise and needs dim 1 or 2");
       }
-      if (info(spec.hash).period == 0) {
+      if (info(variant.hash).period == 0) {
         return usageError("split 'texture' wraps its texture over the hash period; '" +
-                          std::string(info(spec.hash).name) + "' has none (use mod61, mod289 or perm)");
+                          std::string(info(variant.hash).name) +
+                          "' has none (use mod61, mod289 or perm)");
       }
       return okStatus();
     case Split::factorized:
-      if (spec.dim < 3) {
+      if (variant.dim < 3) {
         return usageError("split 'factorized' applies to dim 3 and 4");
       }
-      if (!info(spec.hash).nested) {
+      if (!info(variant.hash).nested) {
         return usageError("split 'factorized' needs a nested hash (mod61 or mod289); '" +
-                          std::string(info(spec.hash).name) + "' is not nested");
+                          std::string(info(variant.hash).name) + "' is not nested");
       }
       return okStatus();
   }

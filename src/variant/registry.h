@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "spec/spec.h"
+#include "variant/variant.h"
 
 namespace noisegen {
 
@@ -84,10 +84,10 @@ std::string joinedFadeNames();
 std::string joinedSplitNames();
 std::string joinedPresetNames();
 
-// A spec from a preset with the given dimension (split compute, seed 0).
-Spec specFromPreset(const Preset& preset, int dim);
+// A variant from a preset with the given dimension (split compute, seed 0).
+Variant variantFromPreset(const Preset& preset, int dim);
 
 // Every supported variant at seed 0, in a fixed order (dim, gradient, hash, fade, split).
-std::vector<Spec> allVariants();
+std::vector<Variant> allVariants();
 
 }  // namespace noisegen

@@ -1,4 +1,4 @@
-// Fractal sums of octaves (docs/using.md "Fractals"). Octave k samples the
+// Fractal sums of octaves (docs/shaping.md "Fractals"). Octave k samples the
 // lattice noise at L^k p + k * NG_OCTAVE_SHIFT * e_x with weight gain^k:
 //   fbm         sum g^k n_k / sum g^k                   in [-N, N]
 //   turbulence  sum g^k |n_k| / sum g^k                 in [0, N]

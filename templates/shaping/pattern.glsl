@@ -1,4 +1,4 @@
-// Wood and marble (docs/using.md "Patterns"), colours in [0, 1]; v is the
+// Wood and marble (docs/shaping.md "Patterns"), colours in [0, 1]; v is the
 // fractal stage's value at the point.
 //   wood:   t = fract(frequency * |p.xy| + strength * v), rings around the z
 //           axis; colour from light to dark wood by t^2.

@@ -1,9 +1,9 @@
-#include "run/using_figure.h"
+#include "run/shaping_figure.h"
 
 #include "io/bitmap_font.h"
 #include "run/preview.h"
 #include "run/renderer.h"
-#include "spec/registry.h"
+#include "variant/registry.h"
 
 namespace noisegen {
 namespace {
@@ -12,19 +12,20 @@ constexpr int kMargin = 8;
 constexpr int kTextScale = 2;
 constexpr int kLabelHeight = io::kGlyphHeight * kTextScale + 2 * kMargin;
 
-Spec modified3(Fractal fractal, int octaves, Pattern pattern, double frequency, double strength) {
-  Spec spec = specFromPreset(*findPreset("modified"), 3);
-  spec.shaping.fractal = fractal;
-  if (fractal != Fractal::none) spec.shaping.octaves = octaves;
-  spec.shaping.pattern = pattern;
-  spec.shaping.frequency = frequency;
-  spec.shaping.strength = strength;
-  return spec;
+Variant modified3(Fractal fractal, int octaves, Pattern pattern, double frequency,
+                  double strength) {
+  Variant variant = variantFromPreset(*findPreset("modified"), 3);
+  variant.shaping.fractal = fractal;
+  if (fractal != Fractal::none) variant.shaping.octaves = octaves;
+  variant.shaping.pattern = pattern;
+  variant.shaping.frequency = frequency;
+  variant.shaping.strength = strength;
+  return variant;
 }
 
 }  // namespace
 
-std::vector<UsingPanel> usingPanels() {
+std::vector<ShapingPanel> shapingPanels() {
   return {
       {"noise", modified3(Fractal::none, 4, Pattern::none, 0, 0)},
       {"turbulence", modified3(Fractal::turbulence, 6, Pattern::none, 0, 0)},
@@ -33,8 +34,9 @@ std::vector<UsingPanel> usingPanels() {
   };
 }
 
-Result<ColorFigure> renderUsingFigure(const vk::Context& context, const ComparisonOptions& options) {
-  const std::vector<UsingPanel> panels = usingPanels();
+Result<ColorFigure> renderShapingFigure(const vk::Context& context,
+                                        const ComparisonOptions& options) {
+  const std::vector<ShapingPanel> panels = shapingPanels();
   const int count = static_cast<int>(panels.size());
   ColorFigure figure;
   figure.width = kMargin + count * (options.panel + kMargin);
@@ -49,19 +51,24 @@ Result<ColorFigure> renderUsingFigure(const vk::Context& context, const Comparis
   plane.scale = options.scale;
   std::vector<float> labels(pixelCount, -1.0f);
   for (int index = 0; index < count; ++index) {
-    const UsingPanel& panel = panels[static_cast<std::size_t>(index)];
-    auto renderer = Renderer::create(context, panel.spec);
+    const ShapingPanel& panel = panels[static_cast<std::size_t>(index)];
+    auto renderer = Renderer::create(context, panel.variant);
     if (!renderer) return renderer.error();
     const int left = kMargin + index * (options.panel + kMargin);
-    const int channels = previewChannels(panel.spec);
+    const int channels = previewChannels(panel.variant);
     NG_TRY(renderer->render(plane, [&](int y, int rows, std::span<const float> values) -> Status {
-      const std::vector<float> preview = previewPixels(panel.spec, values);
+      const std::vector<float> preview = previewPixels(panel.variant, values);
       for (int row = 0; row < rows; ++row) {
         for (int i = 0; i < options.panel; ++i) {
-          const std::size_t source = (std::size_t(row) * std::size_t(options.panel) + std::size_t(i)) * std::size_t(channels);
+          const std::size_t source =
+              (std::size_t(row) * std::size_t(options.panel) + std::size_t(i)) *
+              std::size_t(channels);
           const std::size_t target =
-              (std::size_t(kLabelHeight + y + row) * std::size_t(figure.width) + std::size_t(left + i)) * 3;
-          for (std::size_t c = 0; c < 3; ++c) figure.pixels[target + c] = preview[source + (channels == 3 ? c : 0)];
+              (std::size_t(kLabelHeight + y + row) * std::size_t(figure.width) +
+               std::size_t(left + i)) *
+              3;
+          for (std::size_t c = 0; c < 3; ++c)
+            figure.pixels[target + c] = preview[source + (channels == 3 ? c : 0)];
         }
       }
       return okStatus();

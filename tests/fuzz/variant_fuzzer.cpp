@@ -1,10 +1,10 @@
-// libFuzzer target for the two parsers that take a variant by name: parseSpec
+// libFuzzer target for the two parsers that take a variant by name: parseVariant
 // (the --spec option and every manifest entry) and parseManifest (the JSON of
 // `noisegen emit --manifest`). The same bytes go to both.
 //
 // Bad input must come back as a Result error. A crash, a sanitizer report or
 // an exception escaping either parser is a bug; so is an accepted name that
-// does not print back the same (parseSpec promises to read canonical names
+// does not print back the same (parseVariant promises to read canonical names
 // exactly, and nothing else).
 //
 // With NOISEGEN_FUZZ_SEED_DIR set, the fuzzer instead writes one seed file per
@@ -19,8 +19,8 @@
 #include <string_view>
 
 #include "run/emit.h"
-#include "spec/registry.h"
-#include "spec/spec.h"
+#include "variant/registry.h"
+#include "variant/variant.h"
 
 namespace {
 
@@ -29,14 +29,14 @@ void require(bool condition) {
   if (!condition) std::abort();
 }
 
-void fuzzSpec(std::string_view name) {
-  const auto spec = noisegen::parseSpec(name);
-  if (!spec) {
-    require(!spec.error().message.empty());
+void fuzzVariant(std::string_view name) {
+  const auto variant = noisegen::parseVariant(name);
+  if (!variant) {
+    require(!variant.error().message.empty());
     return;
   }
-  require(noisegen::validate(*spec).ok());
-  require(noisegen::canonicalName(*spec) == name);
+  require(noisegen::validate(*variant).ok());
+  require(noisegen::canonicalName(*variant) == name);
 }
 
 void fuzzManifest(std::string_view text) {
@@ -60,11 +60,13 @@ void writeSeeds(const std::string& folder) {
       for (const auto& hash : noisegen::hashes()) {
         for (const auto& fade : noisegen::fades()) {
           for (const auto& split : noisegen::splits()) {
-            const noisegen::Spec spec{dim, gradient.value, hash.value, fade.value, split.value, 0};
+            const noisegen::Variant variant{dim,        gradient.value, hash.value,
+                                            fade.value, split.value,    0};
             std::ofstream out(folder + "/name-" + std::to_string(count++), std::ios::binary);
-            out << noisegen::canonicalName(spec);
+            out << noisegen::canonicalName(variant);
             if (!out) {
-              std::fprintf(stderr, "spec_fuzzer: error: cannot write seeds to %s\n", folder.c_str());
+              std::fprintf(stderr, "spec_fuzzer: error: cannot write seeds to %s\n",
+                           folder.c_str());
               std::exit(1);
             }
           }
@@ -85,7 +87,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  fuzzSpec(text);
+  fuzzVariant(text);
   fuzzManifest(text);
   return 0;
 }

@@ -1,6 +1,6 @@
-// What a variant's noise is used for (docs/using.md): a fractal sum of
+// What a variant's noise is used for (docs/shaping.md): a fractal sum of
 // octaves, a wood or marble pattern, a tiling period and analytic
-// derivatives. Part of Spec; the defaults mean "plain noise", so canonical
+// derivatives. Part of Variant; the defaults mean "plain noise", so canonical
 // names of plain variants carry no suffix for it.
 #pragma once
 
@@ -54,7 +54,7 @@ double defaultPatternStrength(Pattern pattern);
 
 bool hasPeriod(const Shaping& shaping);
 // Whether anything differs from plain noise (the shader then uses the
-// templates/using/ path).
+// templates/shaping/ path).
 bool isShaped(const Shaping& shaping);
 // Lacunarity as an integer when it is one (fractal cells stay exact), else 0.
 int integerLacunarity(const Shaping& shaping);
@@ -69,11 +69,11 @@ std::vector<std::string> channelNames(const Shaping& shaping, int dim);
 // no '-' or 'e' appears in a canonical name).
 std::string formatNumber(double value);
 
-struct Spec;
+struct Variant;
 
 // Checks the shaping options against the rest of the variant; the error
 // names the option and the allowed range, e.g. "--octaves 0: must be 1 to 16".
-Status validateShaping(const Spec& spec);
+Status validateShaping(const Variant& variant);
 
 // The canonical-name suffix ("" for plain noise), e.g. "-fbm-o6-l2-g0.5-p16-deriv".
 std::string shapingSuffix(const Shaping& shaping, int dim);
@@ -83,6 +83,6 @@ std::string shapingSuffix(const Shaping& shaping, int dim);
 Status parseShapingSuffix(std::span<const std::string_view> tokens, int dim, Shaping& out);
 
 // The largest --period for a hash: its own period, or kMaxPcgPeriod for pcg.
-int maxPeriod(const Spec& spec);
+int maxPeriod(const Variant& variant);
 
 }  // namespace noisegen
