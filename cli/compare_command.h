@@ -2,7 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli/common.h"
+#include "cli/field_options.h"
 
 namespace noisegen::cli {
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "variant/registry.h"
+#include "variant/shaping.h"
 #include "vk/context.h"
 
 namespace noisegen::cli {
@@ -51,16 +52,18 @@ void printAxes() {
   }
   std::printf("splits:\n");
   for (const SplitInfo& split : splits()) {
-    std::printf("  %-10s %s\n", std::string(split.name).c_str(),
-                std::string(split.description).c_str());
+    std::printf("  %-10s %s (dims %d-%d)\n", std::string(split.name).c_str(),
+                std::string(split.description).c_str(), split.minDim, split.maxDim);
   }
   std::printf("shaping (docs/shaping.md; split compute):\n");
-  std::printf(
-      "  %-10s none, fbm, turbulence, ridged (--octaves 1-16, --lacunarity 1-16, --gain (0,1])\n",
-      "fractal");
-  std::printf("  %-10s none, wood, marble (--pattern-frequency, --pattern-strength)\n", "pattern");
-  std::printf("  %-10s --period P: repeats every P cells, P up to the hash's period (pcg: 65536)\n",
-              "period");
+  std::printf("  %-10s %s (--octaves %s, --lacunarity %s, --gain %s)\n", "fractal",
+              joinedNames(fractals()).c_str(), kOctaveRange.text().c_str(),
+              kLacunarityRange.text().c_str(), kGainRange.text().c_str());
+  std::printf("  %-10s %s (--pattern-frequency %s, --pattern-strength %s)\n", "pattern",
+              joinedNames(patterns()).c_str(), kPatternFrequencyRange.text().c_str(),
+              kPatternStrengthRange.text().c_str());
+  std::printf("  %-10s --period P: repeats every P cells, P up to the hash's period (else %d)\n",
+              "period", kMaxPcgPeriod);
   std::printf("  %-10s --derivatives: value and analytic gradient\n", "derivs");
 }
 
@@ -82,6 +85,20 @@ int printDevices() {
   return 0;
 }
 
+struct Topic {
+  std::string_view name;
+  std::string_view description;
+};
+
+constexpr Topic kTopics[] = {
+    {"all", "presets, axes and devices (the default)"},
+    {"presets", "the presets and their axes"},
+    {"axes", "gradients, hashes (slice property, factorization, period), fades, splits, shaping"},
+    {"hashes", "the same as axes"},
+    {"variants", "every supported variant's canonical name"},
+    {"devices", "the Vulkan devices (the default is marked)"},
+};
+
 int runList(const ListOptions& options) {
   const std::string& what = options.what;
   if (what == "presets" || what == "all") printPresets();
@@ -96,8 +113,14 @@ int runList(const ListOptions& options) {
 void registerList(CLI::App& app, Action& action) {
   auto options = std::make_shared<ListOptions>();
   CLI::App* command = app.add_subcommand("list", "List presets, axes, variants and Vulkan devices");
-  command->add_option("what", options->what, "all, presets, axes, variants or devices")
-      ->check(CLI::IsMember({"all", "presets", "axes", "hashes", "variants", "devices"}))
+  std::string help = "What to list:";
+  std::vector<std::string> names;
+  for (const Topic& topic : kTopics) {
+    help += "\n  " + std::string(topic.name) + ": " + std::string(topic.description);
+    names.emplace_back(topic.name);
+  }
+  command->add_option("what", options->what, help)
+      ->check(CLI::IsMember(names))
       ->capture_default_str();
   command->callback([options, &action] { action = [options] { return runList(*options); }; });
 }

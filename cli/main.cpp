@@ -9,12 +9,40 @@
 
 #include "cli/bake_command.h"
 #include "cli/bench_command.h"
-#include "cli/common.h"
 #include "cli/compare_command.h"
 #include "cli/emit_command.h"
 #include "cli/eval_command.h"
+#include "cli/field_options.h"
 #include "cli/list_command.h"
 #include "cli/render_command.h"
+
+namespace {
+
+using noisegen::cli::Action;
+
+// Every command, in help order.
+constexpr void (*kCommands[])(CLI::App&, Action&) = {
+    noisegen::cli::registerRender,  noisegen::cli::registerList, noisegen::cli::registerEval,
+    noisegen::cli::registerCompare, noisegen::cli::registerEmit, noisegen::cli::registerBench,
+    noisegen::cli::registerBake,
+};
+
+std::string commandNames(const CLI::App& app) {
+  std::string known;
+  for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+    known += (known.empty() ? "" : ", ") + command->get_name();
+  }
+  return known;
+}
+
+bool isCommand(const CLI::App& app, const char* word) {
+  for (const CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (command->get_name() == word) return true;
+  }
+  return false;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace noisegen::cli;
@@ -22,24 +50,16 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "noisegen " NOISEGEN_VERSION);
   app.require_subcommand(1);
   Action action;
-  registerRender(app, action);
-  registerList(app, action);
-  registerEval(app, action);
-  registerCompare(app, action);
-  registerEmit(app, action);
-  registerBench(app, action);
-  registerBake(app, action);
-  // CLI11 reports an unknown command word only as "A subcommand is required".
-  const CLI::App& commands = app;
-  std::string known;
-  bool found = false;
-  for (const CLI::App* command : commands.get_subcommands([](const CLI::App*) { return true; })) {
-    known += (known.empty() ? "" : ", ") + command->get_name();
-    found |= argc > 1 && command->get_name() == argv[1];
+  for (auto add : kCommands) add(app, action);
+  // No arguments: the usage, on stderr (a command is required, so exit 2).
+  if (argc == 1) {
+    std::fputs(app.help().c_str(), stderr);
+    return kExitUsage;
   }
-  if (argc > 1 && argv[1][0] != '-' && !found) {
+  // CLI11 reports an unknown command word only as "A subcommand is required".
+  if (argv[1][0] != '-' && !isCommand(app, argv[1])) {
     std::fprintf(stderr, "noisegen: error: unknown command '%s' (commands: %s)\n", argv[1],
-                 known.c_str());
+                 commandNames(app).c_str());
     return kExitUsage;
   }
   // glslc's -MD / -MF spellings; CLI11 allows one-letter single-dash names only.

@@ -2,12 +2,14 @@ add_library(noisegen_core STATIC)
 add_library(noisegen::core ALIAS noisegen_core)
 
 # Each module lists its own sources, so modules can grow independently.
+include(util/sources.cmake)
 include(variant/sources.cmake)
 include(gen/sources.cmake)
 include(ref/sources.cmake)
 include(compile/sources.cmake)
 include(vk/sources.cmake)
 include(run/sources.cmake)
+include(request/sources.cmake)
 include(io/sources.cmake)
 include(bench/sources.cmake)
 

@@ -1,39 +1,8 @@
-# GLSL templates, embedded into the library at build time.
-set(NOISEGEN_TEMPLATE_FILES
-  fade.glsl
-  tables.glsl
-  hash/perm.glsl
-  hash/mod61.glsl
-  hash/mod289.glsl
-  hash/pcg.glsl
-  gradient/corner.glsl
-  gradient/edge.glsl
-  gradient/sphere.glsl
-  lattice.glsl
-  noise/noise1.glsl
-  noise/noise2.glsl
-  noise/noise3.glsl
-  noise/noise4.glsl
-  main/render.comp
-  main/eval.comp
-  main/hash_probe.comp
-  main/library.glsl
-  shaping/lattice.glsl
-  shaping/fractal.glsl
-  shaping/pattern.glsl
-  main/render_shaped.comp
-  main/eval_shaped.comp
-  main/library_shaped.glsl)
-# Texture-based splits (docs/splits.md) and their bake shader.
-list(APPEND NOISEGEN_TEMPLATE_FILES
-  split/texture.glsl
-  split/texture_bake.glsl
-  split/factorized.glsl
-  split/factorized_bake.glsl
-  split/table.glsl
-  split/table_bake.glsl
-  split/render.comp
-  main/bake.comp)
+# GLSL templates, embedded into the library at build time: every .glsl and
+# .comp file under templates/, so a new template needs no edit here.
+file(GLOB_RECURSE NOISEGEN_TEMPLATE_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl ${CMAKE_CURRENT_SOURCE_DIR}/*.comp)
+list(SORT NOISEGEN_TEMPLATE_FILES)
 list(TRANSFORM NOISEGEN_TEMPLATE_FILES PREPEND "templates/" OUTPUT_VARIABLE template_names)
 list(TRANSFORM NOISEGEN_TEMPLATE_FILES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/" OUTPUT_VARIABLE template_paths)
 set(embedded "${CMAKE_CURRENT_BINARY_DIR}/embedded_templates.cpp")

@@ -113,7 +113,7 @@ std::span<const CpuPeer> cpuPeers() { return kPeers; }
 int hardwareThreads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
 
 Result<Row> benchCpuPeer(const CpuPeer& peer, int threads, const BenchOptions& options) {
-  if (threads < 1) return usageError("--cpu-peers: thread count must be at least 1");
+  if (threads < 1) return usageError(field("cpu-peers") + ": thread count must be at least 1");
   const Plane plane = benchPlane(options);
   threads = std::min(threads, plane.height);
   std::vector<float> image(std::size_t(plane.width) * std::size_t(plane.height));

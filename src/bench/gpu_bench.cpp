@@ -167,11 +167,12 @@ std::string rowStrideGlsl() {
 Result<std::string> generateCustomGlsl(const CustomFunction& function) {
   if (!isIdentifier(function.entry) || function.entry == "main" ||
       function.entry.rfind("gl_", 0) == 0) {
-    return usageError("--entry '" + function.entry +
+    return usageError(field("entry") + " '" + function.entry +
                       "': expected the name of a GLSL function (letters, digits, '_'; not main)");
   }
   if (function.dim < kMinDim || function.dim > kMaxDim) {
-    return usageError("--dim " + std::to_string(function.dim) + ": dimension must be 1 to 4");
+    return usageError(field("dim") + " " + std::to_string(function.dim) +
+                      ": dimension must be 1 to 4");
   }
   const std::string type = positionType(function.dim);
   std::string out = "#version 450\n";
@@ -238,8 +239,9 @@ Result<Row> benchCustom(const vk::Context& context, const CustomFunction& functi
   if (!glsl) return glsl.error();
   auto spirv = compileCompute(*glsl, function.sourceName, options.compile);
   if (!spirv) {
-    return runtimeError("--custom " + function.sourceName + ": expected float " + function.entry +
-                        "(" + positionType(function.dim) + " p); " + spirv.error().message);
+    return runtimeError(field("custom") + " " + function.sourceName + ": expected float " +
+                        function.entry + "(" + positionType(function.dim) + " p); " +
+                        spirv.error().message);
   }
   row.generateCompileMs = millisecondsSince(start);
 

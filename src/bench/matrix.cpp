@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "util/error_text.h"
 #include "variant/registry.h"
 
 namespace noisegen::bench {
@@ -38,9 +39,9 @@ Result<std::vector<Variant>> parseMatrix(std::string_view json, std::string_view
     const std::string name = parsed[i].get<std::string>();
     auto variant = parseVariant(name);
     if (!variant) {
-      // parseVariant words its messages for --spec; say where the name came from instead.
+      // parseVariant's messages name the spec field; say where the name came from instead.
       std::string message = variant.error().message;
-      const std::string specPrefix = "--spec '" + name + "': ";
+      const std::string specPrefix = field("spec") + " " + quoteToken(name) + ": ";
       if (message.rfind(specPrefix, 0) == 0) message.erase(0, specPrefix.size());
       return usageError(where + " '" + name + "': " + message);
     }
@@ -52,7 +53,7 @@ Result<std::vector<Variant>> parseMatrix(std::string_view json, std::string_view
 }
 
 Result<std::vector<Variant>> readMatrixFile(const std::filesystem::path& path) {
-  const std::string origin = "--matrix " + path.string();
+  const std::string origin = field("matrix") + " " + path.string();
   std::ifstream in(path, std::ios::binary);
   if (!in) return usageError(origin + ": cannot read the file");
   std::ostringstream text;

@@ -4,7 +4,8 @@ target_sources(noisegen_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/cpu_time.cpp
   ${CMAKE_CURRENT_LIST_DIR}/matrix.cpp
   ${CMAKE_CURRENT_LIST_DIR}/gpu_bench.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/cpu_peers.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/cpu_peers.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/run_bench.cpp)
 
 # -isystem /usr/include would break #include_next in libstdc++: add a folder
 # only when the compiler does not search it already.

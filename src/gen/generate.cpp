@@ -21,36 +21,9 @@ std::string header(const Variant& variant, const GlslOptions& options) {
          "\n// Definitions of every variant: docs/variants.md\n";
 }
 
-std::string mainTemplate(ShaderForm form) {
-  switch (form) {
-    case ShaderForm::evaluator:
-      return "templates/main/eval.comp";
-    case ShaderForm::hashProbe:
-      return "templates/main/hash_probe.comp";
-    case ShaderForm::library:
-      return "templates/main/library.glsl";
-    case ShaderForm::shader:
-      break;
-  }
-  return "templates/main/render.comp";
-}
-
 bool isLibrary(const GlslOptions& options) { return options.form == ShaderForm::library; }
 
 }  // namespace
-
-int tablesBinding(ShaderForm form) {
-  switch (form) {
-    case ShaderForm::shader:
-      return 1;
-    case ShaderForm::library:
-      return 0;
-    case ShaderForm::evaluator:
-    case ShaderForm::hashProbe:
-      break;
-  }
-  return 2;
-}
 
 int lookupBinding(const GlslOptions& options) {
   if (options.lookupBinding >= 0) return options.lookupBinding;
@@ -58,25 +31,7 @@ int lookupBinding(const GlslOptions& options) {
 }
 
 bool usesTables(const Variant& variant) {
-  return variant.hash == Hash::perm || variant.gradient == Gradient::sphere;
-}
-
-std::vector<std::string> templatesFor(const Variant& variant, ShaderForm form) {
-  std::vector<std::string> out{
-      "templates/fade.glsl",
-      "templates/tables.glsl",
-      "templates/hash/" + std::string(info(variant.hash).name) + ".glsl",
-      "templates/gradient/" + std::string(info(variant.gradient).name) + ".glsl",
-  };
-  // Split table supplies the corners' gradients, before lattice.glsl.
-  if (const std::string prelude = splitLatticeTemplate(variant); !prelude.empty())
-    out.push_back(prelude);
-  out.push_back("templates/lattice.glsl");
-  out.push_back(noiseCoreTemplate(variant));
-  out.push_back(form == ShaderForm::shader && splitRendersPerPixel(variant)
-                    ? "templates/split/render.comp"
-                    : mainTemplate(form));
-  return withShapingTemplates(variant, form, std::move(out));
+  return info(variant.hash).readsPermutation || info(variant.gradient).readsTables;
 }
 
 std::string definePreamble(const Variant& variant, const GlslOptions& options) {

@@ -7,8 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "gen/assembly.h"
+#include "gen/forms.h"
 #include "gen/template_source.h"
 #include "util/result.h"
+#include "variant/registry.h"
 #include "variant/variant.h"
 
 namespace noisegen {
@@ -21,18 +24,6 @@ inline constexpr int kEvalLocalSize = 64;
 // (templates/main/render.comp, which assumes 16): a workgroup covers
 // kLocalSizeX * kColumnsPerInvocation columns.
 inline constexpr int kColumnsPerInvocation = 16;
-
-enum class ShaderForm {
-  shader,     // a compute shader that fills a buffer with one value per pixel
-  evaluator,  // a compute shader that evaluates a buffer of points
-  hashProbe,  // a compute shader that writes the lattice hash of each point's cell
-  library,    // includable GLSL functions, e.g. float ng_noise3(vec3 p)
-};
-
-// Layout of split `table`'s textures (templates/split/table.glsl): GPU Gems 2
-// ch. 26's optimized layout (2D permutation texture + combined
-// permutation-gradient table) or the plain permutation + gradient tables.
-enum class TableLayout { gems, plain };
 
 struct GlslOptions {
   ShaderForm form = ShaderForm::shader;
@@ -55,11 +46,10 @@ struct GeneratedGlsl {
   std::vector<std::string> templates;  // every template read, in order
 };
 
-// Descriptor bindings of set 0. shader: 0 output buffer, 1 tables.
-// evaluator and hashProbe: 0 points, 1 values, 2 tables. library: 0 tables.
-// The tables are a uniform buffer laid out as GpuTables (run/tables.h).
-int tablesBinding(ShaderForm form);
-
+// Descriptor bindings of set 0 (gen/forms.h): each form's own, then the
+// tables (a uniform buffer laid out as GpuTables, run/tables.h), then the
+// lookup textures. shader: 0 output buffer, 1 tables. evaluator and
+// hashProbe: 0 points, 1 values, 2 tables. library: 0 tables.
 // Texture-based splits (table, texture, factorized) read combined image
 // samplers starting at the binding after the tables: shader 2, evaluator and
 // hashProbe 3, library 1 (src/gen/split_glsl.h lists them per split).
@@ -67,9 +57,6 @@ int lookupBinding(const GlslOptions& options);
 
 // Whether the variant reads the tables uniform buffer at all.
 bool usesTables(const Variant& variant);
-
-// The templates a variant reads, in assembly order.
-std::vector<std::string> templatesFor(const Variant& variant, ShaderForm form);
 
 // The #define lines that specialize the templates for `variant`.
 std::string definePreamble(const Variant& variant, const GlslOptions& options);

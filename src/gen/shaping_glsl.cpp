@@ -20,20 +20,6 @@ std::string ivec4Literal(const std::array<int, 4>& v) {
          std::to_string(v[2]) + ", " + std::to_string(v[3]) + ")";
 }
 
-std::string shapedMain(ShaderForm form) {
-  switch (form) {
-    case ShaderForm::shader:
-      return "templates/main/render_shaped.comp";
-    case ShaderForm::evaluator:
-      return "templates/main/eval_shaped.comp";
-    case ShaderForm::library:
-      return "templates/main/library_shaped.glsl";
-    case ShaderForm::hashProbe:
-      break;
-  }
-  return "";
-}
-
 }  // namespace
 
 std::string glslFloat(double value) {
@@ -42,18 +28,6 @@ std::string glslFloat(double value) {
   std::string text = ec == std::errc() ? std::string(buffer, ptr) : "0";
   if (text.find_first_of(".e") == std::string::npos) text += ".0";
   return text;
-}
-
-std::vector<std::string> withShapingTemplates(const Variant& variant, ShaderForm form,
-                                              std::vector<std::string> templates) {
-  const std::string main = shapedMain(form);
-  if (!isShaped(variant.shaping) || main.empty() || templates.empty()) return templates;
-  templates.back() = main;
-  const std::vector<std::string> shaped = {"templates/shaping/lattice.glsl",
-                                           "templates/shaping/fractal.glsl",
-                                           "templates/shaping/pattern.glsl"};
-  templates.insert(templates.end() - 1, shaped.begin(), shaped.end());
-  return templates;
 }
 
 std::string shapingPreamble(const Variant& variant, const GlslOptions& options) {

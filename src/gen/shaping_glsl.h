@@ -1,5 +1,6 @@
-// The shaped variants' part of template assembly (docs/shaping.md): which
-// templates they read and the #defines that specialize templates/shaping/.
+// The shaped variants' part of template assembly (docs/shaping.md): the
+// #defines that specialize templates/shaping/ (gen/assembly.cpp places the
+// templates).
 // Plain variants get nothing from here, so their GLSL is unchanged.
 #pragma once
 
@@ -10,12 +11,6 @@
 #include "variant/variant.h"
 
 namespace noisegen {
-
-// For a shaped spec: the templates/shaping/ files before the main template,
-// and the shaped main template (render_shaped.comp, eval_shaped.comp,
-// library_shaped.glsl) in place of the plain one. Plain specs: unchanged.
-std::vector<std::string> withShapingTemplates(const Variant& variant, ShaderForm form,
-                                              std::vector<std::string> templates);
 
 // The #define lines for templates/shaping/ ("" for a plain variant).
 std::string shapingPreamble(const Variant& variant, const GlslOptions& options);

@@ -13,20 +13,6 @@
 
 namespace noisegen {
 
-// The template defining the noise of a cell: templates/noise/noise<dim>.glsl
-// for compute and table (whose corner gradients come from
-// splitLatticeTemplate()), templates/split/<split>.glsl for texture and
-// factorized (ng_noise_lattice() from texture reads).
-std::string noiseCoreTemplate(const Variant& variant);
-
-// templates/split/table.glsl for split table (ng_corner_grad() from the
-// tables, in place of lattice.glsl's), empty otherwise.
-std::string splitLatticeTemplate(const Variant& variant);
-
-// Texture and factorized evaluate one pixel at a time (no cell rows), so
-// their render shader is templates/split/render.comp.
-bool splitRendersPerPixel(const Variant& variant);
-
 // NG_SPLIT_PERIOD, NG_LOOKUP_SET and NG_LOOKUP_BINDING for texture-based splits;
 // empty for compute, so its output does not change.
 std::string splitDefines(const Variant& variant, const GlslOptions& options);

@@ -2,29 +2,15 @@
 
 #include <array>
 
+#include "ref/lattice_functions.h"
 #include "variant/registry.h"
 
 namespace noisegen::ref {
 namespace {
 
-std::uint32_t reduce(int q, int modulus) {
-  const int r = q % modulus;
-  return static_cast<std::uint32_t>(r < 0 ? r + modulus : r);
-}
-
 double lerp(double t, double a, double b) { return a + t * (b - a); }
 
 }  // namespace
-
-std::uint32_t hashNest(Hash hash, int q, std::uint32_t inner) {
-  // docs/variants.md: x^2 mod 61, (34x^2 + 10x) mod 289, on x in [0, 2M).
-  if (hash == Hash::mod61) {
-    const std::uint64_t x = reduce(q, 61) + inner;
-    return static_cast<std::uint32_t>((x * x) % 61);
-  }
-  const std::uint64_t x = reduce(q, 289) + inner;
-  return static_cast<std::uint32_t>((34 * x * x + 10 * x) % 289);
-}
 
 std::uint32_t factorOffset(const Variant& variant, int z, int w) {
   const auto seed = static_cast<std::uint32_t>(variant.seed % info(variant.hash).range);

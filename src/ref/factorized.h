@@ -14,10 +14,6 @@
 
 namespace noisegen::ref {
 
-// One level of a nested hash, h(mod(q, M) + inner) for inner in [0, M)
-// (mod61, mod289 only).
-std::uint32_t hashNest(Hash hash, int q, std::uint32_t inner);
-
 // The y offset of lattice layer (Z, W): h(Z + h(W + seed mod M)), W = 0 in 3D,
 // so that H(X, Y, Z, W) == H2(X, Y + offset) with H2 the seed-0 2D hash.
 std::uint32_t factorOffset(const Variant& variant, int z, int w);

@@ -59,15 +59,7 @@ double sumOfGains(const Shaping& s) {
 
 }  // namespace
 
-double fadeDerivative(Fade fadeKind, double t) {
-  switch (fadeKind) {
-    case Fade::cubic:
-      return 6.0 * t * (1.0 - t);
-    case Fade::quintic:
-      return 30.0 * t * t * (t - 1.0) * (t - 1.0);
-  }
-  return 1.0;
-}
+double fadeDerivative(Fade fadeKind, double t) { return info(fadeKind).derivative(t); }
 
 ValueGradient latticeNoise(const Variant& variant, const LatticePoint& point) {
   std::array<ValueGradient, 16> terms{};

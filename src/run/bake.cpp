@@ -22,7 +22,9 @@
 #include "gen/generate.h"
 #include "io/atomic_file.h"
 #include "io/exr_file_stream.h"
+#include "request/bake_request.h"
 #include "variant/registry.h"
+#include "vk/context.h"
 #include "vk/image.h"
 
 namespace noisegen {
@@ -54,24 +56,6 @@ Imf::FrameBuffer frameBuffer(const LookupDesc& desc, char* base) {
   return frame;
 }
 
-int readsPerEvaluation(const Variant& variant, const SplitOptions& options) {
-  if (variant.split == Split::table) {
-    static const int kGems[] = {2, 5, 9, 21};
-    static const int kPlain[] = {4, 10, 22, 46};
-    return (options.tableLayout == TableLayout::gems ? kGems : kPlain)[variant.dim - 1];
-  }
-  switch (variant.split) {
-    case Split::texture:
-      return 1;
-    case Split::factorized:
-      return variant.dim == 3 ? 2 : 4;
-    case Split::table:
-    case Split::compute:
-      break;
-  }
-  return 0;
-}
-
 }  // namespace
 
 std::filesystem::path sidecarPath(const std::filesystem::path& exr) {
@@ -92,7 +76,8 @@ std::string bakeSidecar(const Variant& variant, const SplitOptions& options,
   out["texels_per_unit"] =
       variant.split == Split::table ? Json(nullptr) : Json(options.texelsPerUnit);
   out["format"] = std::string(textureFormatName(options.format));
-  out["texture_reads_per_evaluation"] = readsPerEvaluation(variant, options);
+  out["texture_reads_per_evaluation"] =
+      info(variant.split).textureReads(variant.dim, options.tableLayout);
   if (variant.split == Split::table)
     out["table_layout"] = std::string(tableLayoutName(options.tableLayout));
   out["seed_dependent"] = variant.split != Split::factorized;
@@ -191,8 +176,19 @@ Status writeBake(const std::filesystem::path& exr, const Variant& variant,
   return sidecar->commit();
 }
 
+Result<std::vector<LookupDesc>> bakeToFile(const BakeRequest& request) {
+  auto context = vk::Context::create({request.device, false});
+  if (!context) return context.error();
+  auto baked = bakeLookups(**context, request.variant, request.split);
+  if (!baked) return baked.error();
+  NG_TRY(writeBake(request.output, request.variant, request.split, *baked));
+  std::vector<LookupDesc> out;
+  for (const LookupData& data : *baked) out.push_back(data.desc);
+  return out;
+}
+
 Result<BakedFile> readBake(const std::filesystem::path& exr, const Variant& variant) {
-  const std::string where = "--lookup '" + exr.string() + "'";
+  const std::string where = field("lookup") + " '" + exr.string() + "'";
   BakedFile out;
   try {
     Imf::MultiPartInputFile input(exr.c_str());
@@ -219,9 +215,9 @@ Result<BakedFile> readBake(const std::filesystem::path& exr, const Variant& vari
     out.options.texelsPerUnit = density->value();
     out.options.format = half ? TextureFormat::float16 : TextureFormat::float32;
     if (const auto* layout = first.findTypedAttribute<Imf::StringAttribute>(kLayoutAttribute)) {
-      const auto found = findTableLayout(layout->value());
+      const auto found = findNamed(tableLayouts(), layout->value(), "lookup", "table layout");
       if (!found) return usageError(where + ": unknown table layout '" + layout->value() + "'");
-      out.options.tableLayout = *found;
+      out.options.tableLayout = (*found)->value;
     }
     auto descs = lookupsFor(variant, out.options);
     if (!descs) return usageError(where + ": " + descs.error().message);

@@ -27,6 +27,13 @@ std::string bakeSidecar(const Variant& variant, const SplitOptions& options,
 Status writeBake(const std::filesystem::path& exr, const Variant& variant,
                  const SplitOptions& options, const std::vector<LookupData>& data);
 
+struct BakeRequest;
+
+// `noisegen bake` as a library call: the request's lookup textures baked on
+// its device and written (EXR and sidecar, both or neither); returns what
+// was baked.
+Result<std::vector<LookupDesc>> bakeToFile(const BakeRequest& request);
+
 struct BakedFile {
   std::string variant;  // canonical name recorded in the EXR header
   SplitOptions options;

@@ -1,13 +1,16 @@
 #include "run/emit.h"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstring>
-
-#include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "compile/outputs.h"
 #include "gen/metadata.h"
+#include "gen/split_glsl.h"
+#include "util/error_text.h"
+#include "variant/registry.h"
 
 namespace noisegen {
 namespace {
@@ -24,7 +27,120 @@ std::string spirvBytes(const SpirvModule& module) {
   return bytes;
 }
 
+constexpr std::array kEmitFormats{
+    EmitFormatInfo{EmitFormat::glsl, "glsl", "GLSL source"},
+    EmitFormatInfo{EmitFormat::spirv, "spirv", "SPIR-V binary"},
+    EmitFormatInfo{EmitFormat::cHeader, "c-header", "a C header holding the SPIR-V words"},
+};
+
+constexpr std::array kTargetEnvs{
+    TargetEnvInfo{TargetEnv::vulkan1_0, "vulkan1.0", "Vulkan 1.0, SPIR-V 1.0"},
+    TargetEnvInfo{TargetEnv::vulkan1_1, "vulkan1.1", "Vulkan 1.1, SPIR-V 1.3"},
+    TargetEnvInfo{TargetEnv::vulkan1_2, "vulkan1.2", "Vulkan 1.2, SPIR-V 1.5"},
+    TargetEnvInfo{TargetEnv::vulkan1_3, "vulkan1.3", "Vulkan 1.3, SPIR-V 1.6"},
+};
+
+// C and C++ keywords, which a header's array cannot be named.
+constexpr std::array<std::string_view, 44> kCKeywords{
+    "auto",     "break",    "case",   "char",     "const",    "continue", "default",  "do",
+    "double",   "else",     "enum",   "extern",   "float",    "for",      "goto",     "if",
+    "inline",   "int",      "long",   "register", "restrict", "return",   "short",    "signed",
+    "sizeof",   "static",   "struct", "switch",   "typedef",  "union",    "unsigned", "void",
+    "volatile", "while",    "bool",   "class",    "delete",   "new",      "operator", "private",
+    "public",   "template", "this",   "virtual"};
+
+// glslang reads identifiers of at most 1024 characters; the longest name
+// the library adds to the prefix is "noise4_cell" and its guard macro.
+constexpr std::size_t kMaxPrefix = 1000;
+
+Status checkArrayName(const EmitRequest& request) {
+  if (request.arrayName.empty()) return okStatus();
+  const std::string shown = field("name") + " " + quoteToken(request.arrayName);
+  if (request.format != EmitFormat::cHeader) {
+    return usageError(shown + ": names the C header's array, and the output is " +
+                      std::string(kEmitFormats[static_cast<std::size_t>(request.format)].name));
+  }
+  if (!isCIdentifier(request.arrayName)) return usageError(shown + ": must be a C identifier");
+  for (std::string_view keyword : kCKeywords) {
+    if (request.arrayName == keyword) return usageError(shown + ": is a C/C++ keyword");
+  }
+  return okStatus();
+}
+
+Status checkPrefix(const GlslOptions& glsl) {
+  const std::string shown = field("prefix") + " " + quoteToken(glsl.prefix);
+  if (glsl.form != ShaderForm::library) {
+    if (glsl.prefix == "ng_") return okStatus();
+    return usageError(shown + ": names the library form's functions; " + field("as") +
+                      " shader defines none");
+  }
+  if (!isCIdentifier(glsl.prefix)) return usageError(shown + ": must be a GLSL identifier prefix");
+  if (glsl.prefix.rfind("gl_", 0) == 0) {
+    return usageError(shown + ": GLSL reserves names that start with gl_");
+  }
+  if (glsl.prefix.find("__") != std::string::npos) {
+    return usageError(shown + ": GLSL reserves names that contain __");
+  }
+  if (glsl.prefix.size() > kMaxPrefix) {
+    return usageError(field("prefix") + ": " + std::to_string(glsl.prefix.size()) +
+                      " characters; at most " + std::to_string(kMaxPrefix) +
+                      " (glslang reads identifiers of up to 1024)");
+  }
+  return okStatus();
+}
+
+// Every binding the shader declares is its own: the form's (output buffer,
+// points), the tables uniform buffer and the lookup textures.
+Status checkBindings(const Variant& variant, const GlslOptions& glsl) {
+  if (glsl.tablesSet < 0 || glsl.tablesSet > 31) {
+    return usageError(field("tables-set") + " " + std::to_string(glsl.tablesSet) +
+                      ": must be 0 to 31");
+  }
+  const bool tables = usesTables(variant);
+  const int lookups = static_cast<int>(lookupTextureNames(variant, glsl.tableLayout).size());
+  if (glsl.tablesBinding >= 0 && !tables) {
+    return usageError(
+        field("tables-binding") + ": " + canonicalName(variant) +
+        " reads no tables uniform buffer" +
+        (lookups > 0 ? "; " + field("lookup-binding") + " places its lookup textures" : ""));
+  }
+  if (glsl.lookupBinding >= 0 && lookups == 0) {
+    return usageError(field("lookup-binding") + ": " + canonicalName(variant) +
+                      " reads no lookup textures");
+  }
+  if (glsl.tablesSet != 0 && !tables && lookups == 0) {
+    return usageError(field("tables-set") + ": " + canonicalName(variant) +
+                      " reads no tables or lookup textures");
+  }
+  const int own = glsl.tablesSet == 0 ? tablesBinding(glsl.form) : 0;
+  const int tablesAt = glsl.tablesBinding >= 0 ? glsl.tablesBinding : tablesBinding(glsl.form);
+  const int lookupsAt = lookupBinding(glsl);
+  for (auto [name, at, count] : {std::tuple{"tables-binding", tablesAt, tables ? 1 : 0},
+                                 {"lookup-binding", lookupsAt, lookups}}) {
+    if (count == 0) continue;
+    if (at < 0 || at + count - 1 > kMaxBinding) {
+      return usageError(field(name) + " " + std::to_string(at) + ": must be 0 to " +
+                        std::to_string(kMaxBinding - count + 1));
+    }
+    if (at < own) {
+      return usageError(field(name) + " " + std::to_string(at) + ": bindings 0 to " +
+                        std::to_string(own - 1) + " of set 0 are the " +
+                        std::string(info(glsl.form).name) + "'s own (" +
+                        std::string(info(glsl.form).bindings[0].block) + ")");
+    }
+  }
+  if (tables && lookups > 0 && tablesAt >= lookupsAt && tablesAt < lookupsAt + lookups) {
+    return usageError(field("tables-binding") + " " + std::to_string(tablesAt) +
+                      ": the lookup textures take bindings " + std::to_string(lookupsAt) + " to " +
+                      std::to_string(lookupsAt + lookups - 1));
+  }
+  return okStatus();
+}
+
 }  // namespace
+
+std::span<const EmitFormatInfo> emitFormats() { return kEmitFormats; }
+std::span<const TargetEnvInfo> targetEnvs() { return kTargetEnvs; }
 
 std::optional<EmitFormat> emitFormatFromPath(const std::filesystem::path& path) {
   const std::string extension = lowerExtension(path);
@@ -34,40 +150,18 @@ std::optional<EmitFormat> emitFormatFromPath(const std::filesystem::path& path) 
   return std::nullopt;
 }
 
-std::optional<EmitFormat> findEmitFormat(std::string_view name) {
-  if (name == "glsl") return EmitFormat::glsl;
-  if (name == "spirv") return EmitFormat::spirv;
-  if (name == "c-header") return EmitFormat::cHeader;
-  return std::nullopt;
-}
-
-std::optional<TargetEnv> findTargetEnv(std::string_view name) {
-  if (name == "vulkan1.0") return TargetEnv::vulkan1_0;
-  if (name == "vulkan1.1") return TargetEnv::vulkan1_1;
-  if (name == "vulkan1.2") return TargetEnv::vulkan1_2;
-  if (name == "vulkan1.3") return TargetEnv::vulkan1_3;
-  return std::nullopt;
-}
-
 Status checkEmitRequest(const EmitRequest& request) {
   NG_TRY(validate(request.variant));
-  if (request.glsl.form == ShaderForm::library && request.format != EmitFormat::glsl) {
-    return usageError(
-        "--as library: a library is GLSL to #include; use --format glsl "
-        "(SPIR-V and C headers need --as shader)");
+  const GlslOptions& glsl = request.glsl;
+  const bool library = glsl.form == ShaderForm::library;
+  if (library && request.format != EmitFormat::glsl) {
+    return usageError(field("as") + " library: a library is GLSL to #include; use " +
+                      field("format") + " glsl (SPIR-V and C headers need " + field("as") +
+                      " shader)");
   }
-  if (request.format == EmitFormat::cHeader && !request.arrayName.empty() &&
-      !isCIdentifier(request.arrayName)) {
-    return usageError("--name '" + request.arrayName + "': must be a C identifier");
-  }
-  if (!isCIdentifier(request.glsl.prefix)) {
-    return usageError("--prefix '" + request.glsl.prefix + "': must be a GLSL identifier prefix");
-  }
-  if (request.glsl.tablesSet < 0 || request.glsl.tablesSet > 31 ||
-      request.glsl.tablesBinding > 1023) {
-    return usageError("--tables-set must be 0 to 31 and --tables-binding 0 to 1023");
-  }
-  return okStatus();
+  NG_TRY(checkArrayName(request));
+  NG_TRY(checkPrefix(glsl));
+  return checkBindings(request.variant, glsl);
 }
 
 Result<Emitted> emitVariant(const EmitRequest& request, const TemplateSource& source) {
@@ -96,71 +190,6 @@ Result<Emitted> emitVariant(const EmitRequest& request, const TemplateSource& so
       " --format c-header --name " + name + " */\n";
   out.content = cHeader(*spirv, name, comment);
   return out;
-}
-
-Result<std::vector<ManifestEntry>> parseManifest(std::string_view text, std::string_view source) {
-  using Json = nlohmann::json;
-  const std::string where(source);
-  Json document;
-  try {
-    document = Json::parse(text);
-  } catch (const Json::exception& error) {  // parse_error, and out_of_range for 1e999
-    std::string message = error.what();
-    return usageError(where + ": not valid JSON: " + message.substr(message.find(' ') + 1));
-  }
-  if (!document.is_object() || !document.contains("outputs") || !document["outputs"].is_array()) {
-    return usageError(where + ": expected an object with an \"outputs\" array");
-  }
-  std::vector<ManifestEntry> entries;
-  const Json& outputs = document["outputs"];
-  for (std::size_t i = 0; i < outputs.size(); ++i) {
-    const std::string at = where + ": outputs[" + std::to_string(i) + "]";
-    const Json& item = outputs[i];
-    if (!item.is_object()) return usageError(at + ": expected an object");
-    for (const auto& [key, value] : item.items()) {
-      static const char* kKnown[] = {"spec",   "output",     "as",       "format", "name",
-                                     "prefix", "target_env", "optimize", "json"};
-      if (std::none_of(std::begin(kKnown), std::end(kKnown),
-                       [&](const char* k) { return key == k; })) {
-        return usageError(at + ": unknown key \"" + key + "\"");
-      }
-      if (key == "optimize" ? !value.is_boolean() : !value.is_string()) {
-        return usageError(at + "." + key + ": expected a " +
-                          (key == "optimize" ? "boolean" : "string"));
-      }
-    }
-    if (!item.contains("spec") || !item.contains("output")) {
-      return usageError(at + ": \"spec\" and \"output\" are required");
-    }
-    ManifestEntry entry;
-    auto variant = parseVariant(item["spec"].get<std::string>());
-    if (!variant) return usageError(at + ".spec: " + variant.error().message);
-    entry.request.variant = *variant;
-    entry.output = item["output"].get<std::string>();
-    if (entry.output.empty()) return usageError(at + ".output: must not be empty");
-    const std::string as = item.value("as", "shader");
-    if (as != "shader" && as != "library") return usageError(at + ".as: must be shader or library");
-    entry.request.glsl.form = as == "library" ? ShaderForm::library : ShaderForm::shader;
-    std::optional<EmitFormat> format = item.contains("format")
-                                           ? findEmitFormat(item["format"].get<std::string>())
-                                           : emitFormatFromPath(entry.output);
-    if (!format) {
-      return usageError(at +
-                        ": format must be glsl, spirv or c-header (or output .glsl/.comp/.spv/.h)");
-    }
-    entry.request.format = *format;
-    entry.request.arrayName = item.value("name", "");
-    entry.request.glsl.prefix = item.value("prefix", "ng_");
-    const auto target = findTargetEnv(item.value("target_env", "vulkan1.0"));
-    if (!target) return usageError(at + ".target_env: must be vulkan1.0 to vulkan1.3");
-    entry.request.compile.target = *target;
-    entry.request.compile.optimize = item.value("optimize", false);
-    entry.metadata = item.value("json", "");
-    const Status status = checkEmitRequest(entry.request);
-    if (!status) return usageError(at + ": " + status.error().message);
-    entries.push_back(std::move(entry));
-  }
-  return entries;
 }
 
 }  // namespace noisegen

@@ -1,6 +1,7 @@
 #include "run/lookup_textures.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstring>
 #include <functional>
@@ -184,14 +185,23 @@ Status bakeInBands(const vk::Context& context, const LookupDesc& desc, const Ban
 
 }  // namespace
 
-std::string_view tableLayoutName(TableLayout layout) {
-  return layout == TableLayout::plain ? "plain" : "gems";
-}
+constexpr std::array kTableLayouts{
+    TableLayoutInfo{TableLayout::gems, "gems",
+                    "GPU Gems 2 ch. 26: 2D permutation texture + combined permutation-gradient "
+                    "table"},
+    TableLayoutInfo{TableLayout::plain, "plain", "permutation + gradient tables"},
+};
 
-std::optional<TableLayout> findTableLayout(std::string_view name) {
-  if (name == "gems") return TableLayout::gems;
-  if (name == "plain") return TableLayout::plain;
-  return std::nullopt;
+constexpr std::array kTextureFormats{
+    TextureFormatInfo{TextureFormat::float32, "float32", "R32F / RG32F / RGBA32F"},
+    TextureFormatInfo{TextureFormat::float16, "float16", "R16F / RG16F / RGBA16F"},
+};
+
+std::span<const TableLayoutInfo> tableLayouts() { return kTableLayouts; }
+std::span<const TextureFormatInfo> textureFormats() { return kTextureFormats; }
+
+std::string_view tableLayoutName(TableLayout layout) {
+  return kTableLayouts[static_cast<std::size_t>(layout)].name;
 }
 
 GlslOptions glslOptionsFor(ShaderForm form, const SplitOptions& options) {
@@ -202,13 +212,7 @@ GlslOptions glslOptionsFor(ShaderForm form, const SplitOptions& options) {
 }
 
 std::string_view textureFormatName(TextureFormat format) {
-  return format == TextureFormat::float16 ? "float16" : "float32";
-}
-
-std::optional<TextureFormat> findTextureFormat(std::string_view name) {
-  if (name == "float32") return TextureFormat::float32;
-  if (name == "float16") return TextureFormat::float16;
-  return std::nullopt;
+  return kTextureFormats[static_cast<std::size_t>(format)].name;
 }
 
 std::uint64_t LookupDesc::imageBytes() const {
@@ -238,7 +242,7 @@ Result<std::vector<LookupDesc>> lookupsFor(const Variant& variant, const SplitOp
   NG_TRY(validate(variant));
   const int k = options.texelsPerUnit;
   if (k < kMinTexelsPerUnit || k > kMaxTexelsPerUnit) {
-    return usageError("--texels-per-unit " + std::to_string(k) + ": must be " +
+    return usageError(field("texels-per-unit") + " " + std::to_string(k) + ": must be " +
                       std::to_string(kMinTexelsPerUnit) + " to " +
                       std::to_string(kMaxTexelsPerUnit));
   }
@@ -259,7 +263,7 @@ Result<std::vector<LookupDesc>> lookupsFor(const Variant& variant, const SplitOp
   }
   for (const LookupDesc& desc : out) {
     if (desc.bufferBytes() > kMaxLookupBytes) {
-      return usageError("--texels-per-unit " + std::to_string(k) + ": the '" + desc.name +
+      return usageError(field("texels-per-unit") + " " + std::to_string(k) + ": the '" + desc.name +
                         "' texture of " + canonicalName(variant) + " would be " +
                         std::to_string(desc.width) + "x" + std::to_string(desc.height) + " (" +
                         std::to_string(desc.bufferBytes() >> 20) + " MiB), over the " +
@@ -297,8 +301,8 @@ Result<vk::SampledImage*> LookupTextures::addImage(const vk::Context& context,
   NG_TRY(vk::checkSampledFormat(context, desc.vkFormat(), desc.linear, label));
   const auto maxSide = context.limits().maxImageDimension2D;
   if (std::uint32_t(desc.width) > maxSide || std::uint32_t(desc.height) > maxSide) {
-    return usageError("--texels-per-unit " + std::to_string(desc.texelsPerUnit) + ": " + label +
-                      " would be " + std::to_string(desc.width) + "x" +
+    return usageError(field("texels-per-unit") + " " + std::to_string(desc.texelsPerUnit) + ": " +
+                      label + " would be " + std::to_string(desc.width) + "x" +
                       std::to_string(desc.height) + ", over the device's largest 2D image side " +
                       std::to_string(maxSide));
   }

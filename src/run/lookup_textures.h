@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "gen/generate.h"
+#include "run/limits.h"
 #include "util/result.h"
 #include "variant/variant.h"
 #include "vk/compute.h"
@@ -23,14 +24,13 @@ namespace noisegen {
 
 enum class TextureFormat { float32, float16 };
 
+struct TextureFormatInfo {
+  TextureFormat value;
+  std::string_view name;
+  std::string_view description;
+};
+std::span<const TextureFormatInfo> textureFormats();
 std::string_view textureFormatName(TextureFormat format);  // "float32", "float16"
-std::optional<TextureFormat> findTextureFormat(std::string_view name);
-
-inline constexpr int kDefaultTexelsPerUnit = 4;
-inline constexpr int kMinTexelsPerUnit = 1;
-inline constexpr int kMaxTexelsPerUnit = 32;
-// Refused above this, before anything is allocated.
-inline constexpr std::uint64_t kMaxLookupBytes = std::uint64_t{1} << 30;
 
 struct SplitOptions {
   int texelsPerUnit = kDefaultTexelsPerUnit;
@@ -38,8 +38,13 @@ struct SplitOptions {
   TableLayout tableLayout = TableLayout::gems;  // split table only
 };
 
+struct TableLayoutInfo {
+  TableLayout value;
+  std::string_view name;
+  std::string_view description;
+};
+std::span<const TableLayoutInfo> tableLayouts();
 std::string_view tableLayoutName(TableLayout layout);  // "gems", "plain"
-std::optional<TableLayout> findTableLayout(std::string_view name);
 
 // The GLSL options that read these lookups (the table layout).
 GlslOptions glslOptionsFor(ShaderForm form, const SplitOptions& options);
@@ -72,8 +77,8 @@ struct LookupDesc {
   VkFormat vkFormat() const;
 };
 
-// What `variant`'s split reads; empty for compute. Usage errors name
-// --texels-per-unit (range, and the memory limit).
+// What `variant`'s split reads; empty for compute. Usage errors name the
+// texels-per-unit field (range, and the memory limit).
 Result<std::vector<LookupDesc>> lookupsFor(const Variant& variant, const SplitOptions& options);
 
 // A lookup texture's texels exactly as the bake shader wrote them: rows of

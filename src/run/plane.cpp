@@ -1,8 +1,55 @@
 #include "run/plane.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace noisegen {
+
+Result<Plane> makePlane(const PlaneRequest& request) {
+  const std::string size = std::to_string(request.width) + "x" + std::to_string(request.height);
+  if (request.width < 1 || request.height < 1 || request.width > kMaxRenderSide ||
+      request.height > kMaxRenderSide) {
+    return usageError(field("size") + " " + size + ": each side must be 1 to " +
+                      std::to_string(kMaxRenderSide));
+  }
+  if (!(request.scale > 0.0) || !std::isfinite(request.scale)) {
+    return usageError(field("scale") + ": must be a finite number greater than 0");
+  }
+  if (request.maxPixels < 1) return usageError(field("max-pixels") + ": must be at least 1");
+  Plane plane;
+  plane.width = request.width;
+  plane.height = request.height;
+  plane.origin = request.origin;
+  plane.scale = request.scale;
+  if (request.region) {
+    const glm::ivec4 r = *request.region;
+    if (r.x < 0 || r.y < 0 || r.z < 1 || r.w < 1 || std::int64_t{r.x} + r.z > request.width ||
+        std::int64_t{r.y} + r.w > request.height) {
+      return usageError(field("region") + " " + std::to_string(r.x) + "," + std::to_string(r.y) +
+                        "," + std::to_string(r.z) + "," + std::to_string(r.w) +
+                        ": must lie inside the " + field("size") + " image (" + size + ")");
+    }
+    plane.regionX = r.x;
+    plane.regionY = r.y;
+    plane.width = r.z;
+    plane.height = r.w;
+  }
+  const std::int64_t pixels = std::int64_t{plane.width} * plane.height;
+  if (pixels > request.maxPixels) {
+    return usageError(field("size") + " " + size + ": " + std::to_string(pixels) +
+                      " pixels exceeds the limit " + field("max-pixels") + " " +
+                      std::to_string(request.maxPixels));
+  }
+  const double extent = request.scale * double(std::max(request.width, request.height));
+  for (int axis = 0; axis < 4; ++axis) {
+    if (std::abs(request.origin[axis]) + extent > kMaxCoordinate) {
+      return usageError(field("origin") + "/" + field("scale") +
+                        ": the plane must stay within +-1e9 lattice units");
+    }
+  }
+  return plane;
+}
 
 PlaneParams planeParams(const Plane& plane, int dim) {
   PlaneParams params;

@@ -11,9 +11,13 @@
 
 #include <cstdint>
 
+#include <optional>
+
 #include <glm/vec4.hpp>
 
 #include "ref/reference.h"
+#include "run/limits.h"
+#include "util/result.h"
 
 namespace noisegen {
 
@@ -28,6 +32,24 @@ struct Plane {
   int regionX = 0;
   int regionY = 0;
 };
+
+// What a user asks for: a `width` x `height` image whose pixel (0, 0) lies
+// at `origin`, `scale` lattice units per pixel, optionally only a region
+// (x0, y0, w, h) of it.
+struct PlaneRequest {
+  int width = 512;
+  int height = 512;
+  glm::dvec4 origin{0.0, 0.0, 0.5, 0.5};
+  double scale = 1.0 / 64.0;
+  std::optional<glm::ivec4> region;
+  std::int64_t maxPixels = kDefaultMaxPixels;
+};
+
+// The plane of a request, checked before anything is allocated: each side 1
+// to kMaxRenderSide, the region inside the image, at most maxPixels pixels,
+// every lattice coordinate within +-kMaxCoordinate. Errors name the field
+// (size, region, max-pixels, origin, scale).
+Result<Plane> makePlane(const PlaneRequest& request);
 
 // What the shader receives (std430 push-constant layout of NgRenderParams).
 struct PlaneParams {

@@ -14,7 +14,7 @@ constexpr int kLabelHeight = io::kGlyphHeight * kTextScale + 2 * kMargin;
 
 Variant modified3(Fractal fractal, int octaves, Pattern pattern, double frequency,
                   double strength) {
-  Variant variant = variantFromPreset(*findPreset("modified"), 3);
+  Variant variant = variantFromPreset(**findNamed(presets(), "modified", "preset", "preset"), 3);
   variant.shaping.fractal = fractal;
   if (fractal != Fractal::none) variant.shaping.octaves = octaves;
   variant.shaping.pattern = pattern;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 
@@ -12,6 +13,10 @@ namespace noisegen {
 // failures of Vulkan, files or the compiler (CLI exit 1).
 enum class ErrorKind { usage, runtime };
 
+// `message` names the request fields it is about as "{octaves}" (see
+// field() below): the library does not know whether a field came from a
+// command-line flag, a manifest key or a C++ caller, so each front end spells
+// them its own way with errorText() (util/error_text.h).
 struct Error {
   ErrorKind kind = ErrorKind::runtime;
   std::string message;
@@ -19,6 +24,10 @@ struct Error {
 
 inline Error usageError(std::string message) { return {ErrorKind::usage, std::move(message)}; }
 inline Error runtimeError(std::string message) { return {ErrorKind::runtime, std::move(message)}; }
+
+// A reference to a request field inside an error message, e.g.
+// field("octaves") + " 0: must be 1 to 16".
+inline std::string field(std::string_view name) { return "{" + std::string(name) + "}"; }
 
 template <typename T>
 class [[nodiscard]] Result {

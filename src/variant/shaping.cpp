@@ -11,8 +11,21 @@
 namespace noisegen {
 namespace {
 
-constexpr std::array<std::string_view, 4> kFractalNames{"none", "fbm", "turbulence", "ridged"};
-constexpr std::array<std::string_view, 3> kPatternNames{"none", "wood", "marble"};
+constexpr std::array kFractals{
+    FractalInfo{Fractal::none, "none", "plain noise"},
+    FractalInfo{Fractal::fbm, "fbm", "fractal Brownian motion: the sum of octaves, in [-N, N]"},
+    FractalInfo{Fractal::turbulence, "turbulence", "the sum of |octave|, in [0, N]"},
+    FractalInfo{Fractal::ridged, "ridged", "Musgrave's ridged multifractal, in [0, 1]"},
+};
+
+// Defaults: wood has 4 rings per lattice unit of distance from the z axis
+// moved by 0.5; marble is sin(2 pi (f x + a t)), three veins per four
+// lattice units moved by 0.75.
+constexpr std::array kPatterns{
+    PatternInfo{Pattern::none, "none", "no pattern", 0.0, 0.0},
+    PatternInfo{Pattern::wood, "wood", "noise-perturbed rings around the z axis", 4.0, 0.5},
+    PatternInfo{Pattern::marble, "marble", "sin(x + turbulence) veins", 0.75, 0.75},
+};
 
 // Digits only, no sign, no leading zeros.
 bool parseCanonicalInt(std::string_view text, int& out) {
@@ -49,50 +62,18 @@ Error suffixError(std::string_view token, const std::string& why) {
 
 }  // namespace
 
-std::string_view fractalName(Fractal fractal) {
-  return kFractalNames[static_cast<std::size_t>(fractal)];
-}
-std::string_view patternName(Pattern pattern) {
-  return kPatternNames[static_cast<std::size_t>(pattern)];
+std::string NumberRange::text() const {
+  if (minExcluded) return "greater than " + formatNumber(min) + " and at most " + formatNumber(max);
+  return formatNumber(min) + " to " + formatNumber(max);
 }
 
-std::optional<Fractal> findFractal(std::string_view name) {
-  for (std::size_t i = 0; i < kFractalNames.size(); ++i) {
-    if (kFractalNames[i] == name) return static_cast<Fractal>(i);
-  }
-  return std::nullopt;
-}
+std::span<const FractalInfo> fractals() { return kFractals; }
+std::span<const PatternInfo> patterns() { return kPatterns; }
+const FractalInfo& info(Fractal fractal) { return kFractals[static_cast<std::size_t>(fractal)]; }
+const PatternInfo& info(Pattern pattern) { return kPatterns[static_cast<std::size_t>(pattern)]; }
 
-std::optional<Pattern> findPattern(std::string_view name) {
-  for (std::size_t i = 0; i < kPatternNames.size(); ++i) {
-    if (kPatternNames[i] == name) return static_cast<Pattern>(i);
-  }
-  return std::nullopt;
-}
-
-double defaultPatternFrequency(Pattern pattern) {
-  switch (pattern) {
-    case Pattern::wood:
-      return 4.0;  // rings per lattice unit of distance from the z axis
-    case Pattern::marble:
-      return 0.75;  // sin(2 pi (f x + a t)): three veins per four lattice units
-    case Pattern::none:
-      break;
-  }
-  return 0.0;
-}
-
-double defaultPatternStrength(Pattern pattern) {
-  switch (pattern) {
-    case Pattern::wood:
-      return 0.5;
-    case Pattern::marble:
-      return 0.75;
-    case Pattern::none:
-      break;
-  }
-  return 0.0;
-}
+std::string_view fractalName(Fractal fractal) { return info(fractal).name; }
+std::string_view patternName(Pattern pattern) { return info(pattern).name; }
 
 bool hasPeriod(const Shaping& shaping) { return shaping.period[0] != 0; }
 
@@ -126,6 +107,20 @@ std::string formatNumber(double value) {
   return std::string(buffer, ptr);
 }
 
+std::string messageNumber(double value) {
+  char buffer[64];
+  const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return ec == std::errc() ? std::string(buffer, ptr) : "nan";
+}
+
+Status checkPeriodValue(const Variant& variant, long long period) {
+  const int limit = maxPeriod(variant);
+  if (period >= 1 && period <= limit) return okStatus();
+  return usageError(field("period") + " " + std::to_string(period) + ": must be 1 to " +
+                    std::to_string(limit) + " for hash '" + std::string(info(variant.hash).name) +
+                    "'");
+}
+
 int maxPeriod(const Variant& variant) {
   const int period = info(variant.hash).period;
   return period > 0 ? period : kMaxPcgPeriod;
@@ -135,59 +130,60 @@ Status validateShaping(const Variant& variant) {
   const Shaping& s = variant.shaping;
   if (!isShaped(s)) return okStatus();
   if (variant.split != Split::compute) {
-    return usageError("--split " + std::string(info(variant.split).name) +
+    return usageError(field("split") + " " + std::string(info(variant.split).name) +
                       ": fractal, pattern, period and derivatives need split 'compute'");
   }
+  const auto outside = [](std::string_view name, const std::string& value,
+                          const NumberRange& range) {
+    return usageError(field(name) + " " + value + ": must be " + range.text());
+  };
   if (s.fractal != Fractal::none) {
-    if (s.octaves < kMinOctaves || s.octaves > kMaxOctaves) {
-      return usageError("--octaves " + std::to_string(s.octaves) + ": must be 1 to 16");
+    if (!kOctaveRange.contains(s.octaves)) {
+      return outside("octaves", std::to_string(s.octaves), kOctaveRange);
     }
-    if (!(s.lacunarity >= kMinLacunarity && s.lacunarity <= kMaxLacunarity)) {
-      return usageError("--lacunarity " + formatNumber(s.lacunarity) + ": must be 1 to 16");
+    if (!kLacunarityRange.contains(s.lacunarity)) {
+      return outside("lacunarity", messageNumber(s.lacunarity), kLacunarityRange);
     }
-    if (!(s.gain > 0.0 && s.gain <= kMaxGain)) {
-      return usageError("--gain " + formatNumber(s.gain) +
-                        ": must be greater than 0 and at most 1");
-    }
+    if (!kGainRange.contains(s.gain)) return outside("gain", messageNumber(s.gain), kGainRange);
   } else if (!(s.octaves == 4 && s.lacunarity == 2.0 && s.gain == 0.5)) {
-    return usageError("--octaves/--lacunarity/--gain: need --fractal fbm, turbulence or ridged");
+    return usageError(field("octaves") + "/" + field("lacunarity") + "/" + field("gain") +
+                      ": need " + field("fractal") + " fbm, turbulence or ridged");
   }
   if (s.pattern != Pattern::none) {
-    if (!(s.frequency > 0.0 && s.frequency <= kMaxPatternValue)) {
-      return usageError("--pattern-frequency " + formatNumber(s.frequency) +
-                        ": must be greater than 0 and at most 1000");
+    if (!kPatternFrequencyRange.contains(s.frequency)) {
+      return outside("pattern-frequency", messageNumber(s.frequency), kPatternFrequencyRange);
     }
-    if (!(s.strength >= 0.0 && s.strength <= kMaxPatternValue)) {
-      return usageError("--pattern-strength " + formatNumber(s.strength) + ": must be 0 to 1000");
+    if (!kPatternStrengthRange.contains(s.strength)) {
+      return outside("pattern-strength", messageNumber(s.strength), kPatternStrengthRange);
     }
     if (s.derivatives) {
-      return usageError("--derivatives: not available with --pattern (a pattern is a colour)");
+      return usageError(field("derivatives") + ": not available with " + field("pattern") +
+                        " (a pattern is a colour)");
     }
   } else if (s.frequency != 0.0 || s.strength != 0.0) {
-    return usageError("--pattern-frequency/--pattern-strength: need --pattern wood or marble");
+    return usageError(field("pattern-frequency") + "/" + field("pattern-strength") + ": need " +
+                      field("pattern") + " wood or marble");
   }
   if (hasPeriod(s)) {
-    const int limit = maxPeriod(variant);
     for (int axis = 0; axis < 4; ++axis) {
       const int p = s.period[axis];
       if (axis >= variant.dim) {
-        if (p != 0)
-          return usageError("--period: give 1 or dim (" + std::to_string(variant.dim) + ") values");
+        if (p != 0) {
+          return usageError(field("period") + ": give 1 or dim (" + std::to_string(variant.dim) +
+                            ") values");
+        }
         continue;
       }
-      if (p < 1 || p > limit) {
-        return usageError("--period " + std::to_string(p) + ": must be 1 to " +
-                          std::to_string(limit) + " for hash '" +
-                          std::string(info(variant.hash).name) + "'");
-      }
+      NG_TRY(checkPeriodValue(variant, p));
     }
     if (s.fractal != Fractal::none && s.octaves > 1 && integerLacunarity(s) == 0) {
-      return usageError("--period: a fractal sum tiles only with an integer --lacunarity (got " +
-                        formatNumber(s.lacunarity) + ")");
+      return usageError(field("period") + ": a fractal sum tiles only with an integer " +
+                        field("lacunarity") + " (got " + messageNumber(s.lacunarity) + ")");
     }
   } else {
     for (int axis = 1; axis < 4; ++axis) {
-      if (s.period[axis] != 0) return usageError("--period: the first axis has no period");
+      if (s.period[axis] != 0)
+        return usageError(field("period") + ": the first axis has no period");
     }
   }
   return okStatus();
@@ -211,6 +207,15 @@ std::string shapingSuffix(const Shaping& s, int dim) {
 Status parseShapingSuffix(std::span<const std::string_view> tokens, int dim, Shaping& out) {
   Shaping s;
   std::size_t i = 0;
+  // A group (fbm-o4-l2-g0.5, wood-f4-a0.5) whose tokens run out says in
+  // words which parameters are missing.
+  const auto endsEarly = [&](std::string_view group, std::span<const char* const> missing) {
+    std::string words;
+    for (std::size_t k = 0; k < missing.size(); ++k) {
+      words += (k == 0 ? "" : k + 1 == missing.size() ? " and " : ", ") + std::string(missing[k]);
+    }
+    return usageError("the " + std::string(group) + " suffix ends early: missing " + words);
+  };
   const auto numberAfter = [&](char prefix, double& value) -> Status {
     if (i >= tokens.size() || tokens[i].size() < 2 || tokens[i][0] != prefix ||
         !parseCanonicalNumber(tokens[i].substr(1), value)) {
@@ -221,26 +226,46 @@ Status parseShapingSuffix(std::span<const std::string_view> tokens, int dim, Sha
     ++i;
     return okStatus();
   };
-  if (i < tokens.size()) {
-    if (const auto fractal = findFractal(tokens[i]); fractal && *fractal != Fractal::none) {
-      s.fractal = *fractal;
-      ++i;
-      if (i >= tokens.size() || tokens[i].size() < 2 || tokens[i][0] != 'o' ||
-          !parseCanonicalInt(tokens[i].substr(1), s.octaves)) {
-        return suffixError(i < tokens.size() ? tokens[i] : "(end)", "expected o<octaves>, e.g. o4");
-      }
-      ++i;
-      NG_TRY(numberAfter('l', s.lacunarity));
-      NG_TRY(numberAfter('g', s.gain));
+  // How many of the group's parameters follow the group's name, in order.
+  const auto present = [&](std::string_view prefixes) {
+    std::size_t k = 0;
+    while (k < prefixes.size() && i + 1 + k < tokens.size()) {
+      const std::string_view token = tokens[i + 1 + k];
+      if (token.size() < 2 || token[0] != prefixes[k] || token[1] < '0' || token[1] > '9') break;
+      ++k;
     }
+    return k;
+  };
+  const auto named = [&](auto rows) -> decltype(&rows[0]) {
+    for (const auto& row : rows) {
+      if (i < tokens.size() && row.name == tokens[i] && row.name != "none") return &row;
+    }
+    return nullptr;
+  };
+  if (const FractalInfo* fractal = named(fractals())) {
+    static constexpr const char* kParts[] = {"the octaves (o<octaves>)",
+                                             "the lacunarity (l<number>)", "the gain (g<number>)"};
+    const std::size_t found = present("olg");
+    if (found < 3) return endsEarly(fractal->name, std::span(kParts).subspan(found));
+    s.fractal = fractal->value;
+    ++i;
+    if (tokens[i].size() < 2 || tokens[i][0] != 'o' ||
+        !parseCanonicalInt(tokens[i].substr(1), s.octaves)) {
+      return suffixError(tokens[i], "expected o<octaves>, e.g. o4");
+    }
+    ++i;
+    NG_TRY(numberAfter('l', s.lacunarity));
+    NG_TRY(numberAfter('g', s.gain));
   }
-  if (i < tokens.size()) {
-    if (const auto pattern = findPattern(tokens[i]); pattern && *pattern != Pattern::none) {
-      s.pattern = *pattern;
-      ++i;
-      NG_TRY(numberAfter('f', s.frequency));
-      NG_TRY(numberAfter('a', s.strength));
-    }
+  if (const PatternInfo* pattern = named(patterns())) {
+    static constexpr const char* kParts[] = {"the frequency (f<number>)",
+                                             "the strength (a<number>)"};
+    const std::size_t found = present("fa");
+    if (found < 2) return endsEarly(pattern->name, std::span(kParts).subspan(found));
+    s.pattern = pattern->value;
+    ++i;
+    NG_TRY(numberAfter('f', s.frequency));
+    NG_TRY(numberAfter('a', s.strength));
   }
   if (i < tokens.size() && tokens[i].size() >= 2 && tokens[i][0] == 'p') {
     const std::string_view text = tokens[i].substr(1);

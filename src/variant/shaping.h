@@ -18,13 +18,47 @@ namespace noisegen {
 enum class Fractal { none, fbm, turbulence, ridged };
 enum class Pattern { none, wood, marble };
 
-inline constexpr int kMinOctaves = 1;
-inline constexpr int kMaxOctaves = 16;
-inline constexpr double kMinLacunarity = 1.0;
-inline constexpr double kMaxLacunarity = 16.0;
-inline constexpr double kMaxGain = 1.0;           // gain in (0, 1]
-inline constexpr double kMaxPatternValue = 1000;  // frequency in (0, 1000], strength in [0, 1000]
+// The allowed values of a number option, written once: validation, error
+// messages and help text all read it ("must be 1 to 16").
+struct NumberRange {
+  double min;
+  double max;
+  bool minExcluded;  // (min, max] instead of [min, max]
+
+  bool contains(double value) const {
+    return (minExcluded ? value > min : value >= min) && value <= max;
+  }
+  // "1 to 16", or "greater than 0 and at most 1" when min is excluded.
+  std::string text() const;
+};
+
+inline constexpr NumberRange kOctaveRange{1, 16, false};
+inline constexpr NumberRange kLacunarityRange{1, 16, false};
+inline constexpr NumberRange kGainRange{0, 1, true};
+// Rings (wood) or veins (marble) per lattice unit, and how far noise moves them.
+inline constexpr NumberRange kPatternFrequencyRange{0, 1000, true};
+inline constexpr NumberRange kPatternStrengthRange{0, 1000, false};
+// The largest --period of a hash without a period of its own (pcg).
 inline constexpr int kMaxPcgPeriod = 65536;
+
+struct FractalInfo {
+  Fractal value;
+  std::string_view name;
+  std::string_view description;
+};
+
+struct PatternInfo {
+  Pattern value;
+  std::string_view name;
+  std::string_view description;
+  double defaultFrequency;
+  double defaultStrength;
+};
+
+std::span<const FractalInfo> fractals();
+std::span<const PatternInfo> patterns();
+const FractalInfo& info(Fractal fractal);
+const PatternInfo& info(Pattern pattern);
 
 struct Shaping {
   Fractal fractal = Fractal::none;
@@ -33,7 +67,7 @@ struct Shaping {
   double gain = 0.5;
   Pattern pattern = Pattern::none;
   // Rings (wood) or stripes (marble) per lattice unit, and how far the noise
-  // moves them. Defaults per pattern: defaultPatternFrequency/Strength.
+  // moves them. Defaults per pattern: PatternInfo.
   double frequency = 0.0;
   double strength = 0.0;
   // Lattice period per axis; 0 everywhere means no --period. Components at
@@ -46,11 +80,6 @@ struct Shaping {
 
 std::string_view fractalName(Fractal fractal);
 std::string_view patternName(Pattern pattern);
-std::optional<Fractal> findFractal(std::string_view name);
-std::optional<Pattern> findPattern(std::string_view name);
-
-double defaultPatternFrequency(Pattern pattern);
-double defaultPatternStrength(Pattern pattern);
 
 bool hasPeriod(const Shaping& shaping);
 // Whether anything differs from plain noise (the shader then uses the
@@ -72,7 +101,7 @@ std::string formatNumber(double value);
 struct Variant;
 
 // Checks the shaping options against the rest of the variant; the error
-// names the option and the allowed range, e.g. "--octaves 0: must be 1 to 16".
+// names the field and the allowed range, e.g. "{octaves} 0: must be 1 to 16".
 Status validateShaping(const Variant& variant);
 
 // The canonical-name suffix ("" for plain noise), e.g. "-fbm-o6-l2-g0.5-p16-deriv".
@@ -84,5 +113,13 @@ Status parseShapingSuffix(std::span<const std::string_view> tokens, int dim, Sha
 
 // The largest --period for a hash: its own period, or kMaxPcgPeriod for pcg.
 int maxPeriod(const Variant& variant);
+
+// One period's value against the variant's hash: "{period} 62: must be 1 to
+// 61 for hash 'mod61'".
+Status checkPeriodValue(const Variant& variant, long long period);
+
+// A number as an error message shows it: the shortest spelling that reads
+// back exactly ("0.5", "1e+99").
+std::string messageNumber(double value);
 
 }  // namespace noisegen

@@ -122,7 +122,7 @@ Result<int> chooseDevice(const std::vector<DeviceInfo>& infos, const std::string
   if (isIndex) {
     const long index = choice.size() > 6 ? -1 : std::strtol(choice.c_str(), nullptr, 10);
     if (index < 0 || index >= static_cast<long>(infos.size())) {
-      return usageError("--device " + choice + ": index must be 0 to " +
+      return usageError(field("device") + " " + choice + ": index must be 0 to " +
                         std::to_string(infos.size() - 1) + " (devices: " + deviceList(infos) + ")");
     }
     return static_cast<int>(index);
@@ -130,7 +130,7 @@ Result<int> chooseDevice(const std::vector<DeviceInfo>& infos, const std::string
   for (const DeviceInfo& info : infos) {
     if (lower(info.name).find(lower(choice)) != std::string::npos) return info.index;
   }
-  return usageError("--device '" + choice +
+  return usageError(field("device") + " '" + choice +
                     "': no device name contains it (devices: " + deviceList(infos) + ")");
 }
 

@@ -1,6 +1,7 @@
 // pcg3d (1D-3D, missing coordinates 0) and pcg4d (4D), Jarzynski & Olano,
 // "Hash Functions for GPU Rendering", JCGT 9(3), 2020. Not nested: no
 // factorization; the zero padding keeps the slice property for 1D-3D.
+// templates/hash/word.glsl (which follows this file) reads its leading bits.
 // The seed adds seed * K (one odd constant per axis), a translation by a
 // pseudo-random far-away offset; seed 0 adds nothing.
 // Needs: NG_DIM, NG_SEED (a uint literal).
@@ -37,8 +38,3 @@ uint ng_hash(ivec4 q) {
   return v.x;
 }
 #endif
-
-// floor(v * 2^k / 2^32): the leading k bits.
-uint ng_hash_top(uint v, uint k) { return v >> (32u - k); }
-
-uint ng_hash_index(uint v, uint k) { return ng_hash_top(v, k); }

@@ -9,12 +9,15 @@ namespace {
 
 // --- help, version, no subcommand --------------------------------------------
 
+const std::vector<std::string> kCommands{"render", "list",  "eval", "compare",
+                                         "emit",   "bench", "bake"};
+
 TEST_F(CliTest, HelpMentionsEverySubcommand) {
   const ProcessResult r = run({"--help"});
   EXPECT_EQ(r.exitStatus, 0) << describe(r);
-  EXPECT_TRUE(contains(r.out, "render")) << describe(r);
-  EXPECT_TRUE(contains(r.out, "list")) << describe(r);
-  EXPECT_TRUE(contains(r.out, "eval")) << describe(r);
+  for (const std::string& command : kCommands) {
+    EXPECT_TRUE(contains(r.out, "\n  " + command + " ")) << command << "\n" << describe(r);
+  }
   EXPECT_EQ(r.err, "") << describe(r);
 }
 
@@ -34,8 +37,20 @@ TEST_F(CliTest, VersionPrintsNameAndVersion) {
   EXPECT_EQ(r.out, "noisegen 0.1.0\n") << describe(r);
 }
 
-TEST_F(CliTest, NoSubcommandIsUsageError) {
+// No arguments prints the usage (on stderr: a command is required, so it
+// is still bad usage, exit 2).
+TEST_F(CliTest, NoArgumentsPrintsTheUsage) {
   const ProcessResult r = run({});
+  EXPECT_EQ(r.exitStatus, 2) << describe(r);
+  EXPECT_TRUE(contains(r.err, "Usage: noisegen")) << describe(r);
+  for (const std::string& command : kCommands) {
+    EXPECT_TRUE(contains(r.err, "\n  " + command + " ")) << command << "\n" << describe(r);
+  }
+  EXPECT_EQ(r.out, "") << describe(r);
+}
+
+TEST_F(CliTest, OptionsWithoutACommandAreUsageError) {
+  const ProcessResult r = run({"--size", "64x32"});
   EXPECT_EQ(r.exitStatus, 2) << describe(r);
   expectOneErrorLine(r, {});
   EXPECT_EQ(r.out, "") << describe(r);
@@ -361,7 +376,7 @@ const std::vector<BadCase> kBadCases = {
     {"seed_too_big", renderWith({"--seed", "99999999999"}), {"--seed"}},
     {"output_unknown_extension", {"render", "-o", "out.txt", "--size", "64x32"}, {"-o", "out.txt"}},
     {"output_no_extension", {"render", "-o", "out", "--size", "64x32"}, {"-o", "out"}},
-    {"output_missing", {"render", "--size", "64x32"}, {"--output"}},
+    {"output_missing", {"render", "--size", "64x32"}, {"-o"}},
     {"device_99", renderWith({"--device", "99"}), {"--device"}},
     {"device_unknown_name", renderWith({"--device", "nosuchdevice"}), {"--device", "nosuchdevice"}},
     {"unknown_option", renderWith({"--frobnicate"}), {"--frobnicate"}},
@@ -809,7 +824,7 @@ TEST_P(CliRefused, WithOneLineAndNoFile) {
 INSTANTIATE_TEST_SUITE_P(
     Compare, CliRefused,
     testing::Values(
-        std::make_pair(std::vector<std::string>{"compare"}, std::string("--output")),
+        std::make_pair(std::vector<std::string>{"compare"}, std::string("-o")),
         std::make_pair(std::vector<std::string>{"compare", "-o", "c.txt"}, std::string("-o")),
         std::make_pair(std::vector<std::string>{"compare", "--panel", "8", "-o", "c.png"},
                        std::string("--panel")),

@@ -46,14 +46,14 @@ say "EXR, PNG, NPY, GLSL and SPIR-V identical with LP_NUM_THREADS=1 and 2"
 "$noisegen" render --size 4096x4200 -o p.npy >out.txt 2>err.txt
 [ ! -s err.txt ] || fail "progress printed to a non-terminal stderr: $(cat err.txt)"
 if command -v script >/dev/null; then
-  script -qec "'$noisegen' render --size 4096x4200 -o q.npy" /dev/null >tty.txt
+  script -qec "'$noisegen' render --size 4096x4200 -o q.npy" typescript >tty.txt
   grep -q "rows (" tty.txt || fail "no progress on a terminal: $(cat tty.txt)"
   grep -q "s left" tty.txt || fail "progress has no time left: $(cat tty.txt)"
   printf '{"outputs": [{"spec": "d1-corner-mod61-quintic-compute", "output": "a.spv"},
                        {"spec": "d2-corner-mod61-quintic-compute", "output": "b.spv"}]}' >m.json
   "$noisegen" emit --manifest m.json 2>err.txt
   [ ! -s err.txt ] || fail "manifest progress printed to a non-terminal stderr: $(cat err.txt)"
-  script -qec "'$noisegen' emit --manifest m.json" /dev/null >tty.txt
+  script -qec "'$noisegen' emit --manifest m.json" typescript >tty.txt
   grep -q "2/2 outputs" tty.txt || fail "no manifest progress on a terminal: $(cat tty.txt)"
   say "progress (renders, manifest emits) shown on a terminal, nothing on a pipe"
 fi

@@ -147,7 +147,7 @@ const std::vector<ShapingBadCase> kShapingBadCases = {
     {"lacunarity_half", render({"--fractal", "fbm", "--lacunarity", "0.5"}),
      "--lacunarity 0.5: must be 1 to 16"},
     {"lacunarity_huge", render({"--fractal", "fbm", "--lacunarity", "1e99"}),
-     "--lacunarity 1e99: must be 1 to 16"},
+     "--lacunarity 1e+99: must be 1 to 16"},
     {"lacunarity_nan", render({"--fractal", "fbm", "--lacunarity", "nan"}), "--lacunarity"},
     {"gain_0", render({"--fractal", "fbm", "--gain", "0"}),
      "--gain 0: must be greater than 0 and at most 1"},

@@ -58,38 +58,44 @@ uint ng_table_perm(uint i) { return ng_tables.perm[(i & 255u) >> 2u][i & 3u]; }
 vec4 ng_table_sphere(uint i) { return ng_tables.sphere[i & 255u]; }
 #endif
 // ---- templates/hash/mod61.glsl
-// Olano's square-mod hash h(x) = x^2 mod 61, nested with the highest
-// dimension innermost, always over four levels so that missing dimensions
-// count as 0 and noise_n(p) == noise_{n+1}(p, 0) for every seed:
-//   H = h(X + h(Y + h(Z + h(W + seed))))   (each coordinate reduced mod 61)
+// Olano's square-mod hash h(x) = x^2 mod 61, one level of the nested chain
+// of templates/hash/nested.glsl (which follows this file).
 // Exact in 32-bit integers: every operand stays below 122^2.
-// Needs: NG_SEED (a uint literal).
 
 const uint NG_HASH_RANGE = 61u;
+
+uint ng_hash_step(uint x) { return (x * x) % NG_HASH_RANGE; }
+// ---- templates/hash/nested.glsl
+// The chain every nested hash shares (design.md section 3): four levels with
+// the highest dimension innermost, so that missing dimensions count as 0 and
+// noise_n(p) == noise_{n+1}(p, 0) for every seed:
+//   H = h(X + h(Y + h(Z + h(W + seed))))   (each coordinate reduced mod M)
+// The hash's own template, included just before this one, supplies M and h.
+// Needs: NG_HASH_RANGE (M, a uint constant) and ng_hash_step(x) (h for x in
+// [0, 2M)), NG_SEED (a uint literal).
 
 // Non-negative remainder. GLSL leaves % undefined for negative operands, so
 // use truncating division (well defined in SPIR-V's OpSDiv) and fix the sign.
 uint ng_reduce(int x) {
-  int r = x - (x / 61) * 61;
-  return uint(r < 0 ? r + 61 : r);
+  int m = int(NG_HASH_RANGE);
+  int r = x - (x / m) * m;
+  return uint(r < 0 ? r + m : r);
 }
-
-uint ng_square_mod(uint x) { return (x * x) % NG_HASH_RANGE; }
 
 uint ng_hash(ivec4 q) {
   uint v = NG_SEED % NG_HASH_RANGE;
-  v = ng_square_mod(ng_reduce(q.w) + v);
-  v = ng_square_mod(ng_reduce(q.z) + v);
-  v = ng_square_mod(ng_reduce(q.y) + v);
-  v = ng_square_mod(ng_reduce(q.x) + v);
+  v = ng_hash_step(ng_reduce(q.w) + v);
+  v = ng_hash_step(ng_reduce(q.z) + v);
+  v = ng_hash_step(ng_reduce(q.y) + v);
+  v = ng_hash_step(ng_reduce(q.x) + v);
   return v;
 }
 
 // One level of the chain, h(mod(q) + inner) with inner in [0, M): the
 // factorized split computes the y offset h(Z + h(W + seed)) with it.
-uint ng_hash_nest(int q, uint inner) { return ng_square_mod(ng_reduce(q) + inner); }
+uint ng_hash_nest(int q, uint inner) { return ng_hash_step(ng_reduce(q) + inner); }
 
-// floor(v * 2^k / 61): the first k binary digits of v / 61.
+// floor(v * 2^k / M): the first k binary digits of v / M.
 uint ng_hash_top(uint v, uint k) { return (v << k) / NG_HASH_RANGE; }
 
 // Leading digits, not low bits (design.md section 3).

@@ -60,6 +60,7 @@ vec4 ng_table_sphere(uint i) { return ng_tables.sphere[i & 255u]; }
 // pcg3d (1D-3D, missing coordinates 0) and pcg4d (4D), Jarzynski & Olano,
 // "Hash Functions for GPU Rendering", JCGT 9(3), 2020. Not nested: no
 // factorization; the zero padding keeps the slice property for 1D-3D.
+// templates/hash/word.glsl (which follows this file) reads its leading bits.
 // The seed adds seed * K (one odd constant per axis), a translation by a
 // pseudo-random far-away offset; seed 0 adds nothing.
 // Needs: NG_DIM, NG_SEED (a uint literal).
@@ -96,6 +97,10 @@ uint ng_hash(ivec4 q) {
   return v.x;
 }
 #endif
+#line 1 "templates/hash/word.glsl"
+// What every full-word hash shares (values in [0, 2^32)): the gradient sets
+// read its leading bits, which are its best-mixed ones.
+// Needs: ng_hash() from the hash's own template, included just before.
 
 // floor(v * 2^k / 2^32): the leading k bits.
 uint ng_hash_top(uint v, uint k) { return v >> (32u - k); }

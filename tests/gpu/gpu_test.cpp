@@ -40,7 +40,8 @@ std::vector<ref::LatticePoint> randomPoints(int count, double range, std::uint64
 
 TEST(Gpu, RenderOf256x256MatchesReference) {
   for (const char* presetName : {"modified", "improved"}) {
-    const Variant variant = variantFromPreset(*findPreset(presetName), 3);
+    const Variant variant =
+        variantFromPreset(**findNamed(presets(), presetName, "preset", "preset"), 3);
     auto renderer = Renderer::create(vulkan(), variant);
     ASSERT_TRUE(renderer.ok()) << renderer.error().message;
     Plane plane;
@@ -129,7 +130,8 @@ TEST(Gpu, IntegerHashesAreBitExact) {
 }
 
 TEST(Gpu, ImprovedMatchesPerlinsPublishedValues) {
-  const Variant variant = variantFromPreset(*findPreset("improved"), 3);
+  const Variant variant =
+      variantFromPreset(**findNamed(presets(), "improved", "preset", "preset"), 3);
   auto evaluator = Evaluator::create(vulkan(), variant);
   ASSERT_TRUE(evaluator.ok()) << evaluator.error().message;
   const std::vector<ref::LatticePoint> points{ref::splitPoint({3.14, 42, 7, 0}),

@@ -37,8 +37,8 @@ Variant shaped(int dim, Hash hash, Fractal fractal, int octaves = 5, double lacu
 
 Variant withPattern(Variant variant, Pattern pattern) {
   variant.shaping.pattern = pattern;
-  variant.shaping.frequency = defaultPatternFrequency(pattern);
-  variant.shaping.strength = defaultPatternStrength(pattern);
+  variant.shaping.frequency = info(pattern).defaultFrequency;
+  variant.shaping.strength = info(pattern).defaultStrength;
   return variant;
 }
 

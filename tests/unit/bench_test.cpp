@@ -298,11 +298,11 @@ TEST(BenchGpu, CustomErrorsNameTheOptionOrTheFile) {
   auto badEntry = generateCustomGlsl({kWave, "w.glsl", "not a name", 3});
   ASSERT_FALSE(badEntry.ok());
   EXPECT_EQ(badEntry.error().kind, ErrorKind::usage);
-  EXPECT_EQ(badEntry.error().message.rfind("--entry", 0), 0u);
+  EXPECT_EQ(badEntry.error().message.rfind("{entry}", 0), 0u);
   EXPECT_FALSE(generateCustomGlsl({kWave, "w.glsl", "main", 3}).ok());
   auto badDim = generateCustomGlsl({kWave, "w.glsl", "wave", 5});
   ASSERT_FALSE(badDim.ok());
-  EXPECT_EQ(badDim.error().message.rfind("--dim 5", 0), 0u);
+  EXPECT_EQ(badDim.error().message.rfind("{dim} 5", 0), 0u);
 
   auto broken = benchCustom(
       vulkan(), {"float broken(vec3 p) {\n  return nope;\n}\n", "broken.glsl", "broken", 3},

@@ -35,7 +35,7 @@ Variant makeVariant(int dim, Gradient gradient, Hash hashKind, Fade fadeKind,
 }
 
 Variant presetVariant(const char* name, int dim) {
-  return variantFromPreset(*findPreset(name), dim);
+  return variantFromPreset(**findNamed(presets(), name, "preset", "preset"), dim);
 }
 
 // Uniform doubles from mt19937_64 by an explicit formula:

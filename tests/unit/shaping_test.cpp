@@ -118,38 +118,39 @@ TEST(ShapedName, RejectsNonCanonicalSpellings) {
     auto parsed = parseVariant(name);
     EXPECT_FALSE(parsed.ok()) << name;
     if (!parsed.ok()) {
-      EXPECT_NE(parsed.error().message.find("--spec"), std::string::npos);
+      EXPECT_NE(parsed.error().message.find("{spec}"), std::string::npos);
     }
   }
 }
 
-TEST(ShapedValidate, NamesTheOptionAndTheRange) {
+// The library names the field ({octaves}); front ends spell it (--octaves).
+TEST(ShapedValidate, NamesTheFieldAndTheRange) {
   const auto message = [](const Variant& variant) {
     const Status status = validate(variant);
     return status.ok() ? std::string("ok") : status.error().message;
   };
   Variant base;
-  EXPECT_EQ(message(withFractal(base, Fractal::fbm, 0)), "--octaves 0: must be 1 to 16");
-  EXPECT_EQ(message(withFractal(base, Fractal::fbm, 17)), "--octaves 17: must be 1 to 16");
-  EXPECT_EQ(message(withFractal(base, Fractal::fbm, 4, 0.5)), "--lacunarity 0.5: must be 1 to 16");
+  EXPECT_EQ(message(withFractal(base, Fractal::fbm, 0)), "{octaves} 0: must be 1 to 16");
+  EXPECT_EQ(message(withFractal(base, Fractal::fbm, 17)), "{octaves} 17: must be 1 to 16");
+  EXPECT_EQ(message(withFractal(base, Fractal::fbm, 4, 0.5)), "{lacunarity} 0.5: must be 1 to 16");
   EXPECT_EQ(message(withFractal(base, Fractal::fbm, 4, 2, 0)),
-            "--gain 0: must be greater than 0 and at most 1");
-  EXPECT_EQ(message(withPeriod(base, 62)), "--period 62: must be 1 to 61 for hash 'mod61'");
+            "{gain} 0: must be greater than 0 and at most 1");
+  EXPECT_EQ(message(withPeriod(base, 62)), "{period} 62: must be 1 to 61 for hash 'mod61'");
   Variant mod289 = base;
   mod289.hash = Hash::mod289;
   EXPECT_EQ(message(withPeriod(mod289, 289)), "ok");
-  EXPECT_EQ(message(withPeriod(mod289, 290)), "--period 290: must be 1 to 289 for hash 'mod289'");
+  EXPECT_EQ(message(withPeriod(mod289, 290)), "{period} 290: must be 1 to 289 for hash 'mod289'");
   Variant pcg = base;
   pcg.hash = Hash::pcg;
   EXPECT_EQ(message(withPeriod(pcg, 65536)), "ok");
-  EXPECT_EQ(message(withPeriod(pcg, 65537)), "--period 65537: must be 1 to 65536 for hash 'pcg'");
+  EXPECT_EQ(message(withPeriod(pcg, 65537)), "{period} 65537: must be 1 to 65536 for hash 'pcg'");
   EXPECT_EQ(message(withPeriod(withFractal(base, Fractal::fbm, 3, 2.5), 16)),
-            "--period: a fractal sum tiles only with an integer --lacunarity (got 2.5)");
+            "{period}: a fractal sum tiles only with an integer {lacunarity} (got 2.5)");
   Variant both = base;
   both.shaping.pattern = Pattern::wood;
   both.shaping.frequency = 1;
   both.shaping.derivatives = true;
-  EXPECT_EQ(message(both), "--derivatives: not available with --pattern (a pattern is a colour)");
+  EXPECT_EQ(message(both), "{derivatives}: not available with {pattern} (a pattern is a colour)");
 }
 
 // ------------------------------------------------------------- the lattice
@@ -237,8 +238,8 @@ TEST(ShapedPattern, ColoursStayInTheUnitCube) {
   for (Pattern kind : {Pattern::wood, Pattern::marble}) {
     Variant variant = withFractal(Variant{}, Fractal::turbulence, 5);
     variant.shaping.pattern = kind;
-    variant.shaping.frequency = defaultPatternFrequency(kind);
-    variant.shaping.strength = defaultPatternStrength(kind);
+    variant.shaping.frequency = info(kind).defaultFrequency;
+    variant.shaping.strength = info(kind).defaultStrength;
     double spread = 0.0;
     for (int i = 0; i < 5000; ++i) {
       const LatticePoint point = splitPoint(sampler.point(3, 8));

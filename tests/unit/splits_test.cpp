@@ -178,7 +178,7 @@ TEST(Lookups, DensityOutsideTheRangeOrTheMemoryLimitIsBadUsage) {
     auto refused = lookupsFor(variant, options);
     ASSERT_FALSE(refused.ok()) << k;
     EXPECT_EQ(refused.error().kind, ErrorKind::usage);
-    EXPECT_EQ(refused.error().message.rfind("--texels-per-unit", 0), 0u) << refused.error().message;
+    EXPECT_EQ(refused.error().message.rfind("{texels-per-unit}", 0), 0u) << refused.error().message;
   }
   variant.dim = 4;
   variant.hash = Hash::mod289;
@@ -235,7 +235,7 @@ TEST(Splits, CombinationsThatCannotFactorizeSayWhy) {
   variant.hash = Hash::mod61;
   for (int dim : {1, 2}) {
     variant.dim = dim;
-    EXPECT_NE(validate(variant).error().message.find("dim 3 and 4"), std::string::npos);
+    EXPECT_NE(validate(variant).error().message.find("applies to dim 3 to 4"), std::string::npos);
   }
   variant.split = Split::texture;
   variant.dim = 2;

@@ -12,9 +12,9 @@ namespace {
 TEST(Variant, DefaultIsModified3D) {
   const Variant variant;
   EXPECT_EQ(canonicalName(variant), "d3-corner-mod61-quintic-compute");
-  const Preset* modified = findPreset("modified");
-  ASSERT_NE(modified, nullptr);
-  EXPECT_EQ(variantFromPreset(*modified, 3), variant);
+  auto modified = findNamed(presets(), "modified", "preset", "preset");
+  ASSERT_TRUE(modified.ok());
+  EXPECT_EQ(variantFromPreset(**modified, 3), variant);
 }
 
 TEST(Variant, EveryVariantNameParsesBackExactly) {
@@ -46,7 +46,7 @@ TEST(Variant, RejectsMalformedNamesWithAReason) {
     const auto parsed = parseVariant(bad);
     ASSERT_FALSE(parsed.ok()) << bad;
     EXPECT_EQ(parsed.error().kind, ErrorKind::usage);
-    EXPECT_NE(parsed.error().message.find("--spec"), std::string::npos) << parsed.error().message;
+    EXPECT_NE(parsed.error().message.find("{spec}"), std::string::npos) << parsed.error().message;
   }
 }
 
@@ -59,7 +59,7 @@ TEST(Variant, UnsupportedSplitsSayWhy) {
   EXPECT_NE(status.error().message.find("nested"), std::string::npos);
   variant.hash = Hash::perm;
   variant.split = Split::texture;
-  EXPECT_NE(validate(variant).error().message.find("dim 1 or 2"), std::string::npos);
+  EXPECT_EQ(validate(variant).error().message, "{split} texture: applies to dim 1 to 2 (got 3)");
 }
 
 TEST(Registry, EnumeratesEveryComputeCombination) {
@@ -70,12 +70,12 @@ TEST(Registry, EnumeratesEveryComputeCombination) {
 
 TEST(Registry, PresetsMatchThePaperFigure) {
   ASSERT_EQ(presets().size(), 4u);
-  EXPECT_EQ(findPreset("original")->gradient, Gradient::sphere);
-  EXPECT_EQ(findPreset("original")->fade, Fade::cubic);
-  EXPECT_EQ(findPreset("improved")->gradient, Gradient::edge);
-  EXPECT_EQ(findPreset("corner")->hash, Hash::perm);
-  EXPECT_EQ(findPreset("modified")->hash, Hash::mod61);
-  EXPECT_EQ(findPreset("nope"), nullptr);
+  EXPECT_EQ((*findNamed(presets(), "original", "preset", "preset"))->gradient, Gradient::sphere);
+  EXPECT_EQ((*findNamed(presets(), "original", "preset", "preset"))->fade, Fade::cubic);
+  EXPECT_EQ((*findNamed(presets(), "improved", "preset", "preset"))->gradient, Gradient::edge);
+  EXPECT_EQ((*findNamed(presets(), "corner", "preset", "preset"))->hash, Hash::perm);
+  EXPECT_EQ((*findNamed(presets(), "modified", "preset", "preset"))->hash, Hash::mod61);
+  EXPECT_FALSE(findNamed(presets(), "nope", "preset", "preset").ok());
 }
 
 // Pins the generated sphere table: a change to the procedure changes these.

@@ -1,0 +1,93 @@
+#include "gen/assembly.h"
+
+#include <array>
+
+#include "variant/registry.h"
+
+namespace noisegen {
+namespace {
+
+bool shapedForm(const Variant& variant, ShaderForm form) {
+  return isShaped(variant.shaping) && !info(form).shapedMainTemplate.empty();
+}
+
+std::string fixed(std::string_view file) { return std::string(file); }
+
+std::string fadeFile(const Variant&, ShaderForm) { return "templates/fade.glsl"; }
+std::string tablesFile(const Variant&, ShaderForm) { return "templates/tables.glsl"; }
+std::string hashFile(const Variant& v, ShaderForm) { return fixed(info(v.hash).templateFile); }
+std::string hashSkeletonFile(const Variant& v, ShaderForm) {
+  return fixed(info(v.hash).skeletonFile);
+}
+std::string gradientFile(const Variant& v, ShaderForm) {
+  return fixed(info(v.gradient).templateFile);
+}
+// Split table reads the corners' gradients from textures, before lattice.glsl.
+std::string cornerFile(const Variant& v, ShaderForm form) {
+  return form == ShaderForm::bake ? "" : fixed(info(v.split).cornerTemplate);
+}
+std::string latticeFile(const Variant&, ShaderForm) { return "templates/lattice.glsl"; }
+
+std::string latticeNoiseFile(const Variant& v) {
+  return "templates/noise/noise" + std::to_string(v.dim) + ".glsl";
+}
+
+std::string noiseFile(const Variant& v, ShaderForm form) {
+  const SplitInfo& split = info(v.split);
+  if (form == ShaderForm::bake) return split.bakeReadsNoise ? latticeNoiseFile(v) : "";
+  return split.noiseTemplate.empty() ? latticeNoiseFile(v) : fixed(split.noiseTemplate);
+}
+
+std::string shapingLatticeFile(const Variant& v, ShaderForm form) {
+  return shapedForm(v, form) ? "templates/shaping/lattice.glsl" : "";
+}
+std::string fractalFile(const Variant& v, ShaderForm form) {
+  return shapedForm(v, form) ? "templates/shaping/fractal.glsl" : "";
+}
+std::string patternFile(const Variant& v, ShaderForm form) {
+  return shapedForm(v, form) ? "templates/shaping/pattern.glsl" : "";
+}
+std::string bakeTexelFile(const Variant& v, ShaderForm form) {
+  return form == ShaderForm::bake ? fixed(info(v.split).bakeTemplate) : "";
+}
+
+std::string mainFile(const Variant& v, ShaderForm form) {
+  const FormInfo& row = info(form);
+  if (shapedForm(v, form)) return fixed(row.shapedMainTemplate);
+  // Splits that read filtered textures render one pixel at a time.
+  if (form == ShaderForm::shader && !info(v.split).renderTemplate.empty()) {
+    return fixed(info(v.split).renderTemplate);
+  }
+  return fixed(row.mainTemplate);
+}
+
+constexpr std::array kSlots{
+    AssemblySlot{"fade", fadeFile},
+    AssemblySlot{"tables", tablesFile},
+    AssemblySlot{"hash", hashFile},
+    AssemblySlot{"hash skeleton", hashSkeletonFile},
+    AssemblySlot{"gradient", gradientFile},
+    AssemblySlot{"corner gradients", cornerFile},
+    AssemblySlot{"lattice", latticeFile},
+    AssemblySlot{"noise", noiseFile},
+    AssemblySlot{"shaping lattice", shapingLatticeFile},
+    AssemblySlot{"fractal", fractalFile},
+    AssemblySlot{"pattern", patternFile},
+    AssemblySlot{"bake texels", bakeTexelFile},
+    AssemblySlot{"main", mainFile},
+};
+
+}  // namespace
+
+std::span<const AssemblySlot> assemblySlots() { return kSlots; }
+
+std::vector<std::string> templatesFor(const Variant& variant, ShaderForm form) {
+  std::vector<std::string> out;
+  for (const AssemblySlot& slot : kSlots) {
+    std::string file = slot.file(variant, form);
+    if (!file.empty()) out.push_back(std::move(file));
+  }
+  return out;
+}
+
+}  // namespace noisegen

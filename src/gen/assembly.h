@@ -1,0 +1,29 @@
+// Template assembly as a table: the slots of a generated shader in order,
+// each filled by the registry row that owns it (templates/README.md states
+// what each slot's template must define). generateGlsl() concatenates the
+// files of the slots a variant fills, after its #define preamble.
+#pragma once
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gen/forms.h"
+#include "variant/variant.h"
+
+namespace noisegen {
+
+struct AssemblySlot {
+  std::string_view name;
+  // The template this slot holds for `variant` in `form`; "" leaves it empty.
+  std::string (*file)(const Variant& variant, ShaderForm form);
+};
+
+std::span<const AssemblySlot> assemblySlots();
+
+// The templates a variant reads in `form`, in assembly order. For the bake
+// form, `variant.split` names the split whose lookup texture is baked.
+std::vector<std::string> templatesFor(const Variant& variant, ShaderForm form);
+
+}  // namespace noisegen

@@ -1,0 +1,160 @@
+#include "request/emit_request.h"
+
+#include <nlohmann/json.hpp>
+
+#include "gen/forms.h"
+#include "io/output_paths.h"
+#include "request/lookup_request.h"
+#include "request/numbers.h"
+#include "request/variant_request.h"
+#include "util/error_text.h"
+#include "variant/registry.h"
+
+namespace noisegen {
+namespace {
+
+using Json = nlohmann::json;
+
+Result<int> binding(const Fields& fields, std::string_view name, int limit) {
+  if (!fields.given(name)) return -1;
+  auto value = parseInteger(fields.text(name), name, 0, limit);
+  if (!value) return value.error();
+  return static_cast<int>(*value);
+}
+
+Result<EmitFormat> formatOf(const Fields& fields, const std::string& output) {
+  if (fields.given("format")) {
+    auto format = findNamed(emitFormats(), fields.text("format"), "format", "format");
+    if (!format) return format.error();
+    return (*format)->value;
+  }
+  if (output == "-") return EmitFormat::glsl;
+  if (auto format = emitFormatFromPath(output)) return *format;
+  return usageError(field("output") + " " + quoteToken(output) +
+                    ": cannot tell the format from the extension (.glsl, .comp, .spv, .h); give " +
+                    field("format"));
+}
+
+Status readGlslOptions(const Fields& fields, const Variant& variant, GlslOptions& glsl) {
+  auto form = findNamed(emittedForms(), fields.text("as"), "as", "form");
+  if (!form) return form.error();
+  glsl.form = (*form)->value;
+  if (fields.given("prefix") && glsl.form != ShaderForm::library) {
+    return usageError(field("prefix") + " " + quoteToken(fields.text("prefix")) +
+                      ": names the library form's functions; " + field("as") +
+                      " shader defines none");
+  }
+  glsl.prefix = fields.text("prefix");
+  auto set = parseInteger(fields.text("tables-set"), "tables-set", 0, 31);
+  if (!set) return set.error();
+  glsl.tablesSet = static_cast<int>(*set);
+  auto tables = binding(fields, "tables-binding", kMaxBinding);
+  if (!tables) return tables.error();
+  glsl.tablesBinding = *tables;
+  auto lookups = binding(fields, "lookup-binding", kMaxBinding);
+  if (!lookups) return lookups.error();
+  glsl.lookupBinding = *lookups;
+  auto split = splitOptionsFromFields(fields, variant);
+  if (!split) return split.error();
+  glsl.tableLayout = split->tableLayout;
+  return okStatus();
+}
+
+// A manifest value as field text: strings as they are, numbers in JSON's
+// spelling, booleans for flags.
+Result<std::string> valueText(const Json& value, const FieldInfo& info, const std::string& at) {
+  if (info.kind == FieldKind::flag) {
+    if (!value.is_boolean()) return usageError(at + ": expected true or false");
+    return std::string(value.get<bool>() ? "true" : "false");
+  }
+  if (value.is_string()) return value.get<std::string>();
+  if (value.is_number()) return value.dump();
+  return usageError(at + ": expected a string" +
+                    std::string(info.placeholder == "N" ? " or a number" : ""));
+}
+
+Result<Fields> entryFields(const Json& item, const std::string& at) {
+  Fields fields(Command::emit);
+  if (!item.is_object()) return usageError(at + ": expected an object");
+  for (const auto& [key, value] : item.items()) {
+    std::string name = key;
+    std::replace(name.begin(), name.end(), '_', '-');
+    const FieldInfo* info = findField(Command::emit, name);
+    if (info == nullptr || !info->inManifest || key.find('-') != std::string::npos) {
+      return usageError(at + ": unknown key \"" + key + "\"");
+    }
+    auto text = valueText(value, *info, at + "." + key);
+    if (!text) return text.error();
+    // A false flag is the flag left out.
+    if (info->kind != FieldKind::flag || *text == "true") fields.add(name, *text);
+  }
+  if (!fields.given("output")) return usageError(at + ": \"output\" is required");
+  return fields;
+}
+
+}  // namespace
+
+std::string manifestKey(std::string_view name) {
+  std::string key(name);
+  std::replace(key.begin(), key.end(), '-', '_');
+  return key;
+}
+
+Result<ManifestEntry> emitEntryFromFields(const Fields& fields) {
+  ManifestEntry entry;
+  auto variant = variantFromFields(fields);
+  if (!variant) return variant.error();
+  EmitRequest& request = entry.request;
+  request.variant = *variant;
+  NG_TRY(readGlslOptions(fields, request.variant, request.glsl));
+  entry.output = fields.text("output");
+  if (entry.output.empty()) {
+    return usageError(field("output") + ": an output file is required (or " + field("manifest") +
+                      " FILE)");
+  }
+  auto format = formatOf(fields, entry.output);
+  if (!format) return format.error();
+  request.format = *format;
+  auto target = findNamed(targetEnvs(), fields.text("target-env"), "target-env", "target");
+  if (!target) return target.error();
+  request.compile.target = (*target)->value;
+  request.compile.optimize = fields.given("optimize");
+  request.arrayName = fields.text("name");
+  NG_TRY(checkEmitRequest(request));
+  entry.metadata = fields.text("json");
+  NG_TRY(io::checkOutputPath(entry.output, "output"));
+  if (!entry.metadata.empty()) NG_TRY(io::checkOutputPath(entry.metadata, "json"));
+  return entry;
+}
+
+Result<std::vector<ManifestEntry>> parseManifest(std::string_view text, std::string_view source) {
+  const std::string where(source);
+  Json document;
+  try {
+    document = Json::parse(text);
+  } catch (const Json::exception& error) {  // parse_error, and out_of_range for 1e999
+    std::string message = error.what();
+    return usageError(where + ": not valid JSON: " + message.substr(message.find(' ') + 1));
+  }
+  if (!document.is_object() || !document.contains("outputs") || !document["outputs"].is_array()) {
+    return usageError(where + ": expected an object with an \"outputs\" array");
+  }
+  std::vector<ManifestEntry> entries;
+  const Json& outputs = document["outputs"];
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    const std::string at = "outputs[" + std::to_string(i) + "]";
+    auto fields = entryFields(outputs[i], where + ": " + at);
+    if (!fields) return fields.error();
+    auto entry = emitEntryFromFields(*fields);
+    if (!entry) {
+      // The entry's fields are its keys: outputs[2].octaves.
+      return usageError(where + ": " + spellFields(entry.error().message, [&](std::string_view f) {
+                          return at + "." + manifestKey(f);
+                        }));
+    }
+    entries.push_back(std::move(*entry));
+  }
+  return entries;
+}
+
+}  // namespace noisegen

@@ -1,0 +1,586 @@
+#include "request/fields.h"
+
+#include <algorithm>
+
+#include "run/limits.h"
+#include "variant/registry.h"
+
+namespace noisegen {
+namespace {
+
+using enum Command;
+using enum FieldKind;
+
+const std::vector<Command> kVariantCommands{render, eval, emit, bake};
+const std::vector<Command> kShapingCommands{render, eval, emit};
+const std::vector<Command> kDeviceCommands{render, eval, bake, bench, compare};
+
+std::string rangeText(const NumberRange& range) { return range.text(); }
+
+std::vector<FieldInfo> variantFields() {
+  return {
+      {"preset", 0, "Variant", text, "NAME", "Preset: " + joinedNames(presets()), "modified",
+       kVariantCommands, true},
+      {"dim", 0, "Variant", text, "N", "Dimension, 1 to 4", "3", kVariantCommands, true},
+      {"gradient", 0, "Variant", text, "NAME",
+       "Gradient set: " + joinedNames(gradients()) + " (default: the preset's)", "",
+       kVariantCommands, true},
+      {"hash", 0, "Variant", text, "NAME",
+       "Hash: " + joinedNames(hashes()) + " (default: the preset's)", "", kVariantCommands, true},
+      {"fade", 0, "Variant", text, "NAME",
+       "Fade: " + joinedNames(fades()) + " (default: the preset's)", "", kVariantCommands, true},
+      {"split", 0, "Variant", text, "NAME", "Texture/compute split: " + joinedNames(splits()),
+       "compute", kVariantCommands, true},
+      {"seed", 0, "Variant", text, "S", "Seed, 0 to 4294967295 (0 is the reference)", "0",
+       kVariantCommands, true},
+      {"spec", 0, "Variant", text, "NAME",
+       "Canonical variant name, e.g. d3-corner-mod61-quintic-compute; it fixes every axis and "
+       "shaping option, so it cannot be combined with them",
+       "", kVariantCommands, true},
+  };
+}
+
+std::vector<FieldInfo> shapingFields() {
+  return {
+      {"fractal", 0, "Shaping", text, "NAME",
+       "Fractal sum: " + joinedNames(fractals()) + " (turbulence with --pattern marble)", "none",
+       kShapingCommands, true},
+      {"octaves", 0, "Shaping", text, "N", "Octaves of the fractal sum, " + rangeText(kOctaveRange),
+       "4", kShapingCommands, true},
+      {"lacunarity", 0, "Shaping", text, "L",
+       "Frequency ratio between octaves, " + rangeText(kLacunarityRange), "2", kShapingCommands,
+       true},
+      {"gain", 0, "Shaping", text, "G", "Amplitude ratio between octaves, " + rangeText(kGainRange),
+       "0.5", kShapingCommands, true},
+      {"pattern", 0, "Shaping", text, "NAME", "Pattern: " + joinedNames(patterns()), "none",
+       kShapingCommands, true},
+      {"pattern-frequency", 0, "Shaping", text, "F",
+       "Rings (wood, default 4) or veins (marble, default 0.75) per lattice unit, " +
+           rangeText(kPatternFrequencyRange),
+       "", kShapingCommands, true},
+      {"pattern-strength", 0, "Shaping", text, "A",
+       "How far the noise moves rings (default 0.5) or veins (default 0.75), " +
+           rangeText(kPatternStrengthRange),
+       "", kShapingCommands, true},
+      {"period", 0, "Shaping", text, "P",
+       "Tile: the lattice repeats every P cells (P, or Px,Py,...), 1 to the hash's period "
+       "(65536 for a hash without one)",
+       "", kShapingCommands, true},
+      {"derivatives", 0, "Shaping", flag, "",
+       "Also output the analytic gradient (extra EXR/NPY channels, eval columns)", "",
+       kShapingCommands, true},
+  };
+}
+
+std::vector<FieldInfo> lookupFields() {
+  return {
+      {"texels-per-unit",
+       0,
+       "Lookup textures",
+       text,
+       "K",
+       "Splits texture and factorized: texels per lattice unit of the lookup texture, " +
+           std::to_string(kMinTexelsPerUnit) + " to " + std::to_string(kMaxTexelsPerUnit),
+       std::to_string(kDefaultTexelsPerUnit),
+       {render, eval, bake},
+       false},
+      {"texture-format",
+       0,
+       "Lookup textures",
+       text,
+       "F",
+       "Lookup texture format: float32 (R32F/RG32F/RGBA32F) or float16 (R16F/RG16F/RGBA16F)",
+       "float32",
+       {render, eval, bake},
+       false},
+      {"table-layout",
+       0,
+       "Lookup textures",
+       text,
+       "L",
+       "Split table: gems (GPU Gems 2 ch. 26: 2D permutation texture + combined "
+       "permutation-gradient table) or plain (permutation + gradient tables)",
+       "gems",
+       {render, eval, bake, emit},
+       true},
+      {"lookup",
+       0,
+       "Lookup textures",
+       text,
+       "FILE.exr",
+       "Texture-based splits: read the lookup textures from this `noisegen bake` EXR instead "
+       "of baking them",
+       "",
+       {render},
+       false},
+  };
+}
+
+std::vector<FieldInfo> renderFields() {
+  return {
+      {"size",
+       0,
+       "Plane",
+       text,
+       "WxH",
+       "Image size, each side 1 to " + std::to_string(kMaxRenderSide),
+       "512x512",
+       {render},
+       false},
+      {"origin",
+       0,
+       "Plane",
+       text,
+       "x,y[,z[,w]]",
+       "Position of pixel (0,0) in lattice units; components past the dimension must be 0 or "
+       "left out",
+       "0,0,0.5,0.5",
+       {render},
+       false},
+      {"scale",
+       0,
+       "Plane",
+       text,
+       "S",
+       "Lattice units per pixel (> 0)",
+       "0.015625",
+       {render},
+       false},
+      {"region",
+       0,
+       "Plane",
+       text,
+       "x0,y0,w,h",
+       "Render only this rectangle of the --size image; tiles from separate runs assemble bit "
+       "for bit into the full image",
+       "",
+       {render},
+       false},
+      {"max-pixels",
+       0,
+       "Plane",
+       text,
+       "N",
+       "Refuse renders of more pixels than this, before allocating anything",
+       std::to_string(kDefaultMaxPixels),
+       {render},
+       false},
+      {"output",
+       'o',
+       "Output",
+       list,
+       "FILE",
+       "Output file: .exr (float32, channel Y; R,G,B for a pattern; Y,dYdx,... with "
+       "--derivatives), .png (8-bit preview, [-1,1] -> [0,255]) or .npy (float32, every "
+       "channel); repeatable",
+       "",
+       {render},
+       false},
+  };
+}
+
+std::vector<FieldInfo> emitFields() {
+  return {
+      {"as",
+       0,
+       "Emit",
+       text,
+       "FORM",
+       "shader (a compute shader filling a buffer) or library (includable functions such as "
+       "float ng_noise3(vec3))",
+       "shader",
+       {emit},
+       true},
+      {"prefix",
+       0,
+       "Emit",
+       text,
+       "PREFIX",
+       "Library form: the prefix of its function names (ng_noise3 for ng_)",
+       "ng_",
+       {emit},
+       true},
+      {"format",
+       0,
+       "Emit",
+       text,
+       "FORMAT",
+       "glsl, spirv or c-header (default: from -o's extension .glsl/.comp, .spv, .h)",
+       "",
+       {emit},
+       true},
+      {"output", 'o', "Output", text, "FILE", "Output file, or - for stdout", "", {emit}, true},
+      {"name",
+       0,
+       "Emit",
+       text,
+       "NAME",
+       "C header: the array's name (default ng_<variant>)",
+       "",
+       {emit},
+       true},
+      {"target-env",
+       0,
+       "Emit",
+       text,
+       "ENV",
+       "vulkan1.0, vulkan1.1, vulkan1.2 or vulkan1.3",
+       "vulkan1.0",
+       {emit},
+       true},
+      {"json",
+       0,
+       "Emit",
+       text,
+       "FILE",
+       "Write binding metadata (JSON) to this path",
+       "",
+       {emit},
+       true},
+      {"tables-set",
+       0,
+       "Emit",
+       text,
+       "N",
+       "Descriptor set of the tables uniform buffer and the lookup textures, 0 to 31",
+       "0",
+       {emit},
+       true},
+      {"tables-binding",
+       0,
+       "Emit",
+       text,
+       "N",
+       "Binding of the tables uniform buffer, 0 to 1023 (default: 1 for shader, 0 for library); "
+       "only for variants that read tables",
+       "",
+       {emit},
+       true},
+      {"lookup-binding",
+       0,
+       "Emit",
+       text,
+       "N",
+       "Texture-based splits: binding of the first lookup texture, 0 to 1023 (default: the "
+       "tables binding + 1)",
+       "",
+       {emit},
+       true},
+      {"manifest",
+       0,
+       "Emit",
+       text,
+       "FILE",
+       "JSON manifest of many outputs (docs/build-integration.md)",
+       "",
+       {emit},
+       false},
+      {"template-dir",
+       0,
+       "Emit",
+       text,
+       "DIR",
+       "Read templates from DIR/templates instead of the embedded copies (so depfiles can list "
+       "them)",
+       "",
+       {emit},
+       false},
+      {"md",
+       0,
+       "Emit",
+       flag,
+       "",
+       "Write a make-syntax depfile OUT.d next to each output",
+       "",
+       {emit},
+       false},
+      {"mf", 0, "Emit", text, "FILE", "Write the depfile to this path", "", {emit}, false},
+  };
+}
+
+std::vector<FieldInfo> evalFields() {
+  return {
+      {"input", 'i', "Eval", text, "FILE", "Points file, or - for stdin", "-", {eval}, false},
+      {"backend",
+       0,
+       "Eval",
+       text,
+       "NAME",
+       "cpu (double-precision reference) or vulkan",
+       "vulkan",
+       {eval},
+       false},
+  };
+}
+
+std::vector<FieldInfo> bakeFields() {
+  return {
+      {"output",
+       'o',
+       "Output",
+       text,
+       "FILE.exr",
+       "Output .exr (one part per texture, named channels); the sidecar goes next to it with "
+       "extension .json",
+       "",
+       {bake},
+       false},
+  };
+}
+
+std::vector<FieldInfo> benchFields() {
+  return {
+      {"spec",
+       0,
+       "Bench",
+       list,
+       "NAME",
+       "Canonical variant name to time; repeatable (default: every preset in dims 1-4 and every "
+       "valid split)",
+       "",
+       {bench},
+       false},
+      {"matrix",
+       0,
+       "Bench",
+       text,
+       "FILE",
+       "JSON file holding an array of canonical variant names to time",
+       "",
+       {bench},
+       false},
+      {"custom",
+       0,
+       "Bench",
+       text,
+       "FILE",
+       "GLSL file defining float NAME(vecN p), timed in the same harness as row custom:NAME",
+       "",
+       {bench},
+       false},
+      {"entry",
+       0,
+       "Bench",
+       text,
+       "NAME",
+       "Function to time in the --custom file",
+       "",
+       {bench},
+       false},
+      {"dim",
+       0,
+       "Bench",
+       text,
+       "N",
+       "Dimension N of the --custom function's vecN argument, 1 to 4",
+       "3",
+       {bench},
+       false},
+      {"cpu-peers",
+       0,
+       "Bench",
+       flag,
+       "",
+       "Also time CPU noise on the same grid (noisegen's reference, glm::perlin, glm::simplex, "
+       "stb_perlin_noise3, libnoise Perlin), on 1 thread and on all hardware threads",
+       "",
+       {bench},
+       false},
+      {"size",
+       0,
+       "Bench",
+       text,
+       "WxH",
+       "Samples per render, each side 1 to " + std::to_string(kMaxBenchSide),
+       "2048x2048",
+       {bench},
+       false},
+      {"repeat", 0, "Bench", text, "N", "Timed runs per variant, 1 to 1000", "5", {bench}, false},
+      {"warmup",
+       0,
+       "Bench",
+       text,
+       "N",
+       "Untimed runs before the timed ones, 0 to 1000",
+       "1",
+       {bench},
+       false},
+      {"json",
+       0,
+       "Bench",
+       text,
+       "FILE",
+       "Write the results as JSON (bench/plot.py reads it)",
+       "",
+       {bench},
+       false},
+      {"csv", 0, "Bench", text, "FILE", "Write the results as CSV", "", {bench}, false},
+  };
+}
+
+std::vector<FieldInfo> compareFields() {
+  return {
+      {"output",
+       'o',
+       "Output",
+       text,
+       "FILE",
+       "Output image (.png, .exr or .npy)",
+       "",
+       {compare},
+       false},
+      {"panel",
+       0,
+       "Figure",
+       text,
+       "N",
+       "Panel size in pixels, " + std::to_string(kMinPanel) + " to " + std::to_string(kMaxPanel),
+       "256",
+       {compare},
+       false},
+      {"origin",
+       0,
+       "Figure",
+       text,
+       "x,y,z",
+       "Position of each panel's pixel (0,0)",
+       "0,0,0.5",
+       {compare},
+       false},
+      {"scale",
+       0,
+       "Figure",
+       text,
+       "S",
+       "Lattice units per pixel (> 0)",
+       "0.03125",
+       {compare},
+       false},
+      {"shaping",
+       0,
+       "Figure",
+       flag,
+       "",
+       "Render the shaping figure instead (the paper's 'Using noise' panels): 3D noise, 3D "
+       "turbulence, wood, marble",
+       "",
+       {compare},
+       false},
+  };
+}
+
+std::vector<FieldInfo> commonFields() {
+  return {
+      {"device", 0, "Device", text, "D",
+       "Vulkan device: index or name substring from `noisegen list devices` (default: lavapipe "
+       "when present)",
+       "", kDeviceCommands, false},
+      {"optimize",
+       'O',
+       "Device",
+       flag,
+       "",
+       "Run the SPIRV-Tools optimizer",
+       "",
+       {render, emit, bench},
+       true},
+      {"timings",
+       0,
+       "Device",
+       flag,
+       "",
+       "Print the time of each stage (render: generate, compile, pipeline, GPU, wall; emit: "
+       "each output)",
+       "",
+       {render, emit},
+       false},
+  };
+}
+
+std::vector<FieldInfo> buildTable() {
+  std::vector<FieldInfo> out;
+  for (auto part : {variantFields(), shapingFields(), lookupFields(), renderFields(), emitFields(),
+                    evalFields(), bakeFields(), benchFields(), compareFields(), commonFields()}) {
+    out.insert(out.end(), part.begin(), part.end());
+  }
+  return out;
+}
+
+bool takes(const FieldInfo& info, Command command) {
+  return std::find(info.commands.begin(), info.commands.end(), command) != info.commands.end();
+}
+
+}  // namespace
+
+std::span<const FieldInfo> requestFields() {
+  static const std::vector<FieldInfo> table = buildTable();
+  return table;
+}
+
+const FieldInfo* findField(Command command, std::string_view name) {
+  for (const FieldInfo& info : requestFields()) {
+    if (info.name == name && takes(info, command)) return &info;
+  }
+  return nullptr;
+}
+
+std::vector<const FieldInfo*> fieldsOf(Command command) {
+  std::vector<const FieldInfo*> out;
+  for (const FieldInfo& info : requestFields()) {
+    if (takes(info, command)) out.push_back(&info);
+  }
+  return out;
+}
+
+std::string_view commandName(Command command) {
+  switch (command) {
+    case render:
+      return "render";
+    case eval:
+      return "eval";
+    case emit:
+      return "emit";
+    case bake:
+      return "bake";
+    case bench:
+      return "bench";
+    case compare:
+      break;
+  }
+  return "compare";
+}
+
+void Fields::add(std::string name, std::string text) {
+  values_.emplace_back(std::move(name), std::move(text));
+}
+
+bool Fields::given(std::string_view name) const {
+  return std::any_of(values_.begin(), values_.end(),
+                     [&](const auto& entry) { return entry.first == name; });
+}
+
+std::string Fields::text(std::string_view name) const {
+  for (auto it = values_.rbegin(); it != values_.rend(); ++it) {
+    if (it->first == name) return it->second;
+  }
+  const FieldInfo* info = findField(command_, name);
+  return info != nullptr ? info->defaultText : std::string();
+}
+
+std::vector<std::string> Fields::all(std::string_view name) const {
+  std::vector<std::string> out;
+  for (const auto& [key, value] : values_) {
+    if (key == name) out.push_back(value);
+  }
+  return out;
+}
+
+std::vector<std::string> Fields::givenNames() const {
+  std::vector<std::string> out;
+  for (const auto& entry : values_) {
+    if (std::find(out.begin(), out.end(), entry.first) == out.end()) out.push_back(entry.first);
+  }
+  return out;
+}
+
+}  // namespace noisegen

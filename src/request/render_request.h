@@ -1,0 +1,35 @@
+// `noisegen render` as a request: the variant, its lookup textures, the
+// plane and the outputs, read once from the request's fields and checked
+// before any work (docs/cli.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "compile/compile.h"
+#include "request/fields.h"
+#include "run/lookup_textures.h"
+#include "run/plane.h"
+#include "util/result.h"
+#include "variant/variant.h"
+
+namespace noisegen {
+
+struct RenderRequest {
+  Variant variant;
+  SplitOptions split;
+  Plane plane;
+  std::vector<std::string> outputs;  // .exr, .png or .npy; at least one
+  std::string device;                // "" for the default device
+  std::string lookup;                // a `noisegen bake` file to read, or ""
+  CompileOptions compile;
+};
+
+// The plane fields (size, origin, scale, region, max-pixels) of a render.
+// Components of --origin past the variant's dimension would do nothing, so
+// giving a nonzero one is refused.
+Result<Plane> planeFromFields(const Fields& fields, int dim);
+
+Result<RenderRequest> renderRequestFromFields(const Fields& fields);
+
+}  // namespace noisegen

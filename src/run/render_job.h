@@ -1,0 +1,28 @@
+// `noisegen render` as a library call: a checked RenderRequest in, every
+// output written (or, on any failure, none changed), a report out.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "request/render_request.h"
+#include "run/renderer.h"
+#include "util/result.h"
+
+namespace noisegen {
+
+struct RenderReport {
+  std::string deviceName;
+  std::string variantName;
+  int width = 0;
+  int height = 0;
+  RenderTimings timings;
+  double wallMs = 0;  // from the call to the last output renamed into place
+};
+
+// Called after each band with the rows written so far.
+using RowProgress = std::function<void(int rowsDone)>;
+
+Result<RenderReport> renderToFiles(const RenderRequest& request, const RowProgress& progress = {});
+
+}  // namespace noisegen
