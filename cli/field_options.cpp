@@ -24,12 +24,13 @@ FieldOptions::FieldOptions(CLI::App& command, Command which) : command_(which) {
     auto bound = std::make_unique<Bound>();
     bound->info = info;
     const std::string names = optionNames(*info);
+    const std::string help = spellFields(info->help, flagSpelling);
     if (info->kind == FieldKind::flag) {
-      bound->option = command.add_flag(names, bound->flag, info->help);
+      bound->option = command.add_flag(names, bound->flag, help);
     } else if (info->kind == FieldKind::list) {
-      bound->option = command.add_option(names, bound->values, info->help);
+      bound->option = command.add_option(names, bound->values, help);
     } else {
-      bound->option = command.add_option(names, bound->value, info->help);
+      bound->option = command.add_option(names, bound->value, help);
     }
     bound->option->group(info->group);
     if (!info->placeholder.empty()) bound->option->type_name(info->placeholder);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "variant/registry.h"
+#include "variant/registry_tables.h"
 #include "variant/shaping.h"
 #include "vk/context.h"
 
@@ -97,6 +98,7 @@ constexpr Topic kTopics[] = {
     {"hashes", "the same as axes"},
     {"variants", "every supported variant's canonical name"},
     {"devices", "the Vulkan devices (the default is marked)"},
+    {"markdown", "the registry's tables in Markdown (docs/variants.md, \"Axes at a glance\")"},
 };
 
 int runList(const ListOptions& options) {
@@ -104,6 +106,7 @@ int runList(const ListOptions& options) {
   if (what == "presets" || what == "all") printPresets();
   if (what == "axes" || what == "hashes" || what == "all") printAxes();
   if (what == "variants") printVariants();
+  if (what == "markdown") std::fputs(registryMarkdown().c_str(), stdout);
   if (what == "devices" || what == "all") return printDevices();
   return 0;
 }

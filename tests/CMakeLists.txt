@@ -16,6 +16,7 @@ endfunction()
 
 # Each module's tests are listed in their own file.
 include(unit/variant.cmake)
+include(unit/request.cmake)
 include(unit/ref.cmake)
 include(unit/io.cmake)
 include(unit/pipeline.cmake)

@@ -71,13 +71,13 @@ std::string bindingMetadata(const Variant& variant, const GlslOptions& options, 
     out["entry_point"] = "main";
     out["local_size"] = Json::array({kLocalSizeX, kLocalSizeY, 1});
     const int channels = outputChannels(variant.shaping, variant.dim);
-    bindings.push_back(
-        binding(0, 0, "storage_buffer", "NgOutput",
-                channels == 1 ? "output: one float per pixel, row-major; row j starts at float "
-                                "j * row_stride"
-                              : "output: " + std::to_string(channels) +
-                                    " floats per pixel (channels), row-major; row j starts at "
-                                    "float j * row_stride"));
+    bindings.push_back(binding(
+        0, 0, "storage_buffer", std::string(info(ShaderForm::shader).bindings[0].block).c_str(),
+        channels == 1 ? "output: one float per pixel, row-major; row j starts at float "
+                        "j * row_stride"
+                      : "output: " + std::to_string(channels) +
+                            " floats per pixel (channels), row-major; row j starts at "
+                            "float j * row_stride"));
     out["channels"] = channelNames(variant.shaping, variant.dim);
     out["row_stride"] = isShaped(variant.shaping)
                             ? "width * " + std::to_string(channels) + " floats"

@@ -43,7 +43,7 @@ std::vector<FieldInfo> variantFields() {
 std::vector<FieldInfo> shapingFields() {
   return {
       {"fractal", 0, "Shaping", text, "NAME",
-       "Fractal sum: " + joinedNames(fractals()) + " (turbulence with --pattern marble)", "none",
+       "Fractal sum: " + joinedNames(fractals()) + " (turbulence with {pattern} marble)", "none",
        kShapingCommands, true},
       {"octaves", 0, "Shaping", text, "N", "Octaves of the fractal sum, " + rangeText(kOctaveRange),
        "4", kShapingCommands, true},
@@ -151,7 +151,7 @@ std::vector<FieldInfo> renderFields() {
        "Plane",
        text,
        "x0,y0,w,h",
-       "Render only this rectangle of the --size image; tiles from separate runs assemble bit "
+       "Render only this rectangle of the {size} image; tiles from separate runs assemble bit "
        "for bit into the full image",
        "",
        {render},
@@ -171,7 +171,7 @@ std::vector<FieldInfo> renderFields() {
        list,
        "FILE",
        "Output file: .exr (float32, channel Y; R,G,B for a pattern; Y,dYdx,... with "
-       "--derivatives), .png (8-bit preview, [-1,1] -> [0,255]) or .npy (float32, every "
+       "{derivatives}), .png (8-bit preview, [-1,1] -> [0,255]) or .npy (float32, every "
        "channel); repeatable",
        "",
        {render},
@@ -363,7 +363,7 @@ std::vector<FieldInfo> benchFields() {
        "Bench",
        text,
        "NAME",
-       "Function to time in the --custom file",
+       "Function to time in the {custom} file",
        "",
        {bench},
        false},
@@ -372,7 +372,7 @@ std::vector<FieldInfo> benchFields() {
        "Bench",
        text,
        "N",
-       "Dimension N of the --custom function's vecN argument, 1 to 4",
+       "Dimension N of the {custom} function's vecN argument, 1 to 4",
        "3",
        {bench},
        false},

@@ -36,7 +36,8 @@ struct FieldInfo {
 };
 
 // Every field, in help order. Help texts and allowed lists come from the
-// registry (variant/registry.h), so they follow it.
+// registry (variant/registry.h), so they follow it; help names other fields
+// as "{name}", for the front end to spell.
 std::span<const FieldInfo> requestFields();
 
 // The field `name` as `command` reads it; nullptr if the command has none.

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gen/generate.h"
+#include "run/descriptors.h"
 #include "run/tables.h"
 
 namespace noisegen {
@@ -31,11 +32,8 @@ Result<Evaluator> Evaluator::create(const vk::Context& context, const Variant& v
     if (!baked) return baked.error();
     lookups = std::move(*baked);
   }
-  std::vector<VkDescriptorType> bindings{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                         VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                         VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
-  if (lookups)
-    bindings.resize(bindings.size() + lookups->count(), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
+  const std::vector<VkDescriptorType> bindings =
+      descriptorTypes(form, lookups ? lookups->count() : 0);
   auto kernel = vk::ComputeKernel::create(context, *spirv, bindings, sizeof(std::uint32_t));
   if (!kernel) return kernel.error();
   auto dispatcher = vk::Dispatcher::create(context);

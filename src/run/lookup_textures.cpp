@@ -9,6 +9,7 @@
 #include "compile/compile.h"
 #include "gen/generate.h"
 #include "gen/split_glsl.h"
+#include "run/descriptors.h"
 #include "run/tables.h"
 #include "variant/registry.h"
 
@@ -142,8 +143,7 @@ Status bakeInBands(const vk::Context& context, const LookupDesc& desc, const Ban
   if (!glsl) return glsl.error();
   auto spirv = compileCompute(glsl->source, glsl->name);
   if (!spirv) return spirv.error();
-  const VkDescriptorType bindings[] = {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                       VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
+  const std::vector<VkDescriptorType> bindings = descriptorTypes(ShaderForm::bake);
   auto kernel = vk::ComputeKernel::create(context, *spirv, bindings, sizeof(BakeParams));
   if (!kernel) return kernel.error();
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gen/generate.h"
+#include "run/descriptors.h"
 #include "run/tables.h"
 
 namespace noisegen {
@@ -74,10 +75,8 @@ Result<Renderer> Renderer::createFromSpirv(const vk::Context& context, const Spi
   // Shaped variants (render_shaped.comp) compute one pixel per invocation.
   out.columnsPerInvocation_ = isShaped(variant.shaping) ? 1 : kColumnsPerInvocation;
   const auto start = Clock::now();
-  std::vector<VkDescriptorType> bindings{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                                         VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
-  if (lookups)
-    bindings.resize(bindings.size() + lookups->count(), VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER);
+  const std::vector<VkDescriptorType> bindings =
+      descriptorTypes(ShaderForm::shader, lookups ? lookups->count() : 0);
   auto kernel = vk::ComputeKernel::create(context, spirv, bindings, sizeof(PlaneParams));
   if (!kernel) return kernel.error();
   out.kernel_ = std::make_unique<vk::ComputeKernel>(std::move(*kernel));

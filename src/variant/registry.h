@@ -17,6 +17,7 @@
 
 #include <glm/vec4.hpp>
 
+#include "util/error_text.h"
 #include "util/result.h"
 #include "variant/variant.h"
 
@@ -165,8 +166,8 @@ Result<const Row*> findNamed(std::span<const Row> rows, std::string_view name,
   for (const Row& row : rows) {
     if (row.name == name) return &row;
   }
-  return usageError(field(fieldName) + " '" + std::string(name) + "': unknown " +
-                    std::string(what) + " (allowed: " + joinedNames(rows) + ")");
+  return usageError(field(fieldName) + " " + quoteToken(name) + ": unknown " + std::string(what) +
+                    " (allowed: " + joinedNames(rows) + ")");
 }
 
 // The hashes for which `need` holds, as "mod61 or mod289" (for the reason a

@@ -109,8 +109,8 @@ Result<Variant> parseVariant(std::string_view name) {
   const auto axis = [&](auto rows, std::string_view word, std::string_view what) {
     auto row = findNamed(rows, word, "spec", what);
     if (!row) {
-      row = usageError(shown + ": unknown " + std::string(what) + " '" + std::string(word) +
-                       "' (allowed: " + joinedNames(rows) + ")");
+      row = usageError(shown + ": unknown " + std::string(what) + " " + quoteToken(word) +
+                       " (allowed: " + joinedNames(rows) + ")");
     }
     return row;
   };

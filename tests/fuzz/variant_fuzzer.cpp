@@ -18,7 +18,7 @@
 #include <string>
 #include <string_view>
 
-#include "run/emit.h"
+#include "request/emit_request.h"
 #include "variant/registry.h"
 #include "variant/variant.h"
 

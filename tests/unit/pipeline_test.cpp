@@ -55,13 +55,26 @@ TEST(Generate, OutputIsByteIdenticalAcrossRuns) {
     auto first = generateGlsl(variant, ShaderForm::shader);
     auto second = generateGlsl(variant, ShaderForm::shader);
     ASSERT_TRUE(first.ok() && second.ok());
-    EXPECT_EQ(first->source, second->source);
+    EXPECT_EQ(first->source, second->source) << canonicalName(variant);
+  }
+}
+
+// The optimized compile is slow: one variant per dimension, 1D to 4D.
+TEST(Generate, OptimizedSpirvIsByteIdenticalAcrossRuns) {
+  int dims = 0;
+  for (int dim = kMinDim; dim <= kMaxDim; ++dim) {
+    Variant variant;
+    variant.dim = dim;
+    auto first = generateGlsl(variant, ShaderForm::shader);
+    auto second = generateGlsl(variant, ShaderForm::shader);
+    ASSERT_TRUE(first.ok() && second.ok());
     auto a = compileCompute(first->source, first->name, {TargetEnv::vulkan1_0, true});
     auto b = compileCompute(second->source, second->name, {TargetEnv::vulkan1_0, true});
-    ASSERT_TRUE(a.ok() && b.ok());
+    ASSERT_TRUE(a.ok() && b.ok()) << canonicalName(variant);
     EXPECT_EQ(a->words, b->words) << canonicalName(variant);
-    if (variant.dim == 3) break;  // the optimized compile is slow; one per dim is enough
+    ++dims;
   }
+  EXPECT_EQ(dims, 4);
 }
 
 TEST(Generate, UnsupportedVariantIsRefused) {
@@ -100,12 +113,33 @@ TEST(Compile, ErrorsNameTheTemplateAndLine) {
       << spirv.error().message;
 }
 
-TEST(Templates, EveryListedTemplateIsEmbedded) {
+TEST(Templates, EveryAssembledTemplateIsEmbedded) {
   EXPECT_GE(embeddedTemplates().size(), 13u);
   for (const Variant& variant : allVariants()) {
-    for (const std::string& name : templatesFor(variant, ShaderForm::shader)) {
-      EXPECT_TRUE(TemplateSource::embedded().read(name).ok()) << name;
+    for (const FormInfo& form : forms()) {
+      for (const std::string& name : templatesFor(variant, form.value)) {
+        EXPECT_TRUE(TemplateSource::embedded().read(name).ok()) << name;
+      }
     }
+  }
+}
+
+// Every template file a registry row names exists (templates/README.md says
+// what each must define).
+TEST(Templates, EveryRegistryTemplateIsEmbedded) {
+  std::vector<std::string_view> named;
+  for (const HashInfo& hash : hashes())
+    named.insert(named.end(), {hash.templateFile, hash.skeletonFile});
+  for (const GradientInfo& gradient : gradients()) named.push_back(gradient.templateFile);
+  for (const SplitInfo& split : splits()) {
+    named.insert(named.end(), {split.cornerTemplate, split.noiseTemplate, split.renderTemplate,
+                               split.bakeTemplate});
+  }
+  for (const FormInfo& form : forms())
+    named.insert(named.end(), {form.mainTemplate, form.shapedMainTemplate});
+  for (std::string_view name : named) {
+    if (name.empty()) continue;
+    EXPECT_TRUE(TemplateSource::embedded().read(std::string(name)).ok()) << name;
   }
 }
 

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
+#include <sstream>
 
 #include "variant/registry.h"
+#include "variant/registry_tables.h"
 #include "variant/sphere_table.h"
 #include "variant/variant.h"
 
@@ -105,6 +108,22 @@ TEST(SphereTable, IsPinnedAndWellFormed) {
                                       5034.5390849513933};
     EXPECT_DOUBLE_EQ(checksum, kPinned[dim - 1]) << "dim " << dim;
   }
+}
+
+// docs/variants.md's "Axes at a glance" is the registry's own text.
+TEST(Registry, DocsTablesAreTheRegistrys) {
+  std::ifstream in(std::string(NOISEGEN_SOURCE_DIR) + "/docs/variants.md");
+  ASSERT_TRUE(in) << "docs/variants.md";
+  std::ostringstream page;
+  page << in.rdbuf();
+  const std::string text = page.str();
+  const std::string begin = "<!-- registry tables: begin -->\n";
+  const std::size_t start = text.find(begin);
+  const std::size_t end = text.find("<!-- registry tables: end -->");
+  ASSERT_NE(start, std::string::npos);
+  ASSERT_NE(end, std::string::npos);
+  EXPECT_EQ(text.substr(start + begin.size(), end - start - begin.size()), registryMarkdown())
+      << "run ./scripts/update-docs-tables";
 }
 
 }  // namespace
