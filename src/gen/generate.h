@@ -58,6 +58,9 @@ int lookupBinding(const GlslOptions& options);
 // Whether the variant reads the tables uniform buffer at all.
 bool usesTables(const Variant& variant);
 
+// A name as a GLSL macro suffix: "mod61" -> "MOD61".
+std::string macroName(std::string_view name);
+
 // The #define lines that specialize the templates for `variant`.
 std::string definePreamble(const Variant& variant, const GlslOptions& options);
 

@@ -9,12 +9,6 @@
 namespace noisegen {
 namespace {
 
-std::string upper(std::string_view text) {
-  std::string out(text);
-  for (char& c : out) c = static_cast<char>(c >= 'a' && c <= 'z' ? c - 'a' + 'A' : c);
-  return out;
-}
-
 std::string ivec4Literal(const std::array<int, 4>& v) {
   return "ivec4(" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " +
          std::to_string(v[2]) + ", " + std::to_string(v[3]) + ")";
@@ -42,7 +36,7 @@ std::string shapingPreamble(const Variant& variant, const GlslOptions& options) 
   define("NG_DERIVATIVES", s.derivatives ? "1" : "0");
   define("NG_PERIODIC", hasPeriod(s) ? "1" : "0");
   define("NG_PERIOD", ivec4Literal(s.period));
-  define("NG_FRACTAL_" + upper(fractalName(s.fractal)), "1");
+  define("NG_FRACTAL_" + macroName(fractalName(s.fractal)), "1");
   if (s.fractal != Fractal::none) {
     double norm = 0.0, amplitude = 1.0;
     for (int k = 0; k < s.octaves; ++k, amplitude *= s.gain) norm += amplitude;
@@ -61,7 +55,7 @@ std::string shapingPreamble(const Variant& variant, const GlslOptions& options) 
   }
   define("NG_PATTERN", s.pattern != Pattern::none ? "1" : "0");
   if (s.pattern != Pattern::none) {
-    define("NG_PATTERN_" + upper(patternName(s.pattern)), "1");
+    define("NG_PATTERN_" + macroName(patternName(s.pattern)), "1");
     define("NG_PATTERN_FREQUENCY", glslFloat(s.frequency));
     define("NG_PATTERN_STRENGTH", glslFloat(s.strength));
   }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "io/band_writer.h"
+#include "util/error_text.h"
 
 namespace noisegen::io {
 namespace {
@@ -39,6 +40,12 @@ Status validate(const std::filesystem::path& path, ImageFormat format, const Ima
 }
 
 }  // namespace
+
+Status checkImageExtension(const std::string& path, std::string_view fieldName) {
+  if (formatFromPath(path)) return okStatus();
+  return usageError(field(fieldName) + " " + quoteToken(path) +
+                    ": unknown extension (allowed: .exr, .png, .npy)");
+}
 
 std::optional<ImageFormat> formatFromPath(const std::filesystem::path& path) {
   const std::string extension = lowercase(path.extension().string());

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "util/result.h"
@@ -19,6 +20,10 @@ enum class ImageFormat { exr, png, npy };
 
 // By extension: .exr, .png, .npy (case-insensitive).
 std::optional<ImageFormat> formatFromPath(const std::filesystem::path& path);
+
+// "{fieldName} 'x.txt': unknown extension (allowed: .exr, .png, .npy)" when
+// formatFromPath() does not know the path's extension.
+Status checkImageExtension(const std::string& path, std::string_view fieldName);
 
 struct ImageDesc {
   int width = 0;

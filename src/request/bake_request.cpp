@@ -4,8 +4,6 @@
 
 #include "io/output_paths.h"
 #include "request/lookup_request.h"
-#include "request/variant_request.h"
-#include "run/bake.h"
 #include "util/error_text.h"
 #include "variant/registry.h"
 
@@ -23,18 +21,15 @@ bool endsWithExr(std::string path) {
 
 Result<BakeRequest> bakeRequestFromFields(const Fields& fields) {
   BakeRequest request;
-  auto variant = variantFromFields(fields);
-  if (!variant) return variant.error();
-  request.variant = *variant;
+  auto chosen = variantAndLookupsFromFields(fields);
+  if (!chosen) return chosen.error();
+  request.variant = chosen->variant;
+  request.split = chosen->split;
   if (!info(request.variant.split).readsTextures) {
     return usageError(field("split") + " " + std::string(info(request.variant.split).name) + ": " +
                       canonicalName(request.variant) +
                       " reads no lookup textures; bake needs split texture, factorized or table");
   }
-  auto split = splitOptionsFromFields(fields, request.variant);
-  if (!split) return split.error();
-  request.split = *split;
-  if (auto lookups = lookupsFor(request.variant, request.split); !lookups) return lookups.error();
   request.output = fields.text("output");
   if (request.output.empty())
     return usageError(field("output") + ": the .exr to write is required");

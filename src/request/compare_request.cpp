@@ -12,10 +12,7 @@ Result<CompareRequest> compareRequestFromFields(const Fields& fields) {
   request.output = fields.text("output");
   if (request.output.empty())
     return usageError(field("output") + ": the image to write is required");
-  if (!io::formatFromPath(request.output)) {
-    return usageError(field("output") + " " + quoteToken(request.output) +
-                      ": unknown extension (allowed: .png, .exr, .npy)");
-  }
+  NG_TRY(io::checkImageExtension(request.output, "output"));
   NG_TRY(io::checkOutputPath(request.output, "output"));
   auto panel = parseInteger(fields.text("panel"), "panel", kMinPanel, kMaxPanel);
   if (!panel) return panel.error();

@@ -3,7 +3,6 @@
 #include <array>
 
 #include "request/lookup_request.h"
-#include "request/variant_request.h"
 #include "util/error_text.h"
 
 namespace noisegen {
@@ -24,9 +23,6 @@ constexpr std::array kBackends{
 
 Result<EvalRequest> evalRequestFromFields(const Fields& fields) {
   EvalRequest request;
-  auto variant = variantFromFields(fields);
-  if (!variant) return variant.error();
-  request.variant = *variant;
   auto backend = findNamed(std::span<const BackendInfo>(kBackends), fields.text("backend"),
                            "backend", "backend");
   if (!backend) return backend.error();
@@ -40,10 +36,10 @@ Result<EvalRequest> evalRequestFromFields(const Fields& fields) {
       }
     }
   }
-  auto split = splitOptionsFromFields(fields, request.variant);
-  if (!split) return split.error();
-  request.split = *split;
-  if (auto lookups = lookupsFor(request.variant, request.split); !lookups) return lookups.error();
+  auto chosen = variantAndLookupsFromFields(fields);
+  if (!chosen) return chosen.error();
+  request.variant = chosen->variant;
+  request.split = chosen->split;
   request.input = fields.text("input");
   request.device = fields.text("device");
   return request;

@@ -1,6 +1,7 @@
 #include "request/lookup_request.h"
 
 #include "request/numbers.h"
+#include "request/variant_request.h"
 #include "variant/registry.h"
 
 namespace noisegen {
@@ -43,6 +44,15 @@ Result<SplitOptions> splitOptionsFromFields(const Fields& fields, const Variant&
   if (!layout) return layout.error();
   out.tableLayout = (*layout)->value;
   return out;
+}
+
+Result<VariantAndLookups> variantAndLookupsFromFields(const Fields& fields) {
+  auto variant = variantFromFields(fields);
+  if (!variant) return variant.error();
+  auto split = splitOptionsFromFields(fields, *variant);
+  if (!split) return split.error();
+  if (auto lookups = lookupsFor(*variant, *split); !lookups) return lookups.error();
+  return VariantAndLookups{*variant, *split};
 }
 
 }  // namespace noisegen

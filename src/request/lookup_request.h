@@ -13,4 +13,12 @@ namespace noisegen {
 
 Result<SplitOptions> splitOptionsFromFields(const Fields& fields, const Variant& variant);
 
+// The variant (request/variant_request.h) and its lookup-texture options,
+// with the textures' size limit checked (lookupsFor()).
+struct VariantAndLookups {
+  Variant variant;
+  SplitOptions split;
+};
+Result<VariantAndLookups> variantAndLookupsFromFields(const Fields& fields);
+
 }  // namespace noisegen

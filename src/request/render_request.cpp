@@ -33,10 +33,7 @@ Status checkOutputs(const std::vector<std::string>& outputs) {
     return usageError(field("output") + ": at least one output file is required");
   std::vector<io::NamedOutput> named;
   for (const std::string& output : outputs) {
-    if (!io::formatFromPath(output)) {
-      return usageError(field("output") + " " + quoteToken(output) +
-                        ": unknown extension (allowed: .exr, .png, .npy)");
-    }
+    NG_TRY(io::checkImageExtension(output, "output"));
     NG_TRY(io::checkOutputPath(output, "output"));
     named.push_back({output, "output"});
   }
@@ -75,13 +72,10 @@ Result<Plane> planeFromFields(const Fields& fields, int dim) {
 
 Result<RenderRequest> renderRequestFromFields(const Fields& fields) {
   RenderRequest request;
-  auto variant = variantFromFields(fields);
-  if (!variant) return variant.error();
-  request.variant = *variant;
-  auto split = splitOptionsFromFields(fields, request.variant);
-  if (!split) return split.error();
-  request.split = *split;
-  if (auto lookups = lookupsFor(request.variant, request.split); !lookups) return lookups.error();
+  auto chosen = variantAndLookupsFromFields(fields);
+  if (!chosen) return chosen.error();
+  request.variant = chosen->variant;
+  request.split = chosen->split;
   auto plane = planeFromFields(fields, request.variant.dim);
   if (!plane) return plane.error();
   request.plane = *plane;

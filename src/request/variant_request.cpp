@@ -33,6 +33,17 @@ Result<const Row*> named(const Fields& fields, std::span<const Row> rows, std::s
   return findNamed(rows, fields.text(name), name, what);
 }
 
+// The axis value `name` names, when it was given.
+template <typename Row, typename Value>
+Status applyAxis(const Fields& fields, std::span<const Row> rows, std::string_view name,
+                 Value& out) {
+  if (!fields.given(name)) return okStatus();
+  auto row = named(fields, rows, name, name);
+  if (!row) return row.error();
+  out = (*row)->value;
+  return okStatus();
+}
+
 // "P" or "Px,Py[,...]": one period per axis of the variant, each checked
 // against its hash.
 Result<std::array<int, 4>> parsePeriod(const std::string& text, const Variant& variant) {
@@ -144,26 +155,10 @@ Result<Variant> applyFields(const Fields& fields, Variant variant) {
     if (!dim) return dim.error();
     variant.dim = static_cast<int>(*dim);
   }
-  if (fields.given("gradient")) {
-    auto row = named(fields, gradients(), "gradient", "gradient");
-    if (!row) return row.error();
-    variant.gradient = (*row)->value;
-  }
-  if (fields.given("hash")) {
-    auto row = named(fields, hashes(), "hash", "hash");
-    if (!row) return row.error();
-    variant.hash = (*row)->value;
-  }
-  if (fields.given("fade")) {
-    auto row = named(fields, fades(), "fade", "fade");
-    if (!row) return row.error();
-    variant.fade = (*row)->value;
-  }
-  if (fields.given("split")) {
-    auto row = named(fields, splits(), "split", "split");
-    if (!row) return row.error();
-    variant.split = (*row)->value;
-  }
+  NG_TRY(applyAxis(fields, gradients(), "gradient", variant.gradient));
+  NG_TRY(applyAxis(fields, hashes(), "hash", variant.hash));
+  NG_TRY(applyAxis(fields, fades(), "fade", variant.fade));
+  NG_TRY(applyAxis(fields, splits(), "split", variant.split));
   if (fields.given("seed")) {
     auto seed = parseInteger(fields.text("seed"), "seed", 0, 4294967295);
     if (!seed) return seed.error();

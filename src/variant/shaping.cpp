@@ -27,16 +27,6 @@ constexpr std::array kPatterns{
     PatternInfo{Pattern::marble, "marble", "sin(x + turbulence) veins", 0.75, 0.75},
 };
 
-// Digits only, no sign, no leading zeros.
-bool parseCanonicalInt(std::string_view text, int& out) {
-  if (text.empty() || (text.size() > 1 && text[0] == '0')) return false;
-  for (char c : text) {
-    if (c < '0' || c > '9') return false;
-  }
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-  return ec == std::errc() && ptr == text.data() + text.size();
-}
-
 // A number in exactly the spelling formatNumber() writes.
 bool parseCanonicalNumber(std::string_view text, double& out) {
   if (text.empty()) return false;
@@ -250,7 +240,7 @@ Status parseShapingSuffix(std::span<const std::string_view> tokens, int dim, Sha
     s.fractal = fractal->value;
     ++i;
     if (tokens[i].size() < 2 || tokens[i][0] != 'o' ||
-        !parseCanonicalInt(tokens[i].substr(1), s.octaves)) {
+        !parseCanonicalWhole(tokens[i].substr(1), s.octaves)) {
       return suffixError(tokens[i], "expected o<octaves>, e.g. o4");
     }
     ++i;
@@ -274,7 +264,7 @@ Status parseShapingSuffix(std::span<const std::string_view> tokens, int dim, Sha
     while (true) {
       const std::size_t x = text.find('x', start);
       const std::string_view part = text.substr(start, x == std::string_view::npos ? x : x - start);
-      if (axis >= dim || !parseCanonicalInt(part, s.period[static_cast<std::size_t>(axis)])) {
+      if (axis >= dim || !parseCanonicalWhole(part, s.period[static_cast<std::size_t>(axis)])) {
         return suffixError(tokens[i],
                            "expected p<period> or one period per axis, e.g. p16 or p16x8");
       }

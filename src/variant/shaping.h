@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <charconv>
 #include <optional>
 #include <span>
 #include <string>
@@ -117,6 +118,18 @@ int maxPeriod(const Variant& variant);
 // One period's value against the variant's hash: "{period} 62: must be 1 to
 // 61 for hash 'mod61'".
 Status checkPeriodValue(const Variant& variant, long long period);
+
+// A whole number spelled as canonical names spell it: digits only, no sign,
+// no leading zeros, so a name parses back to exactly itself.
+template <typename Int>
+bool parseCanonicalWhole(std::string_view text, Int& out) {
+  if (text.empty() || (text.size() > 1 && text[0] == '0')) return false;
+  for (char c : text) {
+    if (c < '0' || c > '9') return false;
+  }
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+  return ec == std::errc() && ptr == text.data() + text.size();
+}
 
 // A number as an error message shows it: the shortest spelling that reads
 // back exactly ("0.5", "1e+99").

@@ -23,17 +23,6 @@ std::vector<std::string_view> splitOn(std::string_view text, char separator) {
   return parts;
 }
 
-// Digits only, no sign, no leading zeros (so the name parses back exactly).
-template <typename Int>
-bool parseCanonicalUnsigned(std::string_view text, Int& out) {
-  if (text.empty() || (text.size() > 1 && text[0] == '0')) return false;
-  for (char c : text) {
-    if (c < '0' || c > '9') return false;
-  }
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-  return ec == std::errc() && ptr == text.data() + text.size();
-}
-
 // A canonical name that stops early says in words which fields it lacks.
 std::string missingFields(const std::vector<std::string_view>& parts) {
   static constexpr std::string_view kFields[] = {"dimension", "gradient", "hash", "fade", "split"};
@@ -100,7 +89,7 @@ Result<Variant> parseVariant(std::string_view name) {
   }
   Variant variant;
   if (parts[0].size() < 2 || parts[0][0] != 'd' ||
-      !parseCanonicalUnsigned(parts[0].substr(1), variant.dim) || variant.dim < kMinDim ||
+      !parseCanonicalWhole(parts[0].substr(1), variant.dim) || variant.dim < kMinDim ||
       variant.dim > kMaxDim) {
     return usageError(shown + ": dimension must be d1 to d4");
   }
@@ -129,7 +118,7 @@ Result<Variant> parseVariant(std::string_view name) {
   std::size_t next = 5;
   if (parts.size() > next && !parts[next].empty() && parts[next][0] == 's') {
     const auto seedText = parts[next++];
-    if (seedText.size() < 2 || !parseCanonicalUnsigned(seedText.substr(1), variant.seed) ||
+    if (seedText.size() < 2 || !parseCanonicalWhole(seedText.substr(1), variant.seed) ||
         variant.seed == 0) {
       return usageError(shown + ": seed suffix must be s1 to s4294967295 (seed 0 has no suffix)");
     }
