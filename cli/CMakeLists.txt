@@ -10,6 +10,7 @@ add_executable(noisegen
   render_command.cpp
   split_options.cpp
   bake_command.cpp
-  shaping_options.cpp)
+  shaping_options.cpp
+  analyze_command.cpp)
 target_include_directories(noisegen PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(noisegen PRIVATE noisegen::core noisegen_warnings CLI11::CLI11)

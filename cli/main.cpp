@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/analyze_command.h"
 #include "cli/bake_command.h"
 #include "cli/bench_command.h"
 #include "cli/common.h"
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   registerEmit(app, action);
   registerBench(app, action);
   registerBake(app, action);
+  registerAnalyze(app, action);
   // CLI11 reports an unknown command word only as "A subcommand is required".
   const CLI::App& commands = app;
   std::string known;

@@ -1,4 +1,4 @@
-// A 5x7 bitmap font (upper-case letters, digits, space, '-', '(', ')'), for
+// A 5x7 bitmap font (upper-case letters, digits, space, - ( ) . : / = + ,), for
 // the labels of the figures noisegen renders itself; no font library needed.
 #pragma once
 

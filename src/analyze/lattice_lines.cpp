@@ -1,0 +1,62 @@
+#include "analyze/lattice_lines.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace noisegen::analyze {
+namespace {
+
+struct Differences {
+  std::vector<double> all;
+  double latticeSum = 0;
+  int latticeCount = 0;
+};
+
+bool straddles(double origin, double scale, int index) {
+  return std::floor(origin + index * scale) != std::floor(origin + (index + 1) * scale);
+}
+
+// D for the pairs (line, line + 1) along one direction: `lines` pairs, each
+// averaged over `length` values; `at(line, k)` reads the k-th value of a line.
+template <typename At>
+void addDifferences(Differences& d, int lines, int length, double origin, double scale, At at) {
+  for (int line = 0; line + 1 < lines; ++line) {
+    double sum = 0;
+    for (int k = 0; k < length; ++k) sum += std::abs(double(at(line + 1, k)) - at(line, k));
+    const double mean = sum / length;
+    d.all.push_back(mean);
+    if (straddles(origin, scale, line)) {
+      d.latticeSum += mean;
+      ++d.latticeCount;
+    }
+  }
+}
+
+std::optional<double> ratioToMedian(Differences& d) {
+  if (d.latticeCount == 0 || d.all.empty()) return std::nullopt;
+  auto middle = d.all.begin() + std::ptrdiff_t(d.all.size() / 2);
+  std::nth_element(d.all.begin(), middle, d.all.end());
+  if (!(*middle > 0)) return std::nullopt;
+  return d.latticeSum / d.latticeCount / *middle;
+}
+
+}  // namespace
+
+LatticeLines latticeLines(std::span<const Field> fields) {
+  Differences rows, columns;
+  for (const Field& f : fields) {
+    const auto value = [&](int x, int y) {
+      return f.values[std::size_t(y) * std::size_t(f.width) + std::size_t(x)];
+    };
+    if (!f.rowsOnly) {
+      addDifferences(rows, f.height, f.width, f.originY, f.scale,
+                     [&](int row, int x) { return value(x, row); });
+    }
+    addDifferences(columns, f.width, f.height, f.originX, f.scale,
+                   [&](int column, int y) { return value(column, y); });
+  }
+  return {ratioToMedian(rows), ratioToMedian(columns)};
+}
+
+}  // namespace noisegen::analyze
