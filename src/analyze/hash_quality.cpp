@@ -39,10 +39,12 @@ int boxSide(Hash hash, int dim) {
   return side;
 }
 
+// The gradient's signs as a number, x most significant: for every hash but
+// perm that is top(v, dim), the digits the corner gradient reads.
 int cornerIndex(const Variant& corner, std::uint32_t v) {
   const glm::dvec4 g = ref::gradient(corner, v);
   int index = 0;
-  for (int i = 0; i < corner.dim; ++i) index |= (g[i] < 0 ? 1 : 0) << i;
+  for (int i = 0; i < corner.dim; ++i) index = (index << 1) | (g[i] < 0 ? 1 : 0);
   return index;
 }
 

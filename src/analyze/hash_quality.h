@@ -42,7 +42,8 @@ struct HashQuality {
   // |P(change) - 0.5| over (input bit, output digit).
   double avalanche = 0;
   double maxAvalancheBias = 0;
-  // Cells per corner gradient (index: bit i set when component i is -1)
+  // Cells per corner gradient (index: the components' signs as binary
+  // digits, 1 for -1, x most significant)
   // over the box, and over one row x = 0 .. boxSide - 1 (y = z = w = 0).
   std::vector<std::uint64_t> cornerUse;
   std::vector<std::uint64_t> cornerUseRow;
