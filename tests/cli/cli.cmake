@@ -23,3 +23,9 @@ add_dependencies(bake_test noisegen)
 noisegen_add_test(shaping_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/shaping_cli_test.cpp LABELS cli)
 target_compile_definitions(shaping_cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
 add_dependencies(shaping_cli_test noisegen)
+
+# noisegen analyze: the report, --hashes, --hash-stream and bad usage.
+noisegen_add_test(analyze_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/analyze_cli_test.cpp LABELS cli)
+target_compile_definitions(analyze_cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
+target_link_libraries(analyze_cli_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(analyze_cli_test noisegen)
