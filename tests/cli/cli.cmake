@@ -29,3 +29,7 @@ noisegen_add_test(analyze_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/analyze_cli
 target_compile_definitions(analyze_cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
 target_link_libraries(analyze_cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(analyze_cli_test noisegen)
+
+# The short, fixed subset of the hash batteries through dieharder.
+add_test(NAME hash_battery COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/hash_battery_test.sh $<TARGET_FILE:noisegen>)
+set_tests_properties(hash_battery PROPERTIES LABELS cli TIMEOUT 120)
