@@ -17,8 +17,8 @@ bool straddles(double origin, double scale, int index) {
   return std::floor(origin + index * scale) != std::floor(origin + (index + 1) * scale);
 }
 
-// D for the pairs (line, line + 1) along one direction: `lines` pairs, each
-// averaged over `length` values; `at(line, k)` reads the k-th value of a line.
+// D for the pairs (line, line + 1) along one direction, each averaged over
+// `length` values; `at(line, k)` reads the k-th value of a line.
 template <typename At>
 void addDifferences(Differences& d, int lines, int length, double origin, double scale, At at) {
   for (int line = 0; line + 1 < lines; ++line) {
@@ -27,6 +27,22 @@ void addDifferences(Differences& d, int lines, int length, double origin, double
     const double mean = sum / length;
     d.all.push_back(mean);
     if (straddles(origin, scale, line)) {
+      d.latticeSum += mean;
+      ++d.latticeCount;
+    }
+  }
+}
+
+// C for the stencils (line - 1, line, line + 1), likewise.
+template <typename At>
+void addCreases(Differences& d, int lines, int length, double origin, double scale, At at) {
+  for (int line = 1; line + 1 < lines; ++line) {
+    double sum = 0;
+    for (int k = 0; k < length; ++k)
+      sum += std::abs(double(at(line + 1, k)) - 2.0 * at(line, k) + at(line - 1, k));
+    const double mean = sum / length;
+    d.all.push_back(mean);
+    if (straddles(origin, scale, line - 1) || straddles(origin, scale, line)) {
       d.latticeSum += mean;
       ++d.latticeCount;
     }
@@ -44,19 +60,22 @@ std::optional<double> ratioToMedian(Differences& d) {
 }  // namespace
 
 LatticeLines latticeLines(std::span<const Field> fields) {
-  Differences rows, columns;
+  Differences rows, columns, creaseRows, creaseColumns;
   for (const Field& f : fields) {
     const auto value = [&](int x, int y) {
       return f.values[std::size_t(y) * std::size_t(f.width) + std::size_t(x)];
     };
+    const auto inRow = [&](int row, int x) { return value(x, row); };
+    const auto inColumn = [&](int column, int y) { return value(column, y); };
     if (!f.rowsOnly) {
-      addDifferences(rows, f.height, f.width, f.originY, f.scale,
-                     [&](int row, int x) { return value(x, row); });
+      addDifferences(rows, f.height, f.width, f.originY, f.scale, inRow);
+      addCreases(creaseRows, f.height, f.width, f.originY, f.scale, inRow);
     }
-    addDifferences(columns, f.width, f.height, f.originX, f.scale,
-                   [&](int column, int y) { return value(column, y); });
+    addDifferences(columns, f.width, f.height, f.originX, f.scale, inColumn);
+    addCreases(creaseColumns, f.width, f.height, f.originX, f.scale, inColumn);
   }
-  return {ratioToMedian(rows), ratioToMedian(columns)};
+  return {ratioToMedian(rows), ratioToMedian(columns), ratioToMedian(creaseRows),
+          ratioToMedian(creaseColumns)};
 }
 
 }  // namespace noisegen::analyze

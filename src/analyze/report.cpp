@@ -84,7 +84,10 @@ std::string analysisJson(const Analysis& a) {
       {"spectrum", spectrumJson(a.spectrum)},
       {"values", valuesJson(a.values)},
       {"lattice_lines",
-       {{"rows", optional(a.latticeLines.rows)}, {"columns", optional(a.latticeLines.columns)}}},
+       {{"rows", optional(a.latticeLines.rows)},
+        {"columns", optional(a.latticeLines.columns)},
+        {"crease_rows", optional(a.latticeLines.creaseRows)},
+        {"crease_columns", optional(a.latticeLines.creaseColumns)}}},
       {"repetition", repetition}};
   return out.dump(2) + "\n";
 }
@@ -107,6 +110,8 @@ std::string analysisTable(const Analysis& a) {
   out += "lattice peaks           " + (peaks.empty() ? std::string("-") : peaks) + "\n";
   out += "lattice rows / columns  " + shown(a.latticeLines.rows) + " / " +
          shown(a.latticeLines.columns) + "\n";
+  out += "creases rows / columns  " + shown(a.latticeLines.creaseRows) + " / " +
+         shown(a.latticeLines.creaseColumns) + "\n";
   out += "mean / variance         " + format("%.4g", a.values.mean) + " / " +
          format("%.4g", a.values.variance) + "\n";
   out += "range                   " + format("%.4g", a.values.min) + " to " +

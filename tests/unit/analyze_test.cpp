@@ -130,6 +130,8 @@ TEST(AnalyzeWhiteNoise, FlatSpectrumIsotropicNoPeriod) {
   ASSERT_TRUE(a.latticeLines.rows && a.latticeLines.columns);
   EXPECT_NEAR(*a.latticeLines.rows, 1.0, 0.1);
   EXPECT_NEAR(*a.latticeLines.columns, 1.0, 0.1);
+  EXPECT_NEAR(*a.latticeLines.creaseRows, 1.0, 0.1);
+  EXPECT_NEAR(*a.latticeLines.creaseColumns, 1.0, 0.1);
 }
 
 TEST(AnalyzeWhiteNoise, IndependentSeedsAreUncorrelated) {
@@ -184,6 +186,13 @@ TEST(AnalyzeLattice, StepsAtLatticeRowsShowAndSmoothFieldsDoNot) {
   ASSERT_TRUE(stepped.latticeLines.rows);
   EXPECT_GT(*stepped.latticeLines.rows, 3.0);
   EXPECT_NEAR(*stepped.latticeLines.columns, 1.0, 0.1);
+  // A kink at every integer y (the slope jumps from 1 to -1) is a crease.
+  const Analysis kinked = analyzed(sampleOf([&](double, double y, int) {
+    const double f = y - std::floor(y) - 0.5;
+    return f * f + 0.01 * white.next();
+  }));
+  ASSERT_TRUE(kinked.latticeLines.creaseRows);
+  EXPECT_GT(*kinked.latticeLines.creaseRows, 3.0);
   // A sine along x at exactly the lattice frequency is a lattice peak.
   const Analysis peaked = analyzed(
       sampleOf([&](double x, double, int) { return 0.2 * white.next() + std::sin(kTwoPi * x); }));
