@@ -11,6 +11,10 @@ namespace noisegen::analyze {
 namespace {
 
 constexpr int kHarmonics = 3;
+// A lattice peak is the bins within 1 of the axis point against the axis
+// bins kPeakGap to kPeakSides away (the Hann window spreads a line over +-1).
+constexpr int kPeakGap = 3;
+constexpr int kPeakSides = 8;
 
 std::vector<double> hann(int n) {
   std::vector<double> w(static_cast<std::size_t>(n));
@@ -95,36 +99,41 @@ std::optional<double> anisotropy(const PowerSpectrum& s) {
   return ratio(axis / axisWeight, diagonal / diagonalWeight);
 }
 
-// Bins within one of (+-K, 0) or (0, +-K), the axis points of harmonic k.
-bool nearLatticePoint(const PowerSpectrum& s, int kx, int ky, int binsX, int binsY) {
-  if (s.rowsOnly()) return std::abs(kx - binsX) <= 1;
-  const bool onX = std::abs(kx - binsX) <= 1 && std::abs(ky) <= 1;
-  const bool onY = kx <= 1 && std::abs(std::abs(ky) - binsY) <= 1;
-  return onX || onY;
+// Distance along the axis, in bins, from the axis point (+-K, 0) or
+// (0, +-K) of a bin within one bin of that axis; -1 for other bins.
+int alongAxis(const PowerSpectrum& s, int kx, int ky, int binsX, int binsY) {
+  if (s.rowsOnly()) return std::abs(kx - binsX);
+  if (std::abs(ky) <= 1) return std::abs(kx - binsX);
+  if (kx <= 1) return std::abs(std::abs(ky) - binsY);
+  return -1;
 }
 
+// The axis points of harmonic k against the same axes a few bins to either
+// side: a line in the spectrum, not the ridge that the fade's cell-face
+// derivatives put along both axes at every frequency.
 std::vector<LatticePeak> latticePeaks(const PowerSpectrum& s) {
   std::vector<LatticePeak> out;
-  const double ring = s.ringWidth();
   for (int k = 1; k <= kHarmonics; ++k) {
     const int binsX = static_cast<int>(std::lround(k * s.width() * s.scale()));
     const int binsY = static_cast<int>(std::lround(k * s.height() * s.scale()));
-    // Three bins of margin below Nyquist, so the neighbourhood is whole.
-    if (binsX + 2 > s.width() / 2 || (!s.rowsOnly() && binsY + 2 > s.height() / 2)) break;
-    const long index = std::lround(k / ring);
-    double peak = 0, peakWeight = 0, rest = 0, restWeight = 0;
+    // Room for the side bins below Nyquist.
+    const int margin = kPeakSides + 1;
+    if (binsX + margin > s.width() / 2 || (!s.rowsOnly() && binsY + margin > s.height() / 2)) break;
+    if (binsX - margin < 1 || (!s.rowsOnly() && binsY - margin < 1)) continue;
+    double peak = 0, peakWeight = 0, side = 0, sideWeight = 0;
     forEachBin(s, [&](int kx, int ky, double w) {
-      if (nearLatticePoint(s, kx, ky, binsX, binsY)) {
+      const int d = alongAxis(s, kx, ky, binsX, binsY);
+      if (d < 0 || d > kPeakSides) return;
+      if (d <= 1) {
         peak += w * s.at(kx, ky);
         peakWeight += w;
-      } else if (std::lround(radiusOf(s, kx, ky) / ring) == index &&
-                 (s.rowsOnly() || (kx > 1 && std::abs(ky) > 1))) {
-        rest += w * s.at(kx, ky);  // the ring away from both axes
-        restWeight += w;
+      } else if (d >= kPeakGap) {
+        side += w * s.at(kx, ky);
+        sideWeight += w;
       }
     });
     LatticePeak entry{k, double(k), std::nullopt};
-    if (peakWeight > 0 && restWeight > 0) entry.ratio = ratio(peak / peakWeight, rest / restWeight);
+    if (peakWeight > 0 && sideWeight > 0) entry.ratio = ratio(peak / peakWeight, side / sideWeight);
     out.push_back(entry);
   }
   return out;

@@ -53,8 +53,9 @@ struct RadialBin {
   double energy = 0;     // the ring's total: power times its number of bins
 };
 
-// Power near the lattice frequency k (cycles per lattice unit) on the axes
-// against the rest of the ring at that radius: 1 means no peak.
+// Mean power within one bin of the axis points (+-k, 0), (0, +-k) of the
+// lattice frequency k (cycles per lattice unit) over that of the same axes
+// 3 to 8 bins to either side: 1 means no line at the lattice frequency.
 struct LatticePeak {
   int harmonic = 1;
   double frequency = 0;
