@@ -11,7 +11,7 @@ namespace noisegen::analyze {
 namespace {
 
 constexpr std::uint64_t kMaxBoxCells = std::uint64_t{1} << 25;
-constexpr int kDefaultSide = 256;
+constexpr int kBoxBits = 24;
 constexpr int kAvalancheBits = 16;
 
 // SplitMix64: a fixed, documented generator, so the avalanche cells are the
@@ -29,14 +29,12 @@ std::uint64_t power(int base, int exponent) {
   return out;
 }
 
-// One period per axis when that box is small enough, else the largest
-// cube of at most 2^24 cells.
+// One period per axis when that box is small enough, else a cube of
+// 2^24 cells or a little fewer (sides a power of two).
 int boxSide(Hash hash, int dim) {
   const int period = info(hash).period;
   if (period > 0 && power(period, dim) <= kMaxBoxCells) return period;
-  int side = kDefaultSide;
-  while (power(side, dim) > kMaxBoxCells / 2) side /= 2;
-  return side;
+  return 1 << (kBoxBits / dim);
 }
 
 // The gradient's signs as a number, x most significant: for every hash but

@@ -32,7 +32,9 @@ struct HashQuality {
   int dim = 3;
   std::uint64_t range = 0;
   int digits = 0;
-  int boxSide = 0;  // distinct values, digit bias and corner use are over [0, boxSide)^dim
+  // Distinct values, digit bias and corner use are over [0, boxSide)^dim:
+  // one period when that is at most 2^25 cells, else 2^(24 / dim) per side.
+  int boxSide = 0;
   std::uint64_t cells = 0;
   std::uint64_t distinct = 0;
   std::vector<double> digitOnes;  // P(digit d is 1), d = 1 (leading) .. digits

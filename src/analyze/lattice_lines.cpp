@@ -42,11 +42,21 @@ void addCreases(Differences& d, int lines, int length, double origin, double sca
       sum += std::abs(double(at(line + 1, k)) - 2.0 * at(line, k) + at(line - 1, k));
     const double mean = sum / length;
     d.all.push_back(mean);
-    if (straddles(origin, scale, line - 1) || straddles(origin, scale, line)) {
+    // A lattice line strictly between the stencil's outer samples.
+    const double first = origin + (line - 1) * scale, last = origin + (line + 1) * scale;
+    if (std::floor(first) + 1 < last) {
       d.latticeSum += mean;
       ++d.latticeCount;
     }
   }
+}
+
+std::optional<double> ratioToMean(const Differences& d) {
+  if (d.latticeCount == 0 || d.all.empty()) return std::nullopt;
+  double sum = 0;
+  for (double v : d.all) sum += v;
+  if (!(sum > 0)) return std::nullopt;
+  return d.latticeSum / d.latticeCount / (sum / double(d.all.size()));
 }
 
 std::optional<double> ratioToMedian(Differences& d) {
@@ -74,8 +84,8 @@ LatticeLines latticeLines(std::span<const Field> fields) {
     addDifferences(columns, f.width, f.height, f.originX, f.scale, inColumn);
     addCreases(creaseColumns, f.width, f.height, f.originX, f.scale, inColumn);
   }
-  return {ratioToMedian(rows), ratioToMedian(columns), ratioToMedian(creaseRows),
-          ratioToMedian(creaseColumns)};
+  return {ratioToMedian(rows), ratioToMedian(columns), ratioToMean(creaseRows),
+          ratioToMean(creaseColumns)};
 }
 
 }  // namespace noisegen::analyze

@@ -22,7 +22,9 @@ struct LatticeLines {
   std::optional<double> columns;
   // Mean over the rows j whose stencil j - 1, j, j + 1 straddles a lattice
   // line of C_j = mean_i |v(i, j + 1) - 2 v(i, j) + v(i, j - 1)|, over the
-  // median of C_j; likewise for columns.
+  // mean of C_j over every row (not the median: a texture split's filtered
+  // noise is linear between texel lines, so most C_j are 0); likewise for
+  // columns.
   std::optional<double> creaseRows;
   std::optional<double> creaseColumns;
 };
