@@ -8,7 +8,9 @@
 # time, reading raw words from stdin (-g 200). TESTS is a list of dieharder
 # test numbers, or "all" for dieharder's whole battery (-a, every ntuple;
 # hours). The default is every test dieharder rates "Good", once each at its
-# default settings. Writes OUT_DIR/hash-battery-dDIM.txt (dieharder's result
+# default settings, except three: 17 (Marsaglia-Tsang GCD ran past 15
+# minutes for one hash on this 2-core machine), 201 (rgb_minimum_distance,
+# past 90 s) and 200 (rgb_bitdist, which needs an ntuple: -a runs it). Writes OUT_DIR/hash-battery-dDIM.txt (dieharder's result
 # lines per hash) and OUT_DIR/hash-battery-dDIM.md (passed / weak / failed
 # per hash), and OUT_DIR/hash-measures.txt (`noisegen analyze --hashes` for
 # dims 1-4). BUILD_DIR defaults to build, OUT_DIR to bench, DIM to 3.
@@ -16,7 +18,7 @@ set -eu
 build=${1:-build}
 out=${2:-bench}
 dim=${3:-3}
-tests=${4:-0 1 2 3 4 8 9 10 11 12 13 15 16 17 100 101 102 200 201 202 203 204 205 206 207 208 209}
+tests=${4:-0 1 2 3 4 8 9 10 11 12 13 15 16 100 101 102 202 203 204 205 206 207 208 209}
 noisegen=$build/cli/noisegen
 command -v dieharder >/dev/null || { echo "hash_battery.sh: dieharder is not installed" >&2; exit 1; }
 raw=$out/hash-battery-d$dim.txt

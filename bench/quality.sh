@@ -32,16 +32,24 @@ analyze d3-sphere-perm-cubic-compute "$images/quality-original.png"
 analyze d3-edge-perm-quintic-compute "$images/quality-improved.png"
 analyze d3-corner-perm-quintic-compute "$images/quality-corner.png"
 analyze d3-corner-mod61-quintic-compute "$images/quality-modified.png"
-for name in \
-  d3-corner-mod289-quintic-compute d3-corner-pcg-quintic-compute \
-  d3-sphere-pcg-quintic-compute d3-edge-pcg-quintic-compute d3-edge-mod289-quintic-compute \
-  d3-corner-mod61-cubic-compute \
-  d1-corner-mod61-quintic-compute d2-corner-mod61-quintic-compute d4-corner-mod61-quintic-compute \
-  d1-edge-perm-quintic-compute d2-edge-perm-quintic-compute d4-edge-perm-quintic-compute \
-  d2-corner-mod61-quintic-texture d3-corner-mod61-quintic-factorized d3-edge-perm-quintic-table \
-  d3-corner-mod61-quintic-compute-fbm-o4-l2-g0.5 d3-corner-pcg-quintic-compute-fbm-o4-l2-g0.5 \
-  d3-corner-mod61-quintic-compute-turbulence-o4-l2-g0.5 \
-  d3-corner-mod61-quintic-compute-ridged-o4-l2-g0.5; do
-  analyze "$name"
+seed="d3-sphere-perm-cubic-compute d3-edge-perm-quintic-compute d3-corner-perm-quintic-compute
+  d3-corner-mod61-quintic-compute"
+hashes="d3-corner-mod289-quintic-compute d3-corner-pcg-quintic-compute
+  d3-sphere-pcg-quintic-compute d3-edge-pcg-quintic-compute d3-edge-mod289-quintic-compute
+  d3-corner-mod61-cubic-compute"
+dims="d1-corner-mod61-quintic-compute d2-corner-mod61-quintic-compute d4-corner-mod61-quintic-compute
+  d1-edge-perm-quintic-compute d2-edge-perm-quintic-compute d4-edge-perm-quintic-compute"
+splits="d2-corner-mod61-quintic-texture d3-corner-mod61-quintic-factorized d3-edge-perm-quintic-table"
+shaped="d3-corner-mod61-quintic-compute-fbm-o4-l2-g0.5 d3-corner-pcg-quintic-compute-fbm-o4-l2-g0.5
+  d3-corner-mod61-quintic-compute-turbulence-o4-l2-g0.5
+  d3-corner-mod61-quintic-compute-ridged-o4-l2-g0.5"
+for name in $hashes $dims $splits $shaped; do analyze "$name"; done
+for group in seed hashes dims splits shaped; do
+  eval "names=\$$group"
+  set --
+  for name in $names; do set -- "$@" "$out/$name.json"; done
+  echo "### $group"
+  echo
+  python3 "$(dirname "$0")/quality_table.py" "$@"
+  echo
 done
-python3 "$(dirname "$0")/quality_table.py" "$out"/*.json

@@ -5,7 +5,7 @@
 
 One row per file, in the order given: the spectrum (peak and median
 frequency, energy above the cutoff, anisotropy, lattice peaks), the values
-(variance, range, near the extremes), the lattice-line artifact, and
+(variance, range, near the extremes), the lattice-line artifacts, and
 repetition (periods, correlation between seeds). Standard library only.
 """
 
@@ -32,14 +32,15 @@ def period(p):
 def main():
     rows = [json.load(open(path)) for path in sys.argv[1:]]
     print("| variant | peak f | median f | above f = 1 | anisotropy | lattice peaks f = 1, 2, 3 |"
-          " lattice rows / columns |")
-    print("|---|---|---|---|---|---|---|")
+          " lattice rows / columns | creases rows / columns |")
+    print("|---|---|---|---|---|---|---|---|")
     for r in rows:
         s, lines = r["spectrum"], r["lattice_lines"]
         peaks = ", ".join(shown(p["ratio"]) for p in s["lattice_peaks"]) or "-"
         print(f"| {r['variant']} | {shown(s['peak_frequency'])} | {shown(s['median_frequency'])} |"
               f" {shown(s['fraction_above_cutoff'])} | {shown(s['anisotropy'])} | {peaks} |"
-              f" {shown(lines['rows'])} / {shown(lines['columns'])} |")
+              f" {shown(lines['rows'])} / {shown(lines['columns'])} |"
+              f" {shown(lines['crease_rows'])} / {shown(lines['crease_columns'])} |")
     print()
     print("| variant | mean | variance | min | max | near extremes | abs(v) > 1 | period x | period y |"
           " seed correlation |")
