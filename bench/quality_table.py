@@ -31,14 +31,16 @@ def period(p):
 
 def main():
     rows = [json.load(open(path)) for path in sys.argv[1:]]
-    print("| variant | peak f | median f | above f = 1 | anisotropy | lattice peaks f = 1, 2, 3 |"
-          " lattice rows / columns | creases rows / columns |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| variant | peak f | median f | best octave | above f = 1 | anisotropy |"
+          " lattice peaks f = 1, 2, 3 | lattice rows / columns | creases rows / columns |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         s, lines = r["spectrum"], r["lattice_lines"]
         peaks = ", ".join(shown(p["ratio"]) for p in s["lattice_peaks"]) or "-"
+        octave = "-" if s["octave_low"] is None else \
+            f"{shown(s['octave_fraction'])} from {shown(s['octave_low'])}"
         print(f"| {r['variant']} | {shown(s['peak_frequency'])} | {shown(s['median_frequency'])} |"
-              f" {shown(s['fraction_above_cutoff'])} | {shown(s['anisotropy'])} | {peaks} |"
+              f" {octave} | {shown(s['fraction_above_cutoff'])} | {shown(s['anisotropy'])} | {peaks} |"
               f" {shown(lines['rows'])} / {shown(lines['columns'])} |"
               f" {shown(lines['crease_rows'])} / {shown(lines['crease_columns'])} |")
     print()

@@ -11,7 +11,6 @@ namespace noisegen::analyze {
 namespace {
 
 constexpr std::uint64_t kMaxBoxCells = std::uint64_t{1} << 25;
-constexpr int kBoxBits = 24;
 constexpr int kAvalancheBits = 16;
 
 // SplitMix64: a fixed, documented generator, so the avalanche cells are the
@@ -30,11 +29,11 @@ std::uint64_t power(int base, int exponent) {
 }
 
 // One period per axis when that box is small enough, else a cube of
-// 2^24 cells or a little fewer (sides a power of two).
-int boxSide(Hash hash, int dim) {
+// 2^boxBits cells or a little fewer (sides a power of two).
+int boxSide(Hash hash, int dim, int boxBits) {
   const int period = info(hash).period;
   if (period > 0 && power(period, dim) <= kMaxBoxCells) return period;
-  return 1 << (kBoxBits / dim);
+  return 1 << (boxBits / dim);
 }
 
 // The gradient's signs as a number, x most significant: for every hash but
@@ -126,7 +125,7 @@ HashQuality hashQuality(Hash hash, const HashQualityOptions& options) {
   out.dim = options.dim;
   out.range = info(hash).range;
   out.digits = hashDigits(hash);
-  out.boxSide = boxSide(hash, options.dim);
+  out.boxSide = boxSide(hash, options.dim, options.boxBits);
   out.cells = power(out.boxSide, options.dim);
   out.cornerUse.assign(std::size_t(1) << options.dim, 0);
   out.cornerUseRow.assign(std::size_t(1) << options.dim, 0);

@@ -25,6 +25,9 @@ struct HashQualityOptions {
   int dim = 3;
   std::uint32_t seed = 0;
   int avalancheSamples = 4096;  // random cells, each with every input bit flipped
+  // Hashes without a period of at most 2^25 cells per box are measured over
+  // 2^(boxBits / dim) cells per side.
+  int boxBits = 24;
 };
 
 struct HashQuality {
@@ -33,7 +36,7 @@ struct HashQuality {
   std::uint64_t range = 0;
   int digits = 0;
   // Distinct values, digit bias and corner use are over [0, boxSide)^dim:
-  // one period when that is at most 2^25 cells, else 2^(24 / dim) per side.
+  // one period when that is at most 2^25 cells, else 2^(boxBits / dim) per side.
   int boxSide = 0;
   std::uint64_t cells = 0;
   std::uint64_t distinct = 0;

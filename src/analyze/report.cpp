@@ -29,6 +29,8 @@ ordered_json spectrumJson(const SpectrumSummary& s) {
   return {{"total_power", s.totalPower},
           {"peak_frequency", optional(s.peakFrequency)},
           {"median_frequency", optional(s.medianFrequency)},
+          {"octave_low", optional(s.octaveLow)},
+          {"octave_fraction", optional(s.octaveFraction)},
           {"cutoff", s.cutoff},
           {"fraction_above_cutoff", optional(s.fractionAboveCutoff)},
           {"anisotropy", optional(s.anisotropy)},
@@ -101,6 +103,8 @@ std::string analysisTable(const Analysis& a) {
   out += "peak / median frequency " + shown(s.peakFrequency) + " / " + shown(s.medianFrequency) +
          " cycles per lattice unit\n";
   out += "energy above " + format("%-10g", s.cutoff) + " " + shown(s.fractionAboveCutoff) + "\n";
+  out += "best octave             " + shown(s.octaveFraction) +
+         " of the energy from f = " + shown(s.octaveLow) + "\n";
   out += "anisotropy (axes/diag)  " + shown(s.anisotropy) + "\n";
   std::string peaks;
   for (const LatticePeak& peak : s.latticePeaks) {

@@ -67,6 +67,26 @@ std::vector<RadialBin> radialSpectrum(const PowerSpectrum& s) {
   return out;
 }
 
+// The octave [f_i, 2 f_i) over every ring i as its lower edge, by energy.
+void bestOctave(const std::vector<RadialBin>& radial, SpectrumSummary& out) {
+  double total = 0;
+  for (const RadialBin& bin : radial) total += bin.energy;
+  if (!(total > 0)) return;
+  double best = -1;
+  std::size_t end = 0;
+  double inside = 0;
+  for (std::size_t i = 0; i < radial.size(); ++i) {
+    while (end < radial.size() && radial[end].frequency < 2 * radial[i].frequency)
+      inside += radial[end++].energy;
+    if (inside > best) {
+      best = inside;
+      out.octaveLow = radial[i].frequency;
+    }
+    inside -= radial[i].energy;
+  }
+  out.octaveFraction = best / total;
+}
+
 double peakFrequency(const std::vector<RadialBin>& radial) {
   const std::ptrdiff_t n = std::ssize(radial);
   double best = -1;
@@ -212,6 +232,7 @@ SpectrumSummary summarize(const PowerSpectrum& s, double cutoff) {
   out.radial = radialSpectrum(s);
   if (out.totalPower > 0 && !out.radial.empty()) {
     out.peakFrequency = peakFrequency(out.radial);
+    bestOctave(out.radial, out);
     double below = 0, total = 0;
     for (const RadialBin& bin : out.radial) total += bin.energy;
     for (const RadialBin& bin : out.radial) {

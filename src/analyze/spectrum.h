@@ -70,6 +70,11 @@ struct SpectrumSummary {
   // half of the energy lies.
   std::optional<double> peakFrequency;
   std::optional<double> medianFrequency;
+  // The octave [f, 2f) that holds the largest share of the energy inside
+  // the Nyquist circle, and that share: the slides' "most energy in one
+  // octave", measured.
+  std::optional<double> octaveLow;
+  std::optional<double> octaveFraction;
   double cutoff = 1.0;
   std::optional<double> fractionAboveCutoff;
   // Mean power per bin within 22.5 degrees of the axes over that within

@@ -69,6 +69,10 @@ TEST(AnalyzeSine, PeakAtItsFrequencyAndEnergyOnTheAxis) {
   ASSERT_TRUE(a.spectrum.peakFrequency && a.spectrum.medianFrequency);
   EXPECT_NEAR(*a.spectrum.peakFrequency, f0, ring);
   EXPECT_NEAR(*a.spectrum.medianFrequency, f0, ring);
+  // All of a sine's energy lies in one octave, one that holds f0.
+  EXPECT_GT(*a.spectrum.octaveFraction, 0.999);
+  EXPECT_LE(*a.spectrum.octaveLow, f0);
+  EXPECT_GT(2 * *a.spectrum.octaveLow, f0);
   // Every bit of energy lies below the cutoff 1, almost nothing above.
   EXPECT_LT(*a.spectrum.fractionAboveCutoff, 1e-3);
   // A sine along x is as axis-aligned as a field can be.
@@ -124,6 +128,9 @@ TEST(AnalyzeWhiteNoise, FlatSpectrumIsotropicNoPeriod) {
   // A flat spectrum puts the energy above half the Nyquist frequency in
   // proportion to the area of the square outside that circle: 1 - pi / 16.
   EXPECT_NEAR(*a.spectrum.fractionAboveCutoff, 1.0 - std::numbers::pi / 16, 0.02);
+  // Inside the Nyquist circle energy grows with the ring's length: the best
+  // octave is the top one, [N/2, N), with 3/4 of the disc's area.
+  EXPECT_NEAR(*a.spectrum.octaveFraction, 0.75, 0.02);
   for (const LatticePeak& peak : a.spectrum.latticePeaks) EXPECT_NEAR(*peak.ratio, 1.0, 0.5);
   EXPECT_FALSE(a.periodX.period.has_value());
   EXPECT_LT(a.periodX.correlation, 0.1);

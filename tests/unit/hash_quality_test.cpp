@@ -42,7 +42,7 @@ TEST(HashQuality, SquareMod61UsesTheCornerGradientsUnevenly) {
 }
 
 TEST(HashQuality, PcgAvalanchesAndIsUnbiased) {
-  const HashQuality q = hashQuality(Hash::pcg, {2, 0, 2048});
+  const HashQuality q = hashQuality(Hash::pcg, {2, 0, 2048, 16});
   EXPECT_NEAR(q.avalanche, 0.5, 0.01);
   EXPECT_LT(q.maxDigitBias, 0.01);
   // 2^16 cells into 2^32 values: hardly any collisions.
