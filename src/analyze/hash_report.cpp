@@ -37,11 +37,11 @@ std::string hashQualityJson(std::span<const HashQuality> hashes) {
 
 std::string hashQualityTable(std::span<const HashQuality> hashes) {
   std::string out =
-      "hash     dim  digits  box      distinct    digit bias  avalanche  worst pair  corner use "
+      "hash     dim  digits  box         distinct    digit bias  avalanche  worst pair  corner use "
       "in one row\n";
   for (const HashQuality& h : hashes) {
     char line[256];
-    std::snprintf(line, sizeof line, "%-8s %-4d %-7d %-8s %-11llu %-11.4f %-10.4f %-11.4f %s\n",
+    std::snprintf(line, sizeof line, "%-8s %-4d %-7d %-11s %-11llu %-11.4f %-10.4f %-11.4f %s\n",
                   h.hash.c_str(), h.dim, h.digits,
                   (std::to_string(h.boxSide) + "^" + std::to_string(h.dim)).c_str(),
                   static_cast<unsigned long long>(h.distinct), h.maxDigitBias, h.avalanche,
