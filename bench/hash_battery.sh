@@ -20,7 +20,7 @@ out=${2:-bench}
 dim=${3:-3}
 tests=${4:-0 1 2 3 4 8 9 10 11 12 13 15 16 100 101 102 202 203 204 205 206 207 208 209}
 noisegen=$build/cli/noisegen
-command -v dieharder >/dev/null || { echo "hash_battery.sh: dieharder is not installed" >&2; exit 1; }
+[ -n "$(command -v dieharder)" ] || { echo "hash_battery.sh: dieharder is not installed" >&2; exit 1; }
 raw=$out/hash-battery-d$dim.txt
 summary=$out/hash-battery-d$dim.md
 hashes=$("$noisegen" analyze --hashes --dim 1 | awk 'NR > 1 { print $1 }')
@@ -32,7 +32,7 @@ for d in 1 2 3 4; do
 done
 
 {
-  echo "# dieharder $(dieharder -l 2>/dev/null | sed -n 's/.*dieharder version \([^ ]*\).*/\1/p' | head -1)," \
+  echo "# dieharder $(dieharder -l 2>&1 | sed -n 's/.*dieharder version \([^ ]*\).*/\1/p' | head -1)," \
     "$dim-D lattice streams of noisegen $("$noisegen" --version | cut -d' ' -f2), tests: $tests"
 } >"$raw"
 for hash in $hashes; do

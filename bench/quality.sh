@@ -21,9 +21,9 @@ mkdir -p "$out"
 analyze() {  # NAME [PNG]
   set -- "$1" "${2:-}"
   if [ -n "$2" ]; then
-    "$noisegen" analyze --spec "$1" --json "$out/$1.json" --png "$2" >/dev/null
+    "$noisegen" analyze --spec "$1" --json "$out/$1.json" --png "$2" >"$scratch/table.txt"
   else
-    "$noisegen" analyze --spec "$1" --json "$out/$1.json" >/dev/null
+    "$noisegen" analyze --spec "$1" --json "$out/$1.json" >"$scratch/table.txt"
   fi
   echo "analyzed $1" >&2
 }

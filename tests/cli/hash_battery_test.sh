@@ -8,7 +8,7 @@
 set -euo pipefail
 noisegen=$1
 fail() { echo "hash battery test: FAIL: $*" >&2; exit 1; }
-command -v dieharder >/dev/null || fail "dieharder is not installed (scripts/lib.sh installs it)"
+[ -n "$(command -v dieharder)" ] || fail "dieharder is not installed (scripts/lib.sh installs it)"
 
 verdicts() {  # HASH -> one verdict per test, space separated
   local hash=$1 test line
