@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/analyze_command.h"
 #include "cli/bake_command.h"
 #include "cli/bench_command.h"
 #include "cli/compare_command.h"
@@ -22,9 +23,9 @@ using noisegen::cli::Action;
 
 // Every command, in help order.
 constexpr void (*kCommands[])(CLI::App&, Action&) = {
-    noisegen::cli::registerRender,  noisegen::cli::registerList, noisegen::cli::registerEval,
-    noisegen::cli::registerCompare, noisegen::cli::registerEmit, noisegen::cli::registerBench,
-    noisegen::cli::registerBake,
+    noisegen::cli::registerRender,  noisegen::cli::registerList,    noisegen::cli::registerEval,
+    noisegen::cli::registerCompare, noisegen::cli::registerEmit,    noisegen::cli::registerBench,
+    noisegen::cli::registerBake,    noisegen::cli::registerAnalyze,
 };
 
 std::string commandNames(const CLI::App& app) {

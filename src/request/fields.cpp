@@ -11,9 +11,9 @@ namespace {
 using enum Command;
 using enum FieldKind;
 
-const std::vector<Command> kVariantCommands{render, eval, emit, bake};
-const std::vector<Command> kShapingCommands{render, eval, emit};
-const std::vector<Command> kDeviceCommands{render, eval, bake, bench, compare};
+const std::vector<Command> kVariantCommands{render, eval, emit, bake, analyze};
+const std::vector<Command> kShapingCommands{render, eval, emit, analyze};
+const std::vector<Command> kDeviceCommands{render, eval, bake, bench, compare, analyze};
 
 std::string rangeText(const NumberRange& range) { return range.text(); }
 
@@ -82,7 +82,7 @@ std::vector<FieldInfo> lookupFields() {
        "Splits texture and factorized: texels per lattice unit of the lookup texture, " +
            std::to_string(kMinTexelsPerUnit) + " to " + std::to_string(kMaxTexelsPerUnit),
        std::to_string(kDefaultTexelsPerUnit),
-       {render, eval, bake},
+       {render, eval, bake, analyze},
        false},
       {"texture-format",
        0,
@@ -91,7 +91,7 @@ std::vector<FieldInfo> lookupFields() {
        "F",
        "Lookup texture format: float32 (R32F/RG32F/RGBA32F) or float16 (R16F/RG16F/RGBA16F)",
        "float32",
-       {render, eval, bake},
+       {render, eval, bake, analyze},
        false},
       {"table-layout",
        0,
@@ -101,7 +101,7 @@ std::vector<FieldInfo> lookupFields() {
        "Split table: gems (GPU Gems 2 ch. 26: 2D permutation texture + combined "
        "permutation-gradient table) or plain (permutation + gradient tables)",
        "gems",
-       {render, eval, bake, emit},
+       {render, eval, bake, emit, analyze},
        true},
       {"lookup",
        0,
@@ -469,6 +469,137 @@ std::vector<FieldInfo> compareFields() {
   };
 }
 
+std::vector<FieldInfo> analyzeFields() {
+  const std::string side =
+      std::to_string(kMinAnalyzeSide) + " to " + std::to_string(kMaxAnalyzeSide);
+  return {
+      {"size",
+       0,
+       "Sample",
+       text,
+       "WxH",
+       "Each slice, each side " + side,
+       "2048x2048",
+       {analyze},
+       false},
+      {"slices",
+       0,
+       "Sample",
+       text,
+       "N",
+       "Slices averaged, 1 to " + std::to_string(kMaxAnalyzeSlices) +
+           " (slice k at origin + k (37, 53, 7, 3)); slices x width x height at most " +
+           std::to_string(kMaxAnalyzeSamples),
+       "4",
+       {analyze},
+       false},
+      {"scale",
+       0,
+       "Sample",
+       text,
+       "S",
+       "Lattice units per pixel, greater than 0 and at most 1",
+       "0.0625",
+       {analyze},
+       false},
+      {"origin",
+       0,
+       "Sample",
+       text,
+       "x,y[,z[,w]]",
+       "Slice 0's pixel (0,0); each component within +-1e6",
+       "0,0,0.5,0.5",
+       {analyze},
+       false},
+      {"cutoff",
+       0,
+       "Measures",
+       text,
+       "F",
+       "Report the energy above F cycles per lattice unit; greater than 0 and at most the "
+       "Nyquist frequency 0.5 / {scale}",
+       "1",
+       {analyze},
+       false},
+      {"bins",
+       0,
+       "Measures",
+       text,
+       "N",
+       "Histogram bins over [-1.5, 1.5), " + std::to_string(kMinHistogramBins) + " to " +
+           std::to_string(kMaxHistogramBins),
+       "60",
+       {analyze},
+       false},
+      {"max-period",
+       0,
+       "Measures",
+       text,
+       "P",
+       "Longest period searched, " + std::to_string(kMinAnalyzePeriod) + " to " +
+           std::to_string(kMaxAnalyzePeriod) + " lattice units",
+       "1024",
+       {analyze},
+       false},
+      {"json",
+       0,
+       "Output",
+       text,
+       "FILE",
+       "Write every number as JSON to FILE (- : to stdout, instead of the table)",
+       "",
+       {analyze},
+       false},
+      {"png",
+       0,
+       "Output",
+       text,
+       "FILE.png",
+       "Write the one-picture report (slice, log spectrum, radial spectrum, histogram)",
+       "",
+       {analyze},
+       false},
+      {"hashes",
+       0,
+       "Hashes",
+       flag,
+       "",
+       "Measure every hash of the registry instead (distinct values, digit bias, avalanche, "
+       "corner-gradient use) for {dim} and {seed}",
+       "",
+       {analyze},
+       false},
+      {"hash-stream",
+       0,
+       "Hashes",
+       text,
+       "NAME",
+       "Write this hash's output stream over the {dim} lattice to {output} (for dieharder)",
+       "",
+       {analyze},
+       false},
+      {"words",
+       0,
+       "Hashes",
+       text,
+       "N",
+       "32-bit words of {hash-stream}: 1 to " + std::to_string(kMaxHashStreamWords) +
+           " into a file; with -o -, 0 streams until the reader stops",
+       "0",
+       {analyze},
+       false},
+      {"output",
+       'o',
+       "Hashes",
+       text,
+       "FILE",
+       "The file of {hash-stream}, or - for stdout",
+       "",
+       {analyze},
+       false},
+  };
+}
+
 std::vector<FieldInfo> commonFields() {
   return {
       {"device", 0, "Device", text, "D",
@@ -500,7 +631,8 @@ std::vector<FieldInfo> commonFields() {
 std::vector<FieldInfo> buildTable() {
   std::vector<FieldInfo> out;
   for (auto part : {variantFields(), shapingFields(), lookupFields(), renderFields(), emitFields(),
-                    evalFields(), bakeFields(), benchFields(), compareFields(), commonFields()}) {
+                    evalFields(), bakeFields(), benchFields(), compareFields(), analyzeFields(),
+                    commonFields()}) {
     out.insert(out.end(), part.begin(), part.end());
   }
   return out;
@@ -545,9 +677,11 @@ std::string_view commandName(Command command) {
     case bench:
       return "bench";
     case compare:
+      return "compare";
+    case analyze:
       break;
   }
-  return "compare";
+  return "analyze";
 }
 
 void Fields::add(std::string name, std::string text) {

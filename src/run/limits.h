@@ -27,4 +27,16 @@ inline constexpr int kMaxBenchRepeat = 1000;
 inline constexpr int kMinPanel = 16;
 inline constexpr int kMaxPanel = 4096;
 
+// analyze: each slice's side, slices, samples in all, the period search, the
+// histogram, and the words of a hash stream written to a file (1 GiB).
+inline constexpr int kMinAnalyzeSide = 16;
+inline constexpr int kMaxAnalyzeSide = 4096;
+inline constexpr int kMaxAnalyzeSlices = 64;
+inline constexpr std::int64_t kMaxAnalyzeSamples = std::int64_t{1} << 26;
+inline constexpr int kMinAnalyzePeriod = 16;
+inline constexpr int kMaxAnalyzePeriod = 4096;
+inline constexpr int kMinHistogramBins = 4;
+inline constexpr int kMaxHistogramBins = 1000;
+inline constexpr std::int64_t kMaxHashStreamWords = std::int64_t{1} << 28;
+
 }  // namespace noisegen
