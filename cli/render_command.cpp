@@ -1,6 +1,7 @@
 #include "cli/render_command.h"
 
 #include <cstdio>
+#include <string>
 
 #include "cli/progress.h"
 #include "run/render_job.h"
@@ -22,13 +23,16 @@ void printTimings(const RenderReport& report, const Variant& variant) {
 int runRender(const Fields& fields) {
   auto request = renderRequestFromFields(fields);
   if (!request) return reportError(request.error());
-  Progress progress("render", "rows", request->plane.height, double(request->plane.width));
+  Progress progress("render", "rows", request->plane.height * request->plane.depth,
+                    double(request->plane.width));
   auto report = renderToFiles(*request, [&](int rows) { progress.update(rows); });
   progress.clear();
   if (!report) return reportError(report.error());
   for (const std::string& output : request->outputs) {
-    std::printf("noisegen: wrote %s (%dx%d, %s, %s)\n", output.c_str(), report->width,
-                report->height, report->variantName.c_str(), report->deviceName.c_str());
+    const std::string depth = report->depth > 1 ? "x" + std::to_string(report->depth) : "";
+    std::printf("noisegen: wrote %s (%dx%d%s, %s, %s)\n", output.c_str(), report->width,
+                report->height, depth.c_str(), report->variantName.c_str(),
+                report->deviceName.c_str());
   }
   if (fields.given("timings")) printTimings(*report, request->variant);
   return 0;

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "gen/library_form.h"
 #include "gen/shaping_glsl.h"
 #include "gen/split_glsl.h"
 #include "variant/registry.h"
@@ -16,6 +17,21 @@ std::string header(const Variant& variant, const GlslOptions& options) {
 }
 
 bool isLibrary(const GlslOptions& options) { return options.form == ShaderForm::library; }
+
+// The defines an includer may set before the #include: "#define NAME v" ->
+// "#ifndef NAME ... #endif".
+std::string settable(std::string preamble) {
+  for (const char* name :
+       {"NG_TABLES_SET", "NG_TABLES_BINDING", "NG_LOOKUP_SET", "NG_LOOKUP_BINDING"}) {
+    const std::string line = std::string("#define ") + name + " ";
+    const std::size_t at = preamble.find(line);
+    if (at == std::string::npos) continue;
+    const std::size_t end = preamble.find('\n', at);
+    preamble.insert(end + 1, "#endif\n");
+    preamble.insert(at, std::string("#ifndef ") + name + "\n");
+  }
+  return preamble;
+}
 
 }  // namespace
 
@@ -75,32 +91,64 @@ std::string reproduceCommand(const Variant& variant, const GlslOptions& options)
   return command;
 }
 
-Result<GeneratedGlsl> generateGlsl(const Variant& variant, const GlslOptions& options,
+Result<GeneratedGlsl> generateGlsl(const Variant& variant, const GlslOptions& given,
                                    const TemplateSource& source) {
   NG_TRY(validate(variant));
+  GlslOptions options = given;
+  // The library's first resource takes binding 0: the lookup textures follow
+  // the tables, or start at 0 without them.
+  if (isLibrary(options) && options.lookupBinding < 0 && !usesTables(variant)) {
+    options.lookupBinding = options.tablesBinding >= 0 ? options.tablesBinding : 0;
+  }
+  // The tables buffer's own set may differ from the lookup textures' (the
+  // base set) when placed by name.
+  int tablesSet = options.tablesSet;
+  if (auto it = options.sets.find("tables"); isLibrary(options) && it != options.sets.end()) {
+    tablesSet = it->second;
+  }
   GeneratedGlsl out;
   out.name = canonicalName(variant);
   out.templates = templatesFor(variant, options.form);
+  std::string body;
   if (isLibrary(options)) {
     // Included into someone else's shader: no #version, and no #line with
     // file names (that needs an #extension, which must precede all code).
-    // One noisegen library per shader: the internal ng_* names would clash.
-    out.source = header(variant, options);
-    out.source += "#ifndef NOISEGEN_LIBRARY_INCLUDED\n#define NOISEGEN_LIBRARY_INCLUDED\n";
+    std::string preamble = definePreamble(variant, options);
+    const std::string aliased = "#define NG_LOOKUP_SET NG_TABLES_SET\n";
+    if (const std::size_t at = preamble.find(aliased); at != std::string::npos) {
+      preamble.replace(at, aliased.size(),
+                       "#define NG_LOOKUP_SET " + std::to_string(options.tablesSet) + "\n");
+    }
+    const std::string set = "#define NG_TABLES_SET " + std::to_string(options.tablesSet) + "\n";
+    if (const std::size_t at = preamble.find(set); at != std::string::npos) {
+      preamble.replace(at, set.size(), "#define NG_TABLES_SET " + std::to_string(tablesSet) + "\n");
+    }
+    body = settable(preamble);
   } else {
     out.source = "#version 450\n";
     out.source += "#extension GL_GOOGLE_cpp_style_line_directive : require\n";
     out.source += header(variant, options);
+    body = definePreamble(variant, options);
   }
-  out.source += definePreamble(variant, options);
   for (const std::string& name : out.templates) {
     auto text = source.read(name);
     if (!text) return text.error();
-    out.source += isLibrary(options) ? "// ---- " + name + "\n" : "#line 1 \"" + name + "\"\n";
-    out.source += *text;
-    if (!out.source.empty() && out.source.back() != '\n') out.source += '\n';
+    body += isLibrary(options) ? "// ---- " + name + "\n" : "#line 1 \"" + name + "\"\n";
+    body += *text;
+    if (!body.empty() && body.back() != '\n') body += '\n';
   }
-  if (isLibrary(options)) out.source += "#endif\n";
+  if (!isLibrary(options)) {
+    out.source += body;
+    return out;
+  }
+  // Every global name prefixed and every resource placed, in one pass each
+  // (gen/library_form.h), so any number of libraries compose in one shader.
+  const std::string guard = libraryGuard(variant, options.prefix);
+  out.source = prefixNames(header(variant, options) + bindingComment(variant, options) +
+                               "#ifndef " + guard + "\n#define " + guard + "\n",
+                           options.prefix);
+  out.source += prefixNames(placeResources(body, options), options.prefix);
+  out.source += "#endif\n";
   return out;
 }
 

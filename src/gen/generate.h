@@ -4,6 +4,7 @@
 // errors name the template file and line.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,10 @@ struct GlslOptions {
   // tablesSet; -1 picks the tables binding + 1 (lookupBinding()).
   int lookupBinding = -1;
   TableLayout tableLayout = TableLayout::gems;
+  // Library form (`emit --set/--binding NAME=N`): the set and binding of one
+  // resource by name ("tables", "factor", "perm2d", ...: gen/library_form.h).
+  std::map<std::string, int> sets;
+  std::map<std::string, int> bindings;
 };
 
 struct GeneratedGlsl {

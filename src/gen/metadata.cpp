@@ -2,6 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
+
+#include "gen/library_form.h"
 #include "gen/split_glsl.h"
 #include "variant/registry.h"
 
@@ -104,8 +107,32 @@ std::string bindingMetadata(const Variant& variant, const GlslOptions& options, 
         "); pixel (i, j) samples "
         "originCell + originFrac + (i + firstColumn) * stepX + (j + firstRow) * stepY";
   }
-  if (usesTables(variant)) bindings.push_back(tablesBinding(options));
   const auto lookups = lookupTextureNames(variant, options.tableLayout);
+  if (options.form == ShaderForm::library) {
+    // Each resource where gen/library_form.h places it, with its macros.
+    for (const LibraryResource& r : libraryResources(variant, options)) {
+      const bool tables = r.name == "tables";
+      Json entry = binding(r.set, r.binding, tables ? "uniform_buffer" : "combined_image_sampler",
+                           tables ? "NgTables" : "sampler2D",
+                           tables ? std::string("noise tables, std140, 5120 bytes")
+                                  : "lookup texture '" + r.name + "' of split " +
+                                        std::string(info(variant.split).name) +
+                                        ": noisegen bake --spec " + canonicalName(variant) +
+                                        " writes it");
+      std::string macro = options.prefix;
+      for (char& c : macro) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      std::string upperName = resourceName(r.glslName);
+      for (char& c : upperName) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      entry["name"] = r.name;
+      entry["set_macro"] = macro + upperName + "_SET";
+      entry["binding_macro"] = macro + upperName + "_BINDING";
+      bindings.push_back(entry);
+    }
+    if (!lookups.empty()) out["lookup_textures"] = lookups;
+    out["descriptor_bindings"] = bindings;
+    return out.dump(2) + "\n";
+  }
+  if (usesTables(variant)) bindings.push_back(tablesBinding(options));
   for (std::size_t i = 0; i < lookups.size(); ++i) {
     bindings.push_back(binding(
         options.tablesSet, lookupBinding(options) + int(i), "combined_image_sampler", "sampler2D",

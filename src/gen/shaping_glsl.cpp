@@ -51,13 +51,16 @@ std::string shapingPreamble(const Variant& variant, const GlslOptions& options) 
     define("NG_GAIN", glslFloat(s.gain));
     define("NG_FRACTAL_NORM", glslFloat(norm));
     define("NG_CELL_MODULUS", ivec4Literal(modulus));
-    define("NG_OCTAVE_SHIFT", glslFloat(ref::kOctaveShift));
+    const auto& shift = ref::kOctaveShift;
+    define("NG_OCTAVE_SHIFT", "vec4(" + glslFloat(shift[0]) + ", " + glslFloat(shift[1]) + ", " +
+                                  glslFloat(shift[2]) + ", " + glslFloat(shift[3]) + ")");
   }
   define("NG_PATTERN", s.pattern != Pattern::none ? "1" : "0");
   if (s.pattern != Pattern::none) {
     define("NG_PATTERN_" + macroName(patternName(s.pattern)), "1");
     define("NG_PATTERN_FREQUENCY", glslFloat(s.frequency));
     define("NG_PATTERN_STRENGTH", glslFloat(s.strength));
+    if (s.pattern == Pattern::wood) define("NG_PATTERN_AXIS", std::to_string(s.patternAxis));
   }
   if (options.form == ShaderForm::library) {
     const std::string dim = std::to_string(variant.dim);

@@ -1,6 +1,7 @@
 target_sources(noisegen_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/template_source.cpp
   ${CMAKE_CURRENT_LIST_DIR}/generate.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/library_form.cpp
   ${CMAKE_CURRENT_LIST_DIR}/forms.cpp
   ${CMAKE_CURRENT_LIST_DIR}/assembly.cpp
   ${CMAKE_CURRENT_LIST_DIR}/metadata.cpp

@@ -23,9 +23,10 @@ Status BandWriter::writeRows(int y, int rows, const float* pixels) {
     return fail(failure("band at row " + std::to_string(y) + " is out of order; expected row " +
                         std::to_string(nextRow_)));
   }
-  if (rows <= 0 || rows > desc_.height - y) {
+  if (rows <= 0 || rows > desc_.totalRows() - y) {
     return fail(failure("band of " + std::to_string(rows) + " rows at row " + std::to_string(y) +
-                        " does not fit an image of " + std::to_string(desc_.height) + " rows"));
+                        " does not fit an image of " + std::to_string(desc_.totalRows()) +
+                        " rows"));
   }
   if (pixels == nullptr) return fail(failure("band has no pixels"));
   auto encoded = encodeRows(y, rows, pixels);
@@ -36,9 +37,9 @@ Status BandWriter::writeRows(int y, int rows, const float* pixels) {
 
 Status BandWriter::finish() {
   if (closed_) return failure("the writer is already finished or has failed");
-  if (nextRow_ != desc_.height) {
-    return fail(failure("only " + std::to_string(nextRow_) + " of " + std::to_string(desc_.height) +
-                        " rows were written"));
+  if (nextRow_ != desc_.totalRows()) {
+    return fail(failure("only " + std::to_string(nextRow_) + " of " +
+                        std::to_string(desc_.totalRows()) + " rows were written"));
   }
   auto completed = complete();
   if (!completed) return fail(completed.error());

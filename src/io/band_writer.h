@@ -19,7 +19,8 @@ class BandWriter : public ImageWriter {
  protected:
   BandWriter(std::filesystem::path path, ImageDesc desc);
 
-  // Called with a validated band: rows [y, y + rows) of the image.
+  // Called with a validated band: rows [y, y + rows) of the image's
+  // totalRows().
   virtual Status encodeRows(int y, int rows, const float* pixels) = 0;
   // Called once every row is encoded: completes and commits the file.
   virtual Status complete() = 0;
@@ -48,5 +49,7 @@ Result<std::unique_ptr<ImageWriter>> openPngWriter(const std::filesystem::path& 
                                                    const ImageDesc& desc);
 Result<std::unique_ptr<ImageWriter>> openNpyWriter(const std::filesystem::path& path,
                                                    const ImageDesc& desc);
+Result<std::unique_ptr<ImageWriter>> openKtx2Writer(const std::filesystem::path& path,
+                                                    const ImageDesc& desc);
 
 }  // namespace noisegen::io

@@ -9,7 +9,10 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfIO.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfThreading.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
@@ -17,6 +20,7 @@
 #include <exception>
 #include <memory>
 #include <string>
+#include <thread>
 #include <utility>
 
 #include "io/atomic_file.h"
@@ -25,6 +29,41 @@
 
 namespace noisegen::io {
 namespace {
+
+Imf::Compression exrCompression(ExrCompression compression) {
+  switch (compression) {
+    case ExrCompression::none:
+      break;
+    case ExrCompression::rle:
+      return Imf::RLE_COMPRESSION;
+    case ExrCompression::zips:
+      return Imf::ZIPS_COMPRESSION;
+    case ExrCompression::zip:
+      return Imf::ZIP_COMPRESSION;
+    case ExrCompression::piz:
+      return Imf::PIZ_COMPRESSION;
+    case ExrCompression::pxr24:
+      return Imf::PXR24_COMPRESSION;
+    case ExrCompression::b44:
+      return Imf::B44_COMPRESSION;
+    case ExrCompression::dwaa:
+      return Imf::DWAA_COMPRESSION;
+    case ExrCompression::dwab:
+      return Imf::DWAB_COMPRESSION;
+  }
+  return Imf::NO_COMPRESSION;
+}
+
+// Compressed files are compressed by OpenEXR's worker threads, one line
+// buffer each (writePixels() gets a whole band), so ZIP costs a fraction of
+// its single-threaded time; uncompressed files need no threads.
+void useExrThreads() {
+  static const bool started = [] {
+    Imf::setGlobalThreadCount(static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+    return true;
+  }();
+  (void)started;
+}
 
 // Declared in creation order; destruction runs output, stream, file.
 struct ExrState {
@@ -83,10 +122,18 @@ Result<std::unique_ptr<ImageWriter>> openExrWriter(const std::filesystem::path& 
   try {
     // Header(width, height) holds only fixed attributes (windows, aspect,
     // line order): no dates or host names, so equal input gives equal bytes.
-    Imf::Header header(desc.width, desc.height);
-    header.compression() = Imf::NO_COMPRESSION;
+    // A volume is one tall image (slice z at rows z * height ...).
+    Imf::Header header(desc.width, desc.totalRows());
+    header.compression() = exrCompression(desc.encoding.compression);
+    if (desc.encoding.compression != ExrCompression::none) useExrThreads();
+    // The frame buffer stays float; OpenEXR rounds to half (to nearest) as
+    // it writes HALF channels.
+    const Imf::PixelType type = desc.encoding.half ? Imf::HALF : Imf::FLOAT;
     for (const std::string& name : desc.channels) {
-      header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+      header.channels().insert(name, Imf::Channel(type));
+    }
+    for (const auto& [key, value] : desc.attributes) {
+      header.insert(key, Imf::StringAttribute(value));
     }
     state->output = std::make_unique<Imf::OutputFile>(state->stream, header);
   } catch (const std::exception& e) {

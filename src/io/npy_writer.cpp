@@ -1,5 +1,7 @@
 // NPY format version 1.0 (numpy.lib.format): magic, a Python dict literal
 // padded so the data starts 64-byte aligned, then raw little-endian float32.
+// A volume's slices arrive in order, so (depth, height, width) is the same
+// bytes as its rows one after the other.
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -17,6 +19,7 @@ namespace {
 
 std::string npyHeader(const ImageDesc& desc) {
   std::string shape = std::to_string(desc.height) + ", " + std::to_string(desc.width);
+  if (desc.depth > 1) shape = std::to_string(desc.depth) + ", " + shape;
   if (desc.channels.size() > 1) shape += ", " + std::to_string(desc.channels.size());
   std::string dict = "{'descr': '<f4', 'fortran_order': False, 'shape': (" + shape + "), }";
 

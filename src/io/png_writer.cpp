@@ -10,11 +10,13 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "io/atomic_file.h"
 #include "io/band_writer.h"
+#include "io/codes.h"
 
 namespace noisegen::io {
 namespace {
@@ -61,14 +63,29 @@ class PngHandle {
   png_infop info_;
 };
 
-bool guardedWriteHeader(png_structp png, png_infop info, std::FILE* file, png_uint_32 width,
-                        png_uint_32 height, int colorType) {
+struct PngHeader {
+  png_uint_32 width;
+  png_uint_32 height;
+  int bitDepth;
+  int colorType;
+  bool srgb;
+  png_text* text;  // tEXt chunks, `textCount` of them
+  int textCount;
+};
+
+bool guardedWriteHeader(png_structp png, png_infop info, std::FILE* file,
+                        const PngHeader& header) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_write_fn(png, file, onPngWrite, onPngFlush);
   // The default limits (1,000,000 pixels a side) guard readers, not writers.
   png_set_user_limits(png, PNG_UINT_31_MAX, PNG_UINT_31_MAX);
-  png_set_IHDR(png, info, width, height, 8, colorType, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, header.width, header.height, header.bitDepth, header.colorType,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  // A colour is sRGB-encoded: the sRGB chunk (with the gAMA and cHRM that
+  // the PNG specification recommends beside it) says so. Data (noise values,
+  // normals) has none, so readers take the codes as they are.
+  if (header.srgb) png_set_sRGB_gAMA_and_cHRM(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+  if (header.textCount > 0) png_set_text(png, info, header.text, header.textCount);
   // No tIME chunk is ever set, so equal input gives equal bytes.
   png_write_info(png, info);
   return true;
@@ -84,14 +101,6 @@ bool guardedWriteEnd(png_structp png) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_write_end(png, nullptr);
   return true;
-}
-
-// round((v + 1) * 127.5), clamped to [0, 255]; NaN is 0.
-png_byte toByte(float v) {
-  const double scaled = (static_cast<double>(v) + 1.0) * 127.5;
-  if (!(scaled > 0.0)) return 0;  // also NaN
-  if (scaled >= 255.0) return 255;
-  return static_cast<png_byte>(scaled + 0.5);
 }
 
 int colorTypeFor(std::size_t channels) {
@@ -112,6 +121,7 @@ struct PngState {
   PngErrorSink sink;
   PngHandle handle;
   std::vector<png_byte> row;
+  int bits = 8;
 };
 
 class PngWriter final : public BandWriter {
@@ -123,9 +133,21 @@ class PngWriter final : public BandWriter {
  private:
   Status encodeRows(int, int rows, const float* pixels) override {
     std::vector<png_byte>& row = state_->row;
+    const int bits = state_->bits;
+    const std::size_t samples = row.size() / static_cast<std::size_t>(bits / 8);
+    const Encoding& encoding = desc().encoding;
     for (int r = 0; r < rows; ++r) {
-      const float* source = pixels + static_cast<std::size_t>(r) * row.size();
-      for (std::size_t i = 0; i < row.size(); ++i) row[i] = toByte(source[i]);
+      const float* source = pixels + static_cast<std::size_t>(r) * samples;
+      for (std::size_t i = 0; i < samples; ++i) {
+        const std::uint32_t code = integerCode(source[i], encoding, bits);
+        if (bits == 16) {
+          // PNG stores 16-bit samples most significant byte first.
+          row[2 * i] = static_cast<png_byte>(code >> 8);
+          row[2 * i + 1] = static_cast<png_byte>(code & 0xff);
+        } else {
+          row[i] = static_cast<png_byte>(code);
+        }
+      }
       if (!guardedWriteRow(state_->handle.png(), row.data())) return failure(state_->sink.message);
     }
     return okStatus();
@@ -153,12 +175,35 @@ Result<std::unique_ptr<ImageWriter>> openPngWriter(const std::filesystem::path& 
   };
   if (!state->handle.ok()) return fail("libpng could not allocate its structures");
   const std::size_t channels = desc.channels.size();
+  state->bits = desc.encoding.bitDepth == 16 ? 16 : 8;
+  // libpng copies the text in png_set_text(); these only need to outlive it.
+  std::vector<std::string> keys, values;
+  std::vector<png_text> text;
+  for (const auto& [key, value] : desc.attributes) {
+    keys.push_back(key.substr(0, 79));  // PNG keywords are 1 to 79 bytes
+    values.push_back(value);
+  }
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    png_text entry{};
+    entry.compression = PNG_TEXT_COMPRESSION_NONE;
+    entry.key = keys[i].data();
+    entry.text = values[i].data();
+    entry.text_length = values[i].size();
+    text.push_back(entry);
+  }
+  const PngHeader header{static_cast<png_uint_32>(desc.width),
+                         static_cast<png_uint_32>(desc.totalRows()),
+                         state->bits,
+                         colorTypeFor(channels),
+                         desc.encoding.srgb,
+                         text.data(),
+                         static_cast<int>(text.size())};
   if (!guardedWriteHeader(state->handle.png(), state->handle.info(), state->file.stream(),
-                          static_cast<png_uint_32>(desc.width),
-                          static_cast<png_uint_32>(desc.height), colorTypeFor(channels))) {
+                          header)) {
     return fail(state->sink.message);
   }
-  state->row.resize(static_cast<std::size_t>(desc.width) * channels);
+  state->row.resize(static_cast<std::size_t>(desc.width) * channels *
+                    static_cast<std::size_t>(state->bits / 8));
   return std::unique_ptr<ImageWriter>(std::make_unique<PngWriter>(path, desc, std::move(state)));
 }
 

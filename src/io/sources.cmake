@@ -6,5 +6,7 @@ target_sources(noisegen_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/exr_writer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/png_writer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/npy_writer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ktx2_writer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/atlas_writer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/points.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bitmap_font.cpp)

@@ -134,10 +134,17 @@ LatticePoint octavePoint(const Variant& variant, const LatticePoint& point, int 
     }
   }
   if (octave > 0) {
-    const double x = out.frac.x + octave * kOctaveShift;
-    const double whole = std::floor(x);
-    out.frac.x = x - whole;
-    out.cell.x = wrappingAdd(out.cell.x, static_cast<int>(whole));
+    // k * shift = whole + part: the whole cells go to the cell, only the
+    // part (< 1) to the fraction, so the fraction keeps its precision.
+    for (int axis = 0; axis < variant.dim; ++axis) {
+      const double shift = octave * kOctaveShift[static_cast<std::size_t>(axis)];
+      const double shiftWhole = std::floor(shift);
+      const double x = out.frac[axis] + (shift - shiftWhole);
+      const double whole = std::floor(x);
+      out.frac[axis] = x - whole;
+      out.cell[axis] =
+          wrappingAdd(out.cell[axis], static_cast<int>(whole) + static_cast<int>(shiftWhole));
+    }
   }
   return out;
 }
@@ -177,8 +184,11 @@ glm::dvec3 pattern(const Variant& variant, const LatticePoint& point) {
   glm::dvec4 p{0.0};
   for (int axis = 0; axis < variant.dim; ++axis) p[axis] = point.cell[axis] + point.frac[axis];
   if (s.pattern == Pattern::wood) {
-    // Rings around the z axis, moved by the noise.
-    const double radius = std::sqrt(p.x * p.x + p.y * p.y);
+    // Rings around the pattern axis, moved by the noise: r is the distance
+    // from that axis (the two other coordinates).
+    const int a = s.patternAxis == 0 ? 1 : 0;
+    const int b = s.patternAxis == 2 ? 1 : 2;
+    const double radius = std::sqrt(p[a] * p[a] + p[b] * p[b]);
     const double ring = s.frequency * radius + s.strength * v;
     const double t = ring - std::floor(ring);
     const double w = t * t;

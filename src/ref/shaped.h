@@ -28,7 +28,7 @@ ValueGradient latticeNoise(const Variant& variant, const LatticePoint& point);
 // The fade's derivative: 6t - 6t^2 (cubic) or 30t^2 (t - 1)^2 (quintic).
 double fadeDerivative(Fade fade, double t);
 
-// Where octave k samples: the lattice point of L^k p + k * kOctaveShift * e_x,
+// Where octave k samples: the lattice point of L^k p + k * kOctaveShift,
 // computed so that a shift of the cell by the period changes nothing but the
 // (reduced) cell (docs/shaping.md "Octaves").
 LatticePoint octavePoint(const Variant& variant, const LatticePoint& point, int octave);
@@ -48,9 +48,14 @@ struct Sample {
 };
 Sample sample(const Variant& variant, const LatticePoint& point);
 
-// The x shift between successive octaves, in lattice units: 2531/4096, near
-// the golden ratio's fraction 0.618..., so octaves never line up; dyadic, so
-// k * shift is exact in float and the GPU adds the same number.
-inline constexpr double kOctaveShift = 2531.0 / 4096.0;
+// The shift between successive octaves, in lattice units, on every axis:
+// near 0.618 (the golden ratio's fraction), 0.7549 and 0.5698 (the plastic
+// number's 1/rho and 1/rho^2, Roberts' R2 sequence) and 0.382, so no two
+// octaves share lattice rows, columns or layers (a shift along x alone left
+// every octave's rows at integer y: fBm showed lines there, docs/shaping.md
+// "Octaves"); dyadic (n/4096), so k * shift is exact in float and the GPU
+// adds the same numbers.
+inline constexpr std::array<double, 4> kOctaveShift{2531.0 / 4096.0, 3092.0 / 4096.0,
+                                                    2334.0 / 4096.0, 1564.0 / 4096.0};
 
 }  // namespace noisegen::ref

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gen/forms.h"
+#include "gen/library_form.h"
 #include "io/output_paths.h"
 #include "request/lookup_request.h"
 #include "request/numbers.h"
@@ -35,6 +36,83 @@ Result<EmitFormat> formatOf(const Fields& fields, const std::string& output) {
                     field("format"));
 }
 
+// --set and --binding (library form): "N" for the first resource (set: all
+// of them), or NAME=N[,NAME=N...] for each by name (gen/library_form.h).
+Status readPlacement(const Fields& fields, std::string_view name, const Variant& variant,
+                     GlslOptions& glsl) {
+  if (!fields.given(name)) return okStatus();
+  const std::string text = fields.text(name);
+  const bool set = name == "set";
+  const int limit = set ? 31 : kMaxBinding;
+  if (glsl.form != ShaderForm::library) {
+    return usageError(field(name) + ": places the library form's resources; for " + field("as") +
+                      " shader use " + field("tables-set") + ", " + field("tables-binding") +
+                      " and " + field("lookup-binding"));
+  }
+  const std::string legacy = set ? "tables-set" : fields.given("tables-binding") ? "tables-binding"
+                                                                                  : "lookup-binding";
+  if (fields.given(legacy)) {
+    return usageError(field(name) + "/" + field(legacy) + ": both place the same resources; give one");
+  }
+  const std::vector<LibraryResource> resources = libraryResources(variant, glsl);
+  std::string names;
+  for (const LibraryResource& r : resources) names += (names.empty() ? "" : ", ") + r.name;
+  if (resources.empty()) {
+    return usageError(field(name) + ": " + canonicalName(variant) +
+                      " reads no buffers or textures, so there is nothing to place");
+  }
+  if (text.find('=') == std::string::npos) {
+    auto value = parseInteger(text, name, 0, limit);
+    if (!value) return value.error();
+    if (set) {
+      glsl.tablesSet = static_cast<int>(*value);
+    } else if (usesTables(variant)) {
+      glsl.tablesBinding = static_cast<int>(*value);
+    } else {
+      glsl.lookupBinding = static_cast<int>(*value);
+    }
+    return okStatus();
+  }
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? comma : comma - start);
+    const std::size_t equals = item.find('=');
+    const std::string resource = item.substr(0, equals);
+    bool known = false;
+    for (const LibraryResource& r : resources) known = known || r.name == resource;
+    if (equals == std::string::npos || !known) {
+      return usageError(field(name) + " " + quoteToken(item) + ": expected NAME=N with NAME one of " +
+                        "the library's resources (" + names + ")");
+    }
+    auto value = parseInteger(item.substr(equals + 1), name, 0, limit);
+    if (!value) return value.error();
+    (set ? glsl.sets : glsl.bindings)[resource] = static_cast<int>(*value);
+    if (!set && resource == "tables") glsl.tablesBinding = static_cast<int>(*value);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return okStatus();
+}
+
+Status readPlacements(const Fields& fields, const Variant& variant, GlslOptions& glsl) {
+  NG_TRY(readPlacement(fields, "set", variant, glsl));
+  NG_TRY(readPlacement(fields, "binding", variant, glsl));
+  // Two resources in one place would alias.
+  const std::vector<LibraryResource> resources = libraryResources(variant, glsl);
+  for (std::size_t i = 0; i < resources.size(); ++i) {
+    for (std::size_t j = i + 1; j < resources.size(); ++j) {
+      if (resources[i].set == resources[j].set && resources[i].binding == resources[j].binding) {
+        return usageError(field("binding") + ": " + resources[i].name + " and " +
+                          resources[j].name + " would both be at set " +
+                          std::to_string(resources[i].set) + ", binding " +
+                          std::to_string(resources[i].binding));
+      }
+    }
+  }
+  return okStatus();
+}
+
 Status readGlslOptions(const Fields& fields, const Variant& variant, GlslOptions& glsl) {
   auto form = findNamed(emittedForms(), fields.text("as"), "as", "form");
   if (!form) return form.error();
@@ -57,7 +135,7 @@ Status readGlslOptions(const Fields& fields, const Variant& variant, GlslOptions
   auto split = splitOptionsFromFields(fields, variant);
   if (!split) return split.error();
   glsl.tableLayout = split->tableLayout;
-  return okStatus();
+  return readPlacements(fields, variant, glsl);
 }
 
 // A manifest value as field text: strings as they are, numbers in JSON's

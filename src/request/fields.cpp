@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "io/image_writer.h"
 #include "run/limits.h"
 #include "variant/registry.h"
 
@@ -62,9 +63,13 @@ std::vector<FieldInfo> shapingFields() {
        "How far the noise moves rings (default 0.5) or veins (default 0.75), " +
            rangeText(kPatternStrengthRange),
        "", kShapingCommands, true},
+      {"pattern-axis", 0, "Shaping", text, "AXIS",
+       "Wood: the axis the rings go around, x, y or z (z: end grain in the xy plane; x or y: "
+       "side grain, planks)",
+       "z", kShapingCommands, true},
       {"period", 0, "Shaping", text, "P",
        "Tile: the lattice repeats every P cells (P, or Px,Py,...), 1 to the hash's period "
-       "(65536 for a hash without one)",
+       "(65536 for a hash without one); a render must span whole periods (see {tile})",
        "", kShapingCommands, true},
       {"derivatives", 0, "Shaping", flag, "",
        "Also output the analytic gradient (extra EXR/NPY channels, eval columns)", "",
@@ -123,7 +128,8 @@ std::vector<FieldInfo> renderFields() {
        "Plane",
        text,
        "WxH",
-       "Image size, each side 1 to " + std::to_string(kMaxRenderSide),
+       "Image size, each side 1 to " + std::to_string(kMaxRenderSide) +
+           "; WxHxD renders a volume of D slices (3D and 4D variants)",
        "512x512",
        {render},
        false},
@@ -144,6 +150,16 @@ std::vector<FieldInfo> renderFields() {
        "S",
        "Lattice units per pixel (> 0)",
        "0.015625",
+       {render},
+       false},
+      {"tile",
+       0,
+       "Plane",
+       flag,
+       "",
+       "Choose the scale so that the image is exactly one {period} on every axis it spans "
+       "(the output tiles seamlessly)",
+       "",
        {render},
        false},
       {"region",
@@ -171,9 +187,86 @@ std::vector<FieldInfo> renderFields() {
        list,
        "FILE",
        "Output file: .exr (float32, channel Y; R,G,B for a pattern; Y,dYdx,... with "
-       "{derivatives}), .png (8-bit preview, [-1,1] -> [0,255]) or .npy (float32, every "
-       "channel); repeatable",
+       "{derivatives}), .png (8-bit preview, [-1,1] -> [0,255]), .npy (float32, every "
+       "channel) or .ktx2 (a 2D or 3D texture); repeatable",
        "",
+       {render},
+       false},
+  };
+}
+
+std::vector<FieldInfo> encodingFields() {
+  std::string compressions;
+  for (const auto& row : io::exrCompressions())
+    compressions += (compressions.empty() ? "" : ", ") + std::string(row.name);
+  return {
+      {"exr-compression",
+       0,
+       "Encoding",
+       text,
+       "NAME",
+       "EXR outputs: " + compressions + " (pxr24, b44, dwaa and dwab are lossy)",
+       "none",
+       {render},
+       false},
+      {"half",
+       0,
+       "Encoding",
+       flag,
+       "",
+       "EXR outputs: half-float channels; KTX2 outputs: R16_SFLOAT",
+       "",
+       {render},
+       false},
+      {"bit-depth",
+       0,
+       "Encoding",
+       text,
+       "N",
+       "PNG outputs: 8 or 16 bits per sample (default 8); KTX2 outputs: 8 or 16-bit UNORM "
+       "(default float32)",
+       "",
+       {render},
+       false},
+      {"range",
+       0,
+       "Encoding",
+       text,
+       "auto|MIN,MAX",
+       "Integer outputs (PNG, KTX2 with {bit-depth}): the values mapped to 0 and the largest "
+       "code; auto takes the rendered minimum and maximum; recorded in the file (default -1,1; "
+       "0,1 for turbulence and ridged)",
+       "",
+       {render},
+       false},
+      {"atlas",
+       0,
+       "Encoding",
+       text,
+       "CxR",
+       "Volume as EXR or PNG: an atlas of C columns and R rows of slices, slice k at column "
+       "k % C, row k / C (default 1xD, one tall image)",
+       "",
+       {render},
+       false},
+      {"normal-map",
+       0,
+       "Encoding",
+       text,
+       "STRENGTH",
+       "Write a tangent-space normal map of the height STRENGTH * value (lattice units) from "
+       "the analytic derivatives, RGB = normal * 0.5 + 0.5, greater than 0 and at most 1000",
+       "",
+       {render},
+       false},
+      {"normal-convention",
+       0,
+       "Encoding",
+       text,
+       "NAME",
+       "Normal map: opengl (+Y, green up the image: Blender, Godot, Unity) or directx (-Y: "
+       "Unreal); recorded in the file",
+       "opengl",
        {render},
        false},
   };
@@ -263,6 +356,26 @@ std::vector<FieldInfo> emitFields() {
        "N",
        "Texture-based splits: binding of the first lookup texture, 0 to 1023 (default: the "
        "tables binding + 1)",
+       "",
+       {emit},
+       true},
+      {"set",
+       0,
+       "Emit",
+       text,
+       "N|NAME=N,...",
+       "Library form: the descriptor set of every resource (N), or of each by name (tables, "
+       "or a lookup texture: noise, factor, perm2d, permgrad, grad, perm), 0 to 31",
+       "",
+       {emit},
+       true},
+      {"binding",
+       0,
+       "Emit",
+       text,
+       "N|NAME=N,...",
+       "Library form: the first resource's binding (the others follow), or each one's by name, "
+       "0 to 1023 (default: from 0 in the order the header comment lists)",
        "",
        {emit},
        true},
@@ -630,7 +743,8 @@ std::vector<FieldInfo> commonFields() {
 
 std::vector<FieldInfo> buildTable() {
   std::vector<FieldInfo> out;
-  for (auto part : {variantFields(), shapingFields(), lookupFields(), renderFields(), emitFields(),
+  for (auto part : {variantFields(), shapingFields(), lookupFields(), renderFields(),
+                    encodingFields(), emitFields(),
                     evalFields(), bakeFields(), benchFields(), compareFields(), analyzeFields(),
                     commonFields()}) {
     out.insert(out.end(), part.begin(), part.end());

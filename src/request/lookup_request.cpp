@@ -10,7 +10,12 @@ namespace {
 // Why `name` does nothing for `split`, or "" when the split reads it.
 std::string unread(const SplitInfo& split, std::string_view name) {
   const std::string prefix = field(name) + ": split '" + std::string(split.name) + "' ";
-  if (!split.readsTextures) return prefix + "reads no lookup textures";
+  if (!split.readsTextures) {
+    // The lookup textures' format is not the output's: say which field is.
+    const bool half = name == "texture-format" && findField(Command::render, "half") != nullptr;
+    return prefix + "reads no lookup textures" +
+           (half ? " (half-float output channels: " + field("half") + ")" : "");
+  }
   if (name == "texels-per-unit" && !split.readsTexelDensity) {
     return prefix + "indexes its tables per entry; they are not sampled per lattice unit";
   }

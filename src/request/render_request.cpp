@@ -1,14 +1,18 @@
 #include "request/render_request.h"
 
+#include <cmath>
 #include <filesystem>
 
 #include <glm/common.hpp>
+#include <glm/vec3.hpp>
 
 #include "io/image_writer.h"
 #include "io/output_paths.h"
 #include "request/lookup_request.h"
 #include "request/numbers.h"
+#include "request/output_request.h"
 #include "request/variant_request.h"
+#include "run/tiling.h"
 
 namespace noisegen {
 namespace {
@@ -40,21 +44,58 @@ Status checkOutputs(const std::vector<std::string>& outputs) {
   return io::checkDistinctOutputs(named);
 }
 
+// "WxH" or "WxHxD".
+Result<glm::ivec3> parseVolumeSize(const std::string& text) {
+  const std::size_t second = text.find('x', text.find('x') + 1);
+  if (second == std::string::npos) {
+    auto size = parseSize(text, "size", kMaxRenderSide);
+    if (!size) return size.error();
+    return glm::ivec3(size->x, size->y, 1);
+  }
+  auto size = parseSize(text.substr(0, second), "size", kMaxRenderSide);
+  auto depth = parseInteger(text.substr(second + 1), "size", 1, kMaxRenderSide);
+  if (!size || !depth) {
+    return usageError(field("size") + " " + quoteToken(text) +
+                      ": expected WxH or WxHxD, each side 1 to " + std::to_string(kMaxRenderSide));
+  }
+  return glm::ivec3(size->x, size->y, static_cast<int>(*depth));
+}
+
 }  // namespace
 
-Result<Plane> planeFromFields(const Fields& fields, int dim) {
+Result<Plane> planeFromFields(const Fields& fields, const Variant& variant) {
+  const int dim = variant.dim;
   PlaneRequest request;
-  auto size = parseSize(fields.text("size"), "size", kMaxRenderSide);
+  auto size = parseVolumeSize(fields.text("size"));
   if (!size) return size.error();
   request.width = size->x;
   request.height = size->y;
+  request.depth = size->z;
+  if (request.depth > 1 && dim < 3) {
+    return usageError(field("size") + " " + fields.text("size") + ": a volume needs a 3D or 4D "
+                      "variant (the slices step along z), and this one is " +
+                      std::to_string(dim) + "D");
+  }
   auto origin = parseVector(fields.text("origin"), "origin");
   if (!origin) return origin.error();
   NG_TRY(checkOrigin(fields, *origin, dim));
   request.origin = *origin;
-  auto scale = parseNumber(fields.text("scale"), "scale");
-  if (!scale) return scale.error();
-  request.scale = *scale;
+  if (fields.given("tile")) {
+    if (fields.given("scale")) {
+      return usageError(field("scale") + ": " + field("tile") +
+                        " chooses the scale (one period over the image)");
+    }
+    auto scale = tileScale(variant, request.width, request.height, request.depth);
+    if (!scale) return scale.error();
+    request.scale = *scale;
+  } else {
+    auto scale = parseNumber(fields.text("scale"), "scale");
+    if (!scale) return scale.error();
+    request.scale = *scale;
+  }
+  if (request.scale > 0.0 && std::isfinite(request.scale)) {
+    NG_TRY(checkTiles(variant, request.width, request.height, request.depth, request.scale));
+  }
   if (fields.given("region")) {
     auto region = parseVector(fields.text("region"), "region");
     if (!region || *region != glm::floor(*region)) {
@@ -76,11 +117,14 @@ Result<RenderRequest> renderRequestFromFields(const Fields& fields) {
   if (!chosen) return chosen.error();
   request.variant = chosen->variant;
   request.split = chosen->split;
-  auto plane = planeFromFields(fields, request.variant.dim);
+  auto plane = planeFromFields(fields, request.variant);
   if (!plane) return plane.error();
   request.plane = *plane;
   request.outputs = fields.all("output");
   NG_TRY(checkOutputs(request.outputs));
+  auto output = outputOptionsFromFields(fields, request.variant, request.plane, request.outputs);
+  if (!output) return output.error();
+  request.output = *output;
   request.lookup = fields.text("lookup");
   std::error_code error;
   if (!request.lookup.empty() && !std::filesystem::is_regular_file(request.lookup, error)) {

@@ -9,6 +9,7 @@
 #include "compile/compile.h"
 #include "request/fields.h"
 #include "run/lookup_textures.h"
+#include "run/output_options.h"
 #include "run/plane.h"
 #include "util/result.h"
 #include "variant/variant.h"
@@ -19,16 +20,18 @@ struct RenderRequest {
   Variant variant;
   SplitOptions split;
   Plane plane;
-  std::vector<std::string> outputs;  // .exr, .png or .npy; at least one
+  std::vector<std::string> outputs;  // .exr, .png, .npy or .ktx2; at least one
+  OutputOptions output;              // encodings, normal map, atlas
   std::string device;                // "" for the default device
   std::string lookup;                // a `noisegen bake` file to read, or ""
   CompileOptions compile;
 };
 
-// The plane fields (size, origin, scale, region, max-pixels) of a render.
-// Components of --origin past the variant's dimension would do nothing, so
-// giving a nonzero one is refused.
-Result<Plane> planeFromFields(const Fields& fields, int dim);
+// The plane fields (size, origin, scale, tile, region, max-pixels) of a
+// render. Components of --origin past the variant's dimension would do
+// nothing, so giving a nonzero one is refused; a size WxHxD is a volume
+// (dims 3 and 4); with a period the image must tile (run/tiling.h).
+Result<Plane> planeFromFields(const Fields& fields, const Variant& variant);
 
 Result<RenderRequest> renderRequestFromFields(const Fields& fields);
 

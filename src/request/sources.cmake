@@ -6,6 +6,7 @@ target_sources(noisegen_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/variant_request.cpp
   ${CMAKE_CURRENT_LIST_DIR}/lookup_request.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render_request.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/output_request.cpp
   ${CMAKE_CURRENT_LIST_DIR}/eval_request.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bake_request.cpp
   ${CMAKE_CURRENT_LIST_DIR}/compare_request.cpp

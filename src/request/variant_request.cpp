@@ -10,7 +10,7 @@
 namespace noisegen {
 namespace {
 
-constexpr std::array<std::string_view, 16> kVariantFields{"preset",
+constexpr std::array<std::string_view, 17> kVariantFields{"preset",
                                                           "dim",
                                                           "gradient",
                                                           "hash",
@@ -24,6 +24,7 @@ constexpr std::array<std::string_view, 16> kVariantFields{"preset",
                                                           "pattern",
                                                           "pattern-frequency",
                                                           "pattern-strength",
+                                                          "pattern-axis",
                                                           "period",
                                                           "derivatives"};
 
@@ -127,6 +128,19 @@ Status applyShaping(const Fields& fields, Variant& variant) {
     if (fields.given(name) && s.pattern == Pattern::none) {
       return usageError(field(name) + ": needs " + field("pattern") + " wood or marble");
     }
+  }
+  if (fields.given("pattern-axis")) {
+    const std::string axis = fields.text("pattern-axis");
+    const std::size_t at = std::string_view("xyz").find(axis);
+    if (axis.size() != 1 || at == std::string_view::npos) {
+      return usageError(field("pattern-axis") + " " + quoteToken(axis) +
+                        ": must be x, y or z");
+    }
+    if (s.pattern != Pattern::wood) {
+      return usageError(field("pattern-axis") + ": needs " + field("pattern") +
+                        " wood (the axis its rings go around)");
+    }
+    s.patternAxis = static_cast<int>(at);
   }
   if (fields.given("period")) {
     auto period = parsePeriod(fields.text("period"), variant);

@@ -17,11 +17,20 @@ Result<Plane> makePlane(const PlaneRequest& request) {
     return usageError(field("scale") + ": must be a finite number greater than 0");
   }
   if (request.maxPixels < 1) return usageError(field("max-pixels") + ": must be at least 1");
+  if (request.depth < 1 || request.depth > kMaxRenderSide) {
+    return usageError(field("size") + ": a volume's depth must be 1 to " +
+                      std::to_string(kMaxRenderSide));
+  }
+  if (request.depth > 1 && request.region) {
+    return usageError(field("region") + ": renders a rectangle of one plane, and " +
+                      field("size") + " asks for a volume");
+  }
   Plane plane;
   plane.width = request.width;
   plane.height = request.height;
   plane.origin = request.origin;
   plane.scale = request.scale;
+  plane.depth = request.depth;
   if (request.region) {
     const glm::ivec4 r = *request.region;
     if (r.x < 0 || r.y < 0 || r.z < 1 || r.w < 1 || std::int64_t{r.x} + r.z > request.width ||
@@ -35,13 +44,15 @@ Result<Plane> makePlane(const PlaneRequest& request) {
     plane.width = r.z;
     plane.height = r.w;
   }
-  const std::int64_t pixels = std::int64_t{plane.width} * plane.height;
+  const std::int64_t pixels = std::int64_t{plane.width} * plane.height * plane.depth;
   if (pixels > request.maxPixels) {
-    return usageError(field("size") + " " + size + ": " + std::to_string(pixels) +
-                      " pixels exceeds the limit " + field("max-pixels") + " " +
-                      std::to_string(request.maxPixels));
+    return usageError(field("size") + " " + size +
+                      (plane.depth > 1 ? "x" + std::to_string(plane.depth) : std::string()) + ": " +
+                      std::to_string(pixels) + " pixels exceeds the limit " + field("max-pixels") +
+                      " " + std::to_string(request.maxPixels));
   }
-  const double extent = request.scale * double(std::max(request.width, request.height));
+  const double extent =
+      request.scale * double(std::max({request.width, request.height, request.depth}));
   for (int axis = 0; axis < 4; ++axis) {
     if (std::abs(request.origin[axis]) + extent > kMaxCoordinate) {
       return usageError(field("origin") + "/" + field("scale") +
@@ -65,6 +76,12 @@ PlaneParams planeParams(const Plane& plane, int dim) {
   params.firstColumn = static_cast<std::uint32_t>(plane.regionX);
   params.firstRow = static_cast<std::uint32_t>(plane.regionY);
   return params;
+}
+
+PlaneParams sliceParams(const Plane& plane, int dim, int slice) {
+  Plane moved = plane;
+  moved.origin.z = plane.origin.z + double(slice) * plane.scale;
+  return planeParams(moved, dim);
 }
 
 ref::LatticePoint samplePoint(const PlaneParams& params, int i, int j) {

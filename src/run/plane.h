@@ -31,6 +31,9 @@ struct Plane {
   // same arithmetic, so separately rendered tiles assemble bit for bit.
   int regionX = 0;
   int regionY = 0;
+  // A volume (3D and 4D variants): `depth` slices, slice k at
+  // origin + k * scale * e_z (sliceParams()).
+  int depth = 1;
 };
 
 // What a user asks for: a `width` x `height` image whose pixel (0, 0) lies
@@ -43,6 +46,7 @@ struct PlaneRequest {
   double scale = 1.0 / 64.0;
   std::optional<glm::ivec4> region;
   std::int64_t maxPixels = kDefaultMaxPixels;
+  int depth = 1;  // slices of a volume
 };
 
 // The plane of a request, checked before anything is allocated: each side 1
@@ -65,6 +69,11 @@ struct PlaneParams {
 
 // Components at index >= dim are zeroed: they do not exist for the variant.
 PlaneParams planeParams(const Plane& plane, int dim);
+
+// Slice k of a volume: the plane at origin + k * scale * e_z, the z
+// position computed in double before the origin is split, so every slice
+// keeps the hash exact and slice k + n equals slice k moved by n * scale.
+PlaneParams sliceParams(const Plane& plane, int dim, int slice);
 
 // The lattice point of pixel (i, j), computed as the shader computes it
 // (i and j relative to firstColumn and firstRow).

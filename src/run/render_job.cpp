@@ -1,12 +1,14 @@
 #include "run/render_job.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <vector>
 
 #include "io/image_writer.h"
 #include "run/bake.h"
-#include "run/preview.h"
+#include "run/output_files.h"
 #include "vk/context.h"
 
 namespace noisegen {
@@ -27,32 +29,46 @@ Result<std::unique_ptr<LookupTextures>> readLookups(const vk::Context& context,
   return std::move(*uploaded);
 }
 
-// One writer per output, each holding a temporary file until finish(). PNG
-// gets the preview of shaped samples (run/preview.h); EXR and NPY every
-// channel.
-struct Outputs {
-  std::vector<std::unique_ptr<io::ImageWriter>> writers;
-  std::vector<bool> previews;
-};
-
-Result<Outputs> openOutputs(const RenderRequest& request) {
-  Outputs out;
-  const Variant& variant = request.variant;
-  for (const std::string& output : request.outputs) {
-    const bool preview =
-        isShaped(variant.shaping) && io::formatFromPath(output) == io::ImageFormat::png;
-    std::vector<std::string> channels = channelNames(variant.shaping, variant.dim);
-    if (preview) {
-      channels = previewChannels(variant) == 3 ? std::vector<std::string>{"R", "G", "B"}
-                                               : std::vector<std::string>{"Y"};
-    }
-    auto writer =
-        io::openImageWriter(output, {request.plane.width, request.plane.height, channels});
-    if (!writer) return writer.error();
-    out.writers.push_back(std::move(*writer));
-    out.previews.push_back(preview);
+// Every plane of the request: one, or a volume's slices, each handed to
+// `sink` with rows numbered through the whole volume (slice k's row y is row
+// k * height + y), the order every writer takes.
+Status renderAll(Renderer& renderer, const RenderRequest& request, const BandSink& sink) {
+  const Plane& plane = request.plane;
+  if (plane.depth <= 1) return renderer.render(plane, sink);
+  for (int slice = 0; slice < plane.depth; ++slice) {
+    const PlaneParams params = sliceParams(plane, request.variant.dim, slice);
+    NG_TRY(renderer.render(params, plane.height,
+                           [&](int y, int rows, std::span<const float> values) -> Status {
+                             return sink(slice * plane.height + y, rows, values);
+                           }));
   }
-  return out;
+  return okStatus();
+}
+
+// --range auto: a first pass over the whole render finds the minimum and
+// maximum of what each auto-ranged output stores (the pipeline is compiled
+// once; the GPU work is done twice, memory stays one band).
+Status findRanges(Renderer& renderer, const RenderRequest& request,
+                  std::vector<OutputFile>& files) {
+  std::vector<std::pair<double, double>> ranges(files.size(), {1e300, -1e300});
+  bool any = false;
+  for (const OutputFile& file : files) any = any || file.rangeAuto;
+  if (!any) return okStatus();
+  NG_TRY(renderAll(renderer, request, [&](int, int, std::span<const float> values) -> Status {
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      if (!files[i].rangeAuto) continue;
+      for (float v : outputSamples(request, files[i].kind, values)) {
+        if (!std::isfinite(v)) continue;
+        ranges[i].first = std::min(ranges[i].first, double(v));
+        ranges[i].second = std::max(ranges[i].second, double(v));
+      }
+    }
+    return okStatus();
+  }));
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (files[i].rangeAuto) setRange(files[i], ranges[i].first, ranges[i].second);
+  }
+  return okStatus();
 }
 
 }  // namespace
@@ -71,28 +87,40 @@ Result<RenderReport> renderToFiles(const RenderRequest& request, const RowProgre
   auto renderer =
       Renderer::create(**context, request.variant, request.compile, split, std::move(lookups));
   if (!renderer) return renderer.error();
+  std::vector<OutputFile> files = describeOutputs(request);
+  NG_TRY(findRanges(*renderer, request, files));
   // Any failure before finish() destroys the writers, which removes their
   // temporaries.
-  auto outputs = openOutputs(request);
-  if (!outputs) return outputs.error();
-  NG_TRY(renderer->render(request.plane,
-                          [&](int y, int rows, std::span<const float> values) -> Status {
-                            std::vector<float> preview;
-                            for (std::size_t i = 0; i < outputs->writers.size(); ++i) {
-                              if (outputs->previews[i] && preview.empty())
-                                preview = previewPixels(request.variant, values);
-                              NG_TRY(outputs->writers[i]->writeRows(
-                                  y, rows, outputs->previews[i] ? preview.data() : values.data()));
-                            }
-                            if (progress) progress(y + rows);
-                            return okStatus();
-                          }));
-  for (auto& writer : outputs->writers) NG_TRY(writer->finish());
+  std::vector<std::unique_ptr<io::ImageWriter>> writers;
+  for (const OutputFile& file : files) {
+    auto writer = openOutput(file);
+    if (!writer) return writer.error();
+    writers.push_back(std::move(*writer));
+  }
+  NG_TRY(renderAll(*renderer, request,
+                   [&](int y, int rows, std::span<const float> values) -> Status {
+                     // Outputs of the same kind share one conversion.
+                     std::vector<float> converted[3];
+                     for (std::size_t i = 0; i < writers.size(); ++i) {
+                       const OutputKind kind = files[i].kind;
+                       const float* data = values.data();
+                       if (kind != OutputKind::raw) {
+                         auto& samples = converted[static_cast<int>(kind)];
+                         if (samples.empty()) samples = outputSamples(request, kind, values);
+                         data = samples.data();
+                       }
+                       NG_TRY(writers[i]->writeRows(y, rows, data));
+                     }
+                     if (progress) progress(y + rows);
+                     return okStatus();
+                   }));
+  for (auto& writer : writers) NG_TRY(writer->finish());
   RenderReport report;
   report.deviceName = (*context)->info().name;
   report.variantName = canonicalName(request.variant);
   report.width = request.plane.width;
   report.height = request.plane.height;
+  report.depth = request.plane.depth;
   report.timings = renderer->timings();
   report.wallMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   return report;

@@ -16,11 +16,12 @@ struct RenderReport {
   std::string variantName;
   int width = 0;
   int height = 0;
+  int depth = 1;  // slices of a volume
   RenderTimings timings;
   double wallMs = 0;  // from the call to the last output renamed into place
 };
 
-// Called after each band with the rows written so far.
+// Called after each band with the rows written so far (of height * depth).
 using RowProgress = std::function<void(int rowsDone)>;
 
 Result<RenderReport> renderToFiles(const RenderRequest& request, const RowProgress& progress = {});

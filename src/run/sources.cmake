@@ -11,6 +11,8 @@ target_sources(noisegen_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/preview.cpp
   ${CMAKE_CURRENT_LIST_DIR}/shaping_figure.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render_job.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/output_files.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/tiling.cpp
   ${CMAKE_CURRENT_LIST_DIR}/eval_job.cpp
   ${CMAKE_CURRENT_LIST_DIR}/compare_job.cpp
   ${CMAKE_CURRENT_LIST_DIR}/emit_job.cpp)

@@ -150,6 +150,30 @@ Status validateShaping(const Variant& variant) {
       return usageError(field("derivatives") + ": not available with " + field("pattern") +
                         " (a pattern is a colour)");
     }
+    if (s.patternAxis < 0 || s.patternAxis > 2) {
+      return usageError(field("pattern-axis") + ": must be x, y or z");
+    }
+    if (s.pattern != Pattern::wood && s.patternAxis != 2) {
+      return usageError(field("pattern-axis") + ": needs " + field("pattern") + " wood");
+    }
+    if (hasPeriod(s) && s.pattern == Pattern::wood) {
+      return usageError(field("period") + ": wood's rings around the " +
+                        std::string(1, "xyz"[s.patternAxis]) +
+                        " axis grow with the distance from it and never repeat, so wood "
+                        "cannot tile");
+    }
+    if (hasPeriod(s) && s.pattern == Pattern::marble) {
+      const double veins = s.frequency * s.period[0];
+      if (veins != std::floor(veins)) {
+        return usageError(field("period") + " " + std::to_string(s.period[0]) +
+                          ": marble's veins repeat every 1 / " + field("pattern-frequency") +
+                          " along x, and " + messageNumber(s.frequency) + " x " +
+                          std::to_string(s.period[0]) + " = " + messageNumber(veins) +
+                          " is not a whole number, so it would not tile");
+      }
+    }
+  } else if (s.patternAxis != 2) {
+    return usageError(field("pattern-axis") + ": needs " + field("pattern") + " wood");
   } else if (s.frequency != 0.0 || s.strength != 0.0) {
     return usageError(field("pattern-frequency") + "/" + field("pattern-strength") + ": need " +
                       field("pattern") + " wood or marble");
@@ -188,6 +212,7 @@ std::string shapingSuffix(const Shaping& s, int dim) {
   if (s.pattern != Pattern::none) {
     out += "-" + std::string(patternName(s.pattern)) + "-f" + formatNumber(s.frequency) + "-a" +
            formatNumber(s.strength);
+    if (s.patternAxis != 2) out += std::string("-axis") + "xyz"[s.patternAxis];
   }
   if (hasPeriod(s)) out += "-p" + periodText(s, dim);
   if (s.derivatives) out += "-deriv";
@@ -256,6 +281,11 @@ Status parseShapingSuffix(std::span<const std::string_view> tokens, int dim, Sha
     ++i;
     NG_TRY(numberAfter('f', s.frequency));
     NG_TRY(numberAfter('a', s.strength));
+    // The ring axis, when it is not z (the default, never spelled).
+    if (i < tokens.size() && (tokens[i] == "axisx" || tokens[i] == "axisy")) {
+      s.patternAxis = tokens[i] == "axisx" ? 0 : 1;
+      ++i;
+    }
   }
   if (i < tokens.size() && tokens[i].size() >= 2 && tokens[i][0] == 'p') {
     const std::string_view text = tokens[i].substr(1);
@@ -290,7 +320,7 @@ Status parseShapingSuffix(std::span<const std::string_view> tokens, int dim, Sha
     return suffixError(tokens[i],
                        "unknown or out of order (expected, in order: s<seed>, "
                        "fbm|turbulence|ridged-o<octaves>-l<lacunarity>-g<gain>, "
-                       "wood|marble-f<frequency>-a<strength>, p<period>, deriv)");
+                       "wood|marble-f<frequency>-a<strength>[-axisx|-axisy], p<period>, deriv)");
   }
   out = s;
   return okStatus();

@@ -71,6 +71,9 @@ struct Shaping {
   // moves them. Defaults per pattern: PatternInfo.
   double frequency = 0.0;
   double strength = 0.0;
+  // Wood: the axis its rings go around (0 x, 1 y, 2 z). z gives end grain in
+  // the xy plane; x or y side grain (planks).
+  int patternAxis = 2;
   // Lattice period per axis; 0 everywhere means no --period. Components at
   // index >= dim are 0.
   std::array<int, 4> period{0, 0, 0, 0};

@@ -1,5 +1,6 @@
 // Fractal sums of octaves (docs/shaping.md "Fractals"). Octave k samples the
-// lattice noise at L^k p + k * NG_OCTAVE_SHIFT * e_x with weight gain^k:
+// lattice noise at L^k p + k * NG_OCTAVE_SHIFT (a shift on every axis, so no
+// two octaves share lattice rows) with weight gain^k:
 //   fbm         sum g^k n_k / sum g^k                   in [-N, N]
 //   turbulence  sum g^k |n_k| / sum g^k                 in [0, N]
 //   ridged      sum g^k (1 - min(|n_k|, 1))^2 / sum g^k in [0, 1]
@@ -74,10 +75,14 @@ NgValueGradient ng_fractal(ivec4 cell0, vec4 f0) {
       ck = ivec4(whole);
       fk = x - whole;
 #endif
-      float shifted = fk.x + float(k) * NG_OCTAVE_SHIFT;
-      float wholeX = floor(shifted);
-      fk.x = shifted - wholeX;
-      ck.x += int(wholeX);
+      // k * shift = whole + part: whole cells to the cell, the part (< 1) to
+      // the fraction, which so keeps its precision. Both are exact in float.
+      vec4 shift = float(k) * NG_OCTAVE_SHIFT;
+      vec4 shiftWhole = floor(shift);
+      vec4 shifted = ng_in_dimensions(fk + (shift - shiftWhole));
+      vec4 whole = floor(shifted);
+      fk = shifted - whole;
+      ck += ng_in_dimensions(ivec4(whole) + ivec4(shiftWhole));
     }
     NgValueGradient n = ng_lattice_vg(ck, fk);
     float value = n.v;

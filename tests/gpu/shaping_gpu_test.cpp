@@ -349,48 +349,6 @@ TEST(GpuUsing, TiledRendersHaveNoSeam) {
   }
 }
 
-// fBm in n dimensions equals fBm in n + 1 at a zero last coordinate on the
-// GPU, for random seeds of every hash with the slice property. The CPU
-// reference holds it bit for bit (shaping_test); on lavapipe the 1D/2D and
-// 3D/4D pairs are bit for bit too, while 2D against 3D differs by float
-// roundings (measured: value and gradient within 7e-7), since the two
-// shaders' multiply-adds are fused differently by the compiler.
-TEST(GpuUsing, FractalSlicesKeepTheSlicePropertyUnderSeeds) {
-  std::mt19937 seeds(5);
-  for (const HashInfo& hash : hashes()) {
-    for (int n = 1; n + 1 <= hash.sliceMaxDim; ++n) {
-      Variant lower = withDerivatives(shaped(n, hash.value, Fractal::fbm, 4));
-      lower.seed = static_cast<std::uint32_t>(seeds());
-      Variant higher = lower;
-      higher.dim = n + 1;
-      const auto points = randomPoints(5000, n, 1e3, 41);
-      auto a = Evaluator::create(vulkan(), lower);
-      auto b = Evaluator::create(vulkan(), higher);
-      ASSERT_TRUE(a.ok() && b.ok());
-      auto va = a->evaluate(points);
-      auto vb = b->evaluate(points);
-      ASSERT_TRUE(va.ok() && vb.ok());
-      int mismatches = 0;
-      double worst = 0;
-      for (std::size_t i = 0; i < points.size(); ++i) {
-        // The value and the n gradient components both variants have.
-        for (std::size_t c = 0; c <= std::size_t(n); ++c) {
-          const float x = (*va)[i * std::size_t(n + 1) + c], y = (*vb)[i * std::size_t(n + 2) + c];
-          if (x != y) ++mismatches;
-          worst = std::max(worst, double(std::abs(x - y)));
-        }
-      }
-      if (n != 2) {
-        EXPECT_EQ(mismatches, 0) << canonicalName(lower) << " vs " << canonicalName(higher);
-      }
-      EXPECT_LE(worst, 2e-6) << canonicalName(lower) << " vs " << canonicalName(higher);
-      std::printf("[ gpu slice] %-58s vs d%d: %d of %zu values differ, by at most %.2g\n",
-                  canonicalName(lower).c_str(), n + 1, mismatches,
-                  points.size() * std::size_t(n + 1), worst);
-    }
-  }
-}
-
 // A render's channels are the reference's samples at the render's points.
 TEST(GpuUsing, RenderChannelsMatchTheReference) {
   for (const Variant& variant :

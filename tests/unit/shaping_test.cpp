@@ -180,7 +180,7 @@ TEST(ShapedFractal, OneOctaveIsTheNoiseAndItsShapes) {
   }
 }
 
-// Octave k samples L^k p + k * shift * e_x: the integer recursion agrees with
+// Octave k samples L^k p + k * shift: the integer recursion agrees with
 // the direct formula (mod the cell modulus) for integer lacunarity.
 TEST(ShapedFractal, OctavePointIsTheScaledPoint) {
   Sampler sampler(3);
@@ -194,7 +194,7 @@ TEST(ShapedFractal, OctavePointIsTheScaledPoint) {
       for (int k = 0; k < 8; ++k, scale *= lacunarity) {
         const LatticePoint octave = octavePoint(variant, point, k);
         for (int axis = 0; axis < 3; ++axis) {
-          const double expected = scale * p[axis] + (axis == 0 ? k * kOctaveShift : 0.0);
+          const double expected = scale * p[axis] + k * kOctaveShift[std::size_t(axis)];
           const double got = octave.cell[axis] + octave.frac[axis];
           ASSERT_NEAR(got, expected, 1e-9 * std::max(1.0, std::abs(expected)))
               << "L " << lacunarity << " octave " << k << " axis " << axis;
@@ -461,8 +461,9 @@ TEST(Seeds, DifferentSeedsAreUncorrelated) {
   }
 }
 
-// The slice property under random seeds, for every hash that has it, and for
-// fractal sums (their octave shift is along x only, so it keeps the slice).
+// The slice property under random seeds, for every hash that has it. Fractal
+// sums do not keep it: their octaves are shifted on every axis, the last one
+// included (docs/shaping.md "Octaves").
 TEST(Seeds, EverySeedKeepsTheSliceProperty) {
   std::mt19937 seeds(99);
   Sampler sampler(8);
@@ -471,7 +472,6 @@ TEST(Seeds, EverySeedKeepsTheSliceProperty) {
       for (int trial = 0; trial < 20; ++trial) {
         Variant lower = makeVariant(n, Gradient::corner, hashInfo.value, Fade::quintic);
         lower.seed = static_cast<std::uint32_t>(seeds());
-        if (trial % 2 == 1) lower = withFractal(lower, Fractal::fbm, 4);
         Variant higher = lower;
         higher.dim = n + 1;
         for (int i = 0; i < 200; ++i) {
