@@ -19,10 +19,7 @@ int runEval(const Fields& fields) {
   for (std::size_t i = 0; i < result->values.size(); ++i) {
     std::printf(i % channels + 1 == channels ? "%.9g\n" : "%.9g ", result->values[i]);
   }
-  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
-    return reportError(runtimeError("cannot write to standard output"));
-  }
-  return 0;
+  return 0;  // main() reports a failed write to stdout
 }
 
 }  // namespace

@@ -1,7 +1,12 @@
 // noisegen: a thin executable over noisegen::core. Each subcommand lives in
 // its own file; this file parses and maps CLI11's errors to one-line messages
 // with exit status 2.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -16,6 +21,7 @@
 #include "cli/field_options.h"
 #include "cli/list_command.h"
 #include "cli/render_command.h"
+#include "io/temporaries.h"
 
 namespace {
 
@@ -43,10 +49,41 @@ bool isCommand(const CLI::App& app, const char* word) {
   return false;
 }
 
+// A closed standard stream would hand its number to the next file opened:
+// an output's temporary would become "stdout". So each closed one is
+// occupied: stdin and stderr by /dev/null, stdout by /dev/full, so that
+// anything printed fails and is reported (exit 1) instead of vanishing.
+bool occupyClosedStandardStreams() {
+  const char* replacement[] = {"/dev/null", "/dev/full", "/dev/null"};
+  bool stdoutClosed = false;
+  for (int fd = 0; fd <= 2; ++fd) {
+    if (::fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+    const int opened = ::open(replacement[fd], fd == 0 ? O_RDONLY : O_WRONLY);
+    if (opened >= 0 && opened != fd) {
+      ::dup2(opened, fd);
+      ::close(opened);
+    }
+    stdoutClosed |= fd == 1;
+  }
+  return stdoutClosed;
+}
+
+// What a command printed must have reached stdout: a full disk, a closed
+// pipe end or /dev/full is a failure, not a silent success.
+int checkStandardOutput(int status, bool stdoutClosed) {
+  if (std::fflush(stdout) == 0 && std::ferror(stdout) == 0) return status;
+  if (status != 0) return status;  // the command has reported its own failure
+  const std::string why = stdoutClosed ? "it is closed" : std::strerror(errno);
+  std::fprintf(stderr, "noisegen: error: cannot write to standard output: %s\n", why.c_str());
+  return noisegen::cli::kExitRuntime;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace noisegen::cli;
+  const bool stdoutClosed = occupyClosedStandardStreams();
+  noisegen::io::removeTemporariesOnSignals();
   CLI::App app("noisegen: specialized GLSL/SPIR-V noise, rendered on Vulkan", "noisegen");
   app.set_version_flag("--version", "noisegen " NOISEGEN_VERSION);
   app.require_subcommand(1);
@@ -81,5 +118,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "noisegen: error: %s\n", e.what());
     return kExitUsage;
   }
-  return action ? action() : kExitUsage;
+  return checkStandardOutput(action ? action() : kExitUsage, stdoutClosed);
 }

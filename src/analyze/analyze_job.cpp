@@ -1,5 +1,7 @@
 #include "analyze/analyze_job.h"
 
+#include <cerrno>
+#include <cstdio>
 #include <memory>
 #include <vector>
 
@@ -37,8 +39,12 @@ Result<std::string> analyzeOne(const AnalyzeRunRequest& request) {
   if (!context) return context.error();
   auto analysis = analyzeVariant(**context, request.analysis);
   if (!analysis) return analysis.error();
+  io::OutputTransaction transaction;  // the report image and the JSON, both or neither
   if (!request.png.empty()) NG_TRY(writePng(request.png, *analysis));
-  return textFor(request.json, analysisJson(*analysis), analysisTable(*analysis));
+  auto text = textFor(request.json, analysisJson(*analysis), analysisTable(*analysis));
+  if (!text) return text.error();
+  NG_TRY(transaction.publish());
+  return text;
 }
 
 Result<std::string> measureHashes(const AnalyzeRunRequest& request) {
@@ -68,8 +74,12 @@ Result<std::string> writeHashStream(const AnalyzeRunRequest& request, std::FILE*
             : std::min<std::int64_t>(std::int64_t(chunk.size()), request.words - written));
     for (std::size_t i = 0; i < count; ++i) chunk[i] = stream.next();
     if (std::fwrite(chunk.data(), sizeof(std::uint32_t), count, out) != count) {
-      // An endless stream ends when its reader closes the pipe.
-      if (!file && request.words == 0) return std::string();
+      // An endless stream ends when its reader closes the pipe (EPIPE where
+      // SIGPIPE is ignored); that is its normal end, not an error to report.
+      if (!file && request.words == 0 && errno == EPIPE) {
+        std::clearerr(out);
+        return std::string();
+      }
       return runtimeError(field("output") + " '" + request.output + "': write failed");
     }
     written += std::int64_t(count);

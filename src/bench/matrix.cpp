@@ -5,6 +5,8 @@
 #include <sstream>
 #include <string>
 
+#include "io/read_file.h"
+#include "run/limits.h"
 #include "util/error_text.h"
 #include "variant/registry.h"
 
@@ -54,11 +56,9 @@ Result<std::vector<Variant>> parseMatrix(std::string_view json, std::string_view
 
 Result<std::vector<Variant>> readMatrixFile(const std::filesystem::path& path) {
   const std::string origin = field("matrix") + " " + path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return usageError(origin + ": cannot read the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseMatrix(text.str(), origin);
+  auto text = io::readBoundedFile(path, kMaxMatrixBytes, "matrix");
+  if (!text) return text.error();
+  return parseMatrix(*text, origin);
 }
 
 }  // namespace noisegen::bench

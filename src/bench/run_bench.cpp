@@ -48,9 +48,10 @@ Report reportHeader(const BenchRequest& request, const vk::DeviceInfo& device,
 }
 
 Status writeReports(const BenchRequest& request, const Report& report) {
+  io::OutputTransaction transaction;  // both files or neither
   if (!request.json.empty()) NG_TRY(io::writeFileAtomically(request.json, toJson(report)));
   if (!request.csv.empty()) NG_TRY(io::writeFileAtomically(request.csv, toCsv(report)));
-  return okStatus();
+  return transaction.publish();
 }
 
 }  // namespace

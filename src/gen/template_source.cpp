@@ -4,6 +4,8 @@
 #include <sstream>
 
 #include "gen/embedded_templates.h"
+#include "io/read_file.h"
+#include "run/limits.h"
 
 namespace noisegen {
 
@@ -23,11 +25,9 @@ Result<std::string> TemplateSource::read(const std::string& name) const {
     return runtimeError("template '" + name + "' is not embedded in this build");
   }
   const std::filesystem::path path = *root_ / name;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return runtimeError("cannot read template '" + path.string() + "'");
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  return contents.str();
+  // A template that is a folder, a FIFO or a link to /dev/zero is refused, not
+  // read without end.
+  return io::readBoundedFile(path, kMaxTemplateBytes, "template-dir");
 }
 
 std::optional<std::filesystem::path> TemplateSource::pathOf(const std::string& name) const {

@@ -79,6 +79,10 @@ Result<std::unique_ptr<ImageWriter>> openExrWriter(const std::filesystem::path& 
                                                    const ImageDesc& desc) {
   auto file = AtomicFile::create(path);
   if (!file) return file.error();
+  if (!file->seekable()) {
+    return usageError("cannot write '" + path.string() +
+                      "': EXR is written with seeks, which a FIFO or terminal cannot take");
+  }
   auto state = std::make_unique<ExrState>(std::move(*file));
   try {
     // Header(width, height) holds only fixed attributes (windows, aspect,

@@ -39,11 +39,22 @@ Status checkOutputPath(const std::string& path, std::string_view fieldName) {
   return okStatus();
 }
 
+Status checkSeekableOutput(const std::string& path, std::string_view fieldName) {
+  struct stat info {};
+  if (path == "-" || ::stat(path.c_str(), &info) != 0) return okStatus();
+  if (S_ISFIFO(info.st_mode) || S_ISSOCK(info.st_mode)) {
+    return usageError(field(fieldName) + " " + quoteToken(path) +
+                      ": EXR is written with seeks, which a FIFO cannot take");
+  }
+  return okStatus();
+}
+
 Status checkDistinctOutputs(const std::vector<NamedOutput>& outputs) {
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     if (outputs[i].path == "-") continue;
     struct stat first {};
     const bool firstExists = ::stat(outputs[i].path.c_str(), &first) == 0;
+    if (firstExists && S_ISCHR(first.st_mode)) continue;
     for (std::size_t j = 0; j < i; ++j) {
       if (outputs[j].path == "-") continue;
       struct stat second {};

@@ -5,6 +5,9 @@
 #include <string>
 #include <system_error>
 
+#include "run/limits.h"
+#include "util/error_text.h"
+
 namespace noisegen::io {
 namespace {
 
@@ -26,7 +29,7 @@ Result<double> parseNumber(std::string_view token, const std::string& where) {
   }
   double value = 0.0;
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  const std::string quoted = "'" + std::string(token) + "'";
+  const std::string quoted = quoteToken(token);
   if (ec == std::errc::result_out_of_range) {
     return usageError(where + quoted + " is out of range for a double");
   }
@@ -34,6 +37,11 @@ Result<double> parseNumber(std::string_view token, const std::string& where) {
     return usageError(where + quoted + " is not a number");
   }
   if (!std::isfinite(value)) return usageError(where + quoted + " is not finite");
+  // Beyond this the lattice cell leaves int32 and every point would hash the
+  // same (docs/cli.md).
+  if (std::abs(value) > kMaxCoordinate) {
+    return usageError(where + quoted + " is outside +-1e9 lattice units");
+  }
   return value;
 }
 
@@ -45,10 +53,17 @@ Result<std::vector<glm::dvec4>> parsePoints(std::istream& in, int dim, std::stri
                       " must be 1 to 4");
   }
   std::vector<glm::dvec4> points;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
+  std::vector<char> buffer(kMaxPointLine + 2);
+  for (int number = 1;; ++number) {
     const std::string where = std::string(source) + " line " + std::to_string(number) + ": ";
-    std::string_view rest(line);
+    in.getline(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    if (in.fail() && !in.eof() && !in.bad() && in.gcount() == std::streamsize(buffer.size()) - 1) {
+      return usageError(where + "longer than " + std::to_string(kMaxPointLine) + " characters");
+    }
+    if (in.gcount() == 0 && !in) break;
+    // The delimiter counts in gcount() when one was read (not at the end).
+    const auto count = static_cast<std::size_t>(in.gcount());
+    std::string_view rest(buffer.data(), count > 0 && !in.eof() ? count - 1 : count);
     rest = rest.substr(0, rest.find('#'));
 
     glm::dvec4 point(0.0);
@@ -72,7 +87,12 @@ Result<std::vector<glm::dvec4>> parsePoints(std::istream& in, int dim, std::stri
       return usageError(where + "expected " + plural(dim, "number") + ", found " +
                         std::to_string(found));
     }
+    if (points.size() == kMaxPoints) {
+      return usageError(std::string(source) + ": more than " + std::to_string(kMaxPoints) +
+                        " points");
+    }
     points.push_back(point);
+    if (!in) break;
   }
   if (in.bad()) return runtimeError(std::string(source) + ": read error");
   return points;

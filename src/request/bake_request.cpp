@@ -4,6 +4,7 @@
 
 #include "io/output_paths.h"
 #include "request/lookup_request.h"
+#include "run/bake.h"
 #include "util/error_text.h"
 #include "variant/registry.h"
 
@@ -38,6 +39,9 @@ Result<BakeRequest> bakeRequestFromFields(const Fields& fields) {
                       ": bake writes .exr (with a .json sidecar)");
   }
   NG_TRY(io::checkOutputPath(request.output, "output"));
+  NG_TRY(io::checkSeekableOutput(request.output, "output"));
+  NG_TRY(io::checkDistinctOutputs(
+      {{request.output, "output"}, {sidecarPath(request.output).string(), "output"}}));
   request.device = fields.text("device");
   return request;
 }

@@ -5,6 +5,7 @@
 
 #include "bench/matrix.h"
 #include "io/output_paths.h"
+#include "io/read_file.h"
 #include "request/numbers.h"
 #include "run/limits.h"
 
@@ -43,11 +44,9 @@ Result<std::optional<bench::CustomFunction>> customOf(const Fields& fields) {
   }
   auto dim = parseInteger(fields.text("dim"), "dim", 1, 4);
   if (!dim) return dim.error();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return usageError(field("custom") + " " + quoteToken(path) + ": cannot read the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  bench::CustomFunction function{text.str(), path, fields.text("entry"), static_cast<int>(*dim)};
+  auto text = io::readBoundedFile(path, kMaxCustomBytes, "custom");
+  if (!text) return text.error();
+  bench::CustomFunction function{*text, path, fields.text("entry"), static_cast<int>(*dim)};
   // A bad entry or dimension fails here, before the device opens.
   if (auto glsl = bench::generateCustomGlsl(function); !glsl) return glsl.error();
   return std::optional<bench::CustomFunction>(std::move(function));

@@ -35,6 +35,9 @@ Status checkOutputs(const std::vector<std::string>& outputs) {
   for (const std::string& output : outputs) {
     NG_TRY(io::checkImageExtension(output, "output"));
     NG_TRY(io::checkOutputPath(output, "output"));
+    if (io::formatFromPath(output) == io::ImageFormat::exr) {
+      NG_TRY(io::checkSeekableOutput(output, "output"));
+    }
     named.push_back({output, "output"});
   }
   return io::checkDistinctOutputs(named);

@@ -22,6 +22,7 @@
 #include "gen/generate.h"
 #include "io/atomic_file.h"
 #include "io/exr_file_stream.h"
+#include "io/read_file.h"
 #include "request/bake_request.h"
 #include "variant/registry.h"
 #include "vk/context.h"
@@ -54,6 +55,19 @@ Imf::FrameBuffer frameBuffer(const LookupDesc& desc, char* base) {
                             base + c * std::size_t(componentBytes(desc.format)), xStride, yStride));
   }
   return frame;
+}
+
+// The index of the first word holding a NaN or infinity (float32: one value
+// per word; float16: two), or -1. Rendering such a texture gives NaN pixels.
+std::size_t firstNonFinite(const LookupData& data) {
+  const bool half = data.desc.format == TextureFormat::float16;
+  for (std::size_t i = 0; i < data.words.size(); ++i) {
+    const std::uint32_t w = data.words[i];
+    const bool bad = half ? ((w & 0x7c00u) == 0x7c00u || (w & 0x7c000000u) == 0x7c000000u)
+                          : (w & 0x7f800000u) == 0x7f800000u;
+    if (bad) return i;
+  }
+  return std::size_t(-1);
 }
 
 }  // namespace
@@ -131,11 +145,17 @@ Status writeBake(const std::filesystem::path& exr, const Variant& variant,
                  const SplitOptions& options, const std::vector<LookupData>& data) {
   if (data.empty())
     return usageError("variant " + canonicalName(variant) + " reads no lookup textures");
+  // Both files or neither: the EXR and the sidecar that describes it.
+  io::OutputTransaction transaction;
   auto sidecar = io::AtomicFile::create(sidecarPath(exr));
   if (!sidecar) return sidecar.error();
   NG_TRY(sidecar->write(bakeSidecar(variant, options, data)));
   auto file = io::AtomicFile::create(exr);
   if (!file) return file.error();
+  if (!file->seekable()) {
+    return usageError(field("output") + " '" + exr.string() +
+                      "': EXR is written with seeks, which a FIFO or terminal cannot take");
+  }
   {
     io::ExrFileStream stream(file->stream(), exr.string());
     try {
@@ -173,7 +193,8 @@ Status writeBake(const std::filesystem::path& exr, const Variant& variant,
     }
   }
   NG_TRY(file->commit());
-  return sidecar->commit();
+  NG_TRY(sidecar->commit());
+  return transaction.publish();
 }
 
 Result<std::vector<LookupDesc>> bakeToFile(const BakeRequest& request) {
@@ -190,6 +211,7 @@ Result<std::vector<LookupDesc>> bakeToFile(const BakeRequest& request) {
 Result<BakedFile> readBake(const std::filesystem::path& exr, const Variant& variant) {
   const std::string where = field("lookup") + " '" + exr.string() + "'";
   BakedFile out;
+  NG_TRY(io::checkInputFile(exr, kMaxLookupFileBytes, "lookup"));
   try {
     Imf::MultiPartInputFile input(exr.c_str());
     if (input.parts() < 1) return usageError(where + ": no parts");
@@ -248,6 +270,10 @@ Result<BakedFile> readBake(const std::filesystem::path& exr, const Variant& vari
       Imf::InputPart part(input, int(i));
       part.setFrameBuffer(frameBuffer(desc, reinterpret_cast<char*>(data.words.data())));
       part.readPixels(0, desc.height - 1);
+      if (const std::size_t at = firstNonFinite(data); at != std::size_t(-1)) {
+        return usageError(where + ": texture '" + desc.name + "' holds a NaN or infinite texel" +
+                          " (word " + std::to_string(at) + "); it would render NaN");
+      }
       out.lookups.push_back(std::move(data));
     }
   } catch (const std::exception& e) {

@@ -10,21 +10,15 @@
 #include "compile/outputs.h"
 #include "io/atomic_file.h"
 #include "io/output_paths.h"
+#include "io/read_file.h"
 #include "request/emit_request.h"
+#include "run/limits.h"
 #include "util/error_text.h"
 
 namespace noisegen {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-Result<std::string> readManifest(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return usageError(field("manifest") + " " + quoteToken(path) + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // With --manifest each entry gives its own per-output fields.
 Status checkManifestAlone(const Fields& fields) {
@@ -55,10 +49,9 @@ Status checkDistinct(const EmitJob& job) {
 
 Status writeOutput(const std::string& path, const std::string& content, std::FILE* out) {
   if (path == "-") {
-    if (std::fwrite(content.data(), 1, content.size(), out) != content.size() ||
-        std::fflush(out) != 0) {
-      return runtimeError("cannot write to standard output: " + std::string(std::strerror(errno)));
-    }
+    // A failed write shows in the stream's error flag, which the caller
+    // checks when it flushes (cli/main.cpp).
+    std::fwrite(content.data(), 1, content.size(), out);
     return okStatus();
   }
   auto written = io::writeFileIfChanged(path, content);
@@ -95,7 +88,7 @@ Result<EmitJob> emitJobFromFields(const Fields& fields) {
   if (fields.given("manifest")) {
     NG_TRY(checkManifestAlone(fields));
     job.manifest = fields.text("manifest");
-    auto text = readManifest(job.manifest);
+    auto text = io::readBoundedFile(job.manifest, kMaxManifestBytes, "manifest");
     if (!text) return text.error();
     auto entries = parseManifest(*text, job.manifest);
     if (!entries) return entries.error();
@@ -133,6 +126,8 @@ Result<std::vector<EmitTiming>> runEmitJob(const EmitJob& job, std::FILE* standa
     emitted.push_back(std::move(*result));
     if (progress) progress(static_cast<int>(emitted.size()), static_cast<int>(job.entries.size()));
   }
+  // Every file or none: outputs, metadata and depfiles are renamed together.
+  io::OutputTransaction transaction;
   for (std::size_t i = 0; i < job.entries.size(); ++i) {
     const ManifestEntry& entry = job.entries[i];
     NG_TRY(writeOutput(entry.output, emitted[i].content, standardOutput));
@@ -153,6 +148,7 @@ Result<std::vector<EmitTiming>> runEmitJob(const EmitJob& job, std::FILE* standa
     dependencies.insert(dependencies.end(), extraDependencies.begin(), extraDependencies.end());
     NG_TRY(writeOutput(job.depfile, makeDepfile(targets, dependencies), standardOutput));
   }
+  NG_TRY(transaction.publish());
   return timings;
 }
 

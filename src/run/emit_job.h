@@ -37,8 +37,8 @@ struct EmitTiming {
 // Called after each output is generated with the count so far and the total.
 using EmitProgress = std::function<void(int done, int total)>;
 
-// Runs the job; "-" outputs go to `standardOutput` (a failed write there is
-// a runtime error, like any other).
+// Runs the job; "-" outputs go to `standardOutput`, whose error flag tells
+// whether they got there (the caller flushes and checks it).
 Result<std::vector<EmitTiming>> runEmitJob(const EmitJob& job, std::FILE* standardOutput,
                                            const EmitProgress& progress = {});
 

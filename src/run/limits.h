@@ -39,4 +39,12 @@ inline constexpr int kMinHistogramBins = 4;
 inline constexpr int kMaxHistogramBins = 1000;
 inline constexpr std::int64_t kMaxHashStreamWords = std::int64_t{1} << 28;
 
+// Inputs read whole: a manifest, a --custom GLSL file, a --matrix file, a
+// template, a --lookup EXR.
+inline constexpr std::uint64_t kMaxManifestBytes = std::uint64_t{16} << 20;
+inline constexpr std::uint64_t kMaxCustomBytes = std::uint64_t{1} << 20;
+inline constexpr std::uint64_t kMaxMatrixBytes = std::uint64_t{1} << 20;
+inline constexpr std::uint64_t kMaxTemplateBytes = std::uint64_t{1} << 20;
+inline constexpr std::uint64_t kMaxLookupFileBytes = std::uint64_t{4} << 30;
+
 }  // namespace noisegen

@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "io/atomic_file.h"
 #include "io/image_writer.h"
 #include "run/bake.h"
 #include "run/preview.h"
@@ -71,8 +72,9 @@ Result<RenderReport> renderToFiles(const RenderRequest& request, const RowProgre
   auto renderer =
       Renderer::create(**context, request.variant, request.compile, split, std::move(lookups));
   if (!renderer) return renderer.error();
-  // Any failure before finish() destroys the writers, which removes their
-  // temporaries.
+  // Every output or none: a failure before publish() removes every
+  // temporary, finished or not.
+  io::OutputTransaction transaction;
   auto outputs = openOutputs(request);
   if (!outputs) return outputs.error();
   NG_TRY(renderer->render(request.plane,
@@ -88,6 +90,7 @@ Result<RenderReport> renderToFiles(const RenderRequest& request, const RowProgre
                             return okStatus();
                           }));
   for (auto& writer : outputs->writers) NG_TRY(writer->finish());
+  NG_TRY(transaction.publish());
   RenderReport report;
   report.deviceName = (*context)->info().name;
   report.variantName = canonicalName(request.variant);

@@ -36,9 +36,20 @@ std::string spellFields(std::string_view message, const FieldSpelling& spell) {
 
 std::string quoteToken(std::string_view text) {
   constexpr std::size_t kLength = 40;
-  if (text.size() <= kLength) return "'" + std::string(text) + "'";
-  return "'" + std::string(text.substr(0, kLength)) + "...' (" + std::to_string(text.size()) +
-         " characters)";
+  // Control bytes (a NUL, an escape sequence) are shown, not sent to the
+  // terminal.
+  std::string shown;
+  for (char c : text.substr(0, kLength)) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f) {
+      const char* digits = "0123456789abcdef";
+      shown += std::string("\\x") + digits[byte >> 4] + digits[byte & 15];
+    } else {
+      shown += c;
+    }
+  }
+  if (text.size() <= kLength) return "'" + shown + "'";
+  return "'" + shown + "...' (" + std::to_string(text.size()) + " characters)";
 }
 
 std::string plainText(const Error& error) { return spellFields(error.message, plainFieldName); }

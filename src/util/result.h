@@ -10,8 +10,11 @@
 namespace noisegen {
 
 // Usage errors are the caller's bad input (CLI exit 2); runtime errors are
-// failures of Vulkan, files or the compiler (CLI exit 1).
-enum class ErrorKind { usage, runtime };
+// failures of Vulkan, files or the compiler (CLI exit 1). A hung device is a
+// runtime error after which the Vulkan objects still in use cannot be
+// destroyed: a front end should end the process (the CLI removes its
+// temporaries and exits 1 at once).
+enum class ErrorKind { usage, runtime, deviceHung };
 
 // `message` names the request fields it is about as "{octaves}" (see
 // field() below): the library does not know whether a field came from a

@@ -174,7 +174,7 @@ Result<DispatchTiming> Dispatcher::run(const ComputeKernel& kernel, std::uint32_
   const VkFence fence = fence_.get();
   NG_VK_CHECK(vkResetFences(device, 1, &fence), "dispatch fence");
   NG_VK_CHECK(vkQueueSubmit(context_->queue(), 1, &submit, fence), "noise dispatch");
-  NG_VK_CHECK(vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX), "noise dispatch");
+  NG_TRY(context_->waitForFence(fence, "noise dispatch"));
 
   DispatchTiming timing;
   if (queries != VK_NULL_HANDLE) {

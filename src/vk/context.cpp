@@ -176,10 +176,29 @@ struct Context::Validation {
 
 Context::~Context() = default;
 
+Status Context::waitForFence(VkFence fence, std::string_view what) const {
+  const std::uint64_t timeoutNs =
+      fenceTimeoutMs_ >= UINT64_MAX / 1000000 ? UINT64_MAX : fenceTimeoutMs_ * 1000000;
+  const VkResult result = vkWaitForFences(device(), 1, &fence, VK_TRUE, timeoutNs);
+  if (result == VK_TIMEOUT) {
+    return Error{ErrorKind::deviceHung, "the device did not finish " + std::string(what) +
+                                            " within " + std::to_string(fenceTimeoutMs_) +
+                                            " ms (NOISEGEN_FENCE_TIMEOUT_MS)"};
+  }
+  NG_VK_CHECK(result, what);
+  return okStatus();
+}
+
 int Context::validationMessages() const { return validation_ ? validation_->messages : 0; }
 
 Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) {
   std::unique_ptr<Context> context(new Context());
+  context->fenceTimeoutMs_ = options.fenceTimeoutMs;
+  if (const char* text = std::getenv("NOISEGEN_FENCE_TIMEOUT_MS")) {
+    char* end = nullptr;
+    const unsigned long long value = std::strtoull(text, &end, 10);
+    if (end != text && *end == '\0') context->fenceTimeoutMs_ = value;
+  }
   const bool validation = validationRequested(options);
   if (validation && !layerAvailable(kValidationLayer)) {
     return runtimeError(std::string("validation requested but ") + kValidationLayer +

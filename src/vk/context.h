@@ -31,6 +31,9 @@ struct ContextOptions {
   // Enables VK_LAYER_KHRONOS_validation and counts its messages
   // (also enabled by the environment variable NOISEGEN_VALIDATION=1).
   bool validation = false;
+  // How long a dispatch or upload may take before it counts as hung; the
+  // environment variable NOISEGEN_FENCE_TIMEOUT_MS overrides it.
+  std::uint64_t fenceTimeoutMs = 600000;
 };
 
 class Context {
@@ -48,6 +51,9 @@ class Context {
   const DeviceInfo& info() const { return info_; }
   // Nanoseconds per timestamp tick; 0 when the queue has no timestamps.
   double timestampPeriodNs() const { return timestampPeriodNs_; }
+
+  // Waits for `fence`; past the timeout, a deviceHung error naming `what`.
+  Status waitForFence(VkFence fence, std::string_view what) const;
   const VkPhysicalDeviceLimits& limits() const { return limits_; }
 
   // A memory type with all `required` properties, preferring `preferred` too.
@@ -70,6 +76,7 @@ class Context {
   std::uint32_t queueFamily_ = 0;
   DeviceInfo info_;
   double timestampPeriodNs_ = 0;
+  std::uint64_t fenceTimeoutMs_ = 600000;
   VkPhysicalDeviceLimits limits_{};
 };
 

@@ -159,7 +159,7 @@ Status SampledImage::upload(const Context& context, const Buffer& source, std::u
   submit.commandBufferCount = 1;
   submit.pCommandBuffers = &commands;
   NG_VK_CHECK(vkQueueSubmit(context.queue(), 1, &submit, rawFence), label_);
-  NG_VK_CHECK(vkWaitForFences(device, 1, &rawFence, VK_TRUE, UINT64_MAX), label_);
+  NG_TRY(context.waitForFence(rawFence, label_));
   layout_ = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
   return okStatus();
 }

@@ -379,7 +379,7 @@ TEST_F(IoTest, BandsOutOfOrderOrPastTheEndFail) {
   }
 }
 
-TEST_F(IoTest, MissingFolderOrDirectoryDestinationIsARuntimeErrorNamingThePath) {
+TEST_F(IoTest, MissingFolderIsARuntimeErrorAndAFolderDestinationAUsageError) {
   for (const FormatCase& f : kFormats) {
     const fs::path missing = dir_ / "no-such-folder" / (std::string("x.") + f.name);
     auto writer = openImageWriter(missing, {2, 2, f.channels});
@@ -392,7 +392,8 @@ TEST_F(IoTest, MissingFolderOrDirectoryDestinationIsARuntimeErrorNamingThePath) 
     fs::create_directory(folder);
     auto onFolder = openImageWriter(folder, {2, 2, f.channels});
     ASSERT_FALSE(onFolder.ok()) << f.name;
-    EXPECT_EQ(onFolder.error().kind, ErrorKind::runtime);
+    // A folder can never be an output: that is the caller's mistake (exit 2).
+    EXPECT_EQ(onFolder.error().kind, ErrorKind::usage);
     EXPECT_EQ(onFolder.error().message,
               "cannot write '" + folder.string() + "': it is a directory");
     EXPECT_TRUE(fs::is_empty(folder));
@@ -567,14 +568,14 @@ TEST(ParsePoints, AcceptsMixedSeparatorsCommentsAndBlankLines) {
       "-0.5\t1e-3 ,4   # trailing comment\n"
       "+7,-8,,9.25\r\n"
       "   # indented comment\n"
-      "1e308 -1e308 0",  // no final newline
+      "1e9 -1e9 0",  // the coordinate limit itself; no final newline
       3);
   ASSERT_TRUE(points.ok()) << points.error().message;
   ASSERT_EQ(points->size(), 4u);
   EXPECT_EQ((*points)[0], glm::dvec4(1, 2, 3, 0));
   EXPECT_EQ((*points)[1], glm::dvec4(-0.5, 1e-3, 4, 0));
   EXPECT_EQ((*points)[2], glm::dvec4(7, -8, 9.25, 0));
-  EXPECT_EQ((*points)[3], glm::dvec4(1e308, -1e308, 0, 0));
+  EXPECT_EQ((*points)[3], glm::dvec4(1e9, -1e9, 0, 0));
 }
 
 TEST(ParsePoints, EachDimensionFillsOnlyItsComponents) {
