@@ -39,6 +39,9 @@ Status checkOutputs(const std::vector<std::string>& outputs) {
   for (const std::string& output : outputs) {
     NG_TRY(io::checkImageExtension(output, "output"));
     NG_TRY(io::checkOutputPath(output, "output"));
+    if (io::formatFromPath(output) == io::ImageFormat::exr) {
+      NG_TRY(io::checkSeekableOutput(output, "output"));
+    }
     named.push_back({output, "output"});
   }
   return io::checkDistinctOutputs(named);
@@ -125,6 +128,16 @@ Result<RenderRequest> renderRequestFromFields(const Fields& fields) {
   auto output = outputOptionsFromFields(fields, request.variant, request.plane, request.outputs);
   if (!output) return output.error();
   request.output = *output;
+  if (request.output.normalStrength > 0) {
+    // A normal map is made from the analytic gradient, which only the
+    // compute split's shaped shader writes; the variant gains it (its name
+    // then ends in -deriv, and says so in the file).
+    if (request.variant.split != Split::compute) {
+      return usageError(field("normal-map") + ": needs the analytic derivatives, which only " +
+                        field("split") + " compute gives");
+    }
+    request.variant.shaping.derivatives = true;
+  }
   request.lookup = fields.text("lookup");
   std::error_code error;
   if (!request.lookup.empty() && !std::filesystem::is_regular_file(request.lookup, error)) {

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "io/atomic_file.h"
 #include "io/image_writer.h"
 #include "run/bake.h"
 #include "run/output_files.h"
@@ -89,8 +90,9 @@ Result<RenderReport> renderToFiles(const RenderRequest& request, const RowProgre
   if (!renderer) return renderer.error();
   std::vector<OutputFile> files = describeOutputs(request);
   NG_TRY(findRanges(*renderer, request, files));
-  // Any failure before finish() destroys the writers, which removes their
-  // temporaries.
+  // Every output or none: a failure before publish() removes every
+  // temporary, finished or not.
+  io::OutputTransaction transaction;
   std::vector<std::unique_ptr<io::ImageWriter>> writers;
   for (const OutputFile& file : files) {
     auto writer = openOutput(file);
@@ -115,6 +117,7 @@ Result<RenderReport> renderToFiles(const RenderRequest& request, const RowProgre
                      return okStatus();
                    }));
   for (auto& writer : writers) NG_TRY(writer->finish());
+  NG_TRY(transaction.publish());
   RenderReport report;
   report.deviceName = (*context)->info().name;
   report.variantName = canonicalName(request.variant);
