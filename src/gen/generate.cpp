@@ -95,6 +95,11 @@ Result<GeneratedGlsl> generateGlsl(const Variant& variant, const GlslOptions& gi
                                    const TemplateSource& source) {
   NG_TRY(validate(variant));
   GlslOptions options = given;
+  // The tables placed by name are the tables binding the preamble defines.
+  if (auto it = options.bindings.find("tables");
+      isLibrary(options) && it != options.bindings.end()) {
+    options.tablesBinding = it->second;
+  }
   // The library's first resource takes binding 0: the lookup textures follow
   // the tables, or start at 0 without them.
   if (isLibrary(options) && options.lookupBinding < 0 && !usesTables(variant)) {

@@ -8,9 +8,7 @@
 namespace noisegen {
 namespace {
 
-bool identifierChar(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
-}
+bool identifierChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; }
 
 std::string upper(std::string text) {
   for (char& c : text) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
@@ -121,7 +119,10 @@ std::string placeResources(const std::string& source, const GlslOptions& options
     const std::size_t found = source.find("layout(", at);
     if (found == std::string::npos) break;
     const std::size_t close = source.find(')', found);
-    const std::size_t end = source.find(';', close);
+    // A block's declaration ends after its closing brace (and instance name).
+    std::size_t end = source.find(';', close);
+    const std::size_t brace = source.find('{', close);
+    if (brace != std::string::npos && brace < end) end = source.find(';', source.find('}', brace));
     const std::size_t lineStart = source.rfind('\n', found) + 1;  // npos + 1 == 0
     std::string qualifiers = source.substr(found + 7, close - found - 7);
     const std::string declaration = source.substr(close + 1, end - close);
@@ -150,7 +151,10 @@ std::string placeResources(const std::string& source, const GlslOptions& options
         const auto it = overrides.find(resourceName(glslName));
         const std::string chosen =
             it != overrides.end() ? std::to_string(it->second) : "(" + value + ")";
-        defaults += "#ifndef " + name + "\n#define " + name + " " + chosen + "\n#endif\n";
+        // Already the resource's own macro (the tables'): the preamble set it.
+        if (value != name) {
+          defaults += "#ifndef " + name + "\n#define " + name + " " + chosen + "\n#endif\n";
+        }
         item = key + " = " + name;
       }
       placed += (placed.empty() ? "" : ", ") + item;

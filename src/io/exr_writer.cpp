@@ -3,6 +3,7 @@
 // OpenEXR writes through io/exr_file_stream.h over the AtomicFile's FILE*
 // rather than opening the temporary path itself, so every failure surfaces in
 // finish() (the header says why).
+#include <Imath/half.h>
 #include <OpenEXR/Iex.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -22,6 +23,7 @@
 #include <string>
 #include <thread>
 #include <utility>
+#include <vector>
 
 #include "io/atomic_file.h"
 #include "io/band_writer.h"
@@ -83,14 +85,27 @@ class ExrWriter final : public BandWriter {
  private:
   Status encodeRows(int y, int rows, const float* pixels) override {
     const std::size_t channels = desc().channels.size();
-    const std::size_t xStride = channels * sizeof(float);
+    const bool half = desc().encoding.half;
+    // HALF channels take a half frame buffer: the band is rounded to half
+    // (to nearest, Imath's conversion) once, here.
+    const void* base = pixels;
+    if (half) {
+      const std::size_t count = channels * static_cast<std::size_t>(desc().width) * rows;
+      halves_.resize(count);
+      for (std::size_t i = 0; i < count; ++i) halves_[i] = Imath::half(pixels[i]);
+      base = halves_.data();
+    }
+    const std::size_t sampleBytes = half ? sizeof(Imath::half) : sizeof(float);
+    const std::size_t xStride = channels * sampleBytes;
     const std::size_t yStride = xStride * static_cast<std::size_t>(desc().width);
     try {
       Imf::FrameBuffer frame;
       for (std::size_t c = 0; c < channels; ++c) {
         // Slice::Make offsets the base so that the band's first row is row y.
-        frame.insert(desc().channels[c], Imf::Slice::Make(Imf::FLOAT, pixels + c, Imath::V2i(0, y),
-                                                          desc().width, rows, xStride, yStride));
+        frame.insert(desc().channels[c],
+                     Imf::Slice::Make(half ? Imf::HALF : Imf::FLOAT,
+                                      static_cast<const char*>(base) + c * sampleBytes,
+                                      Imath::V2i(0, y), desc().width, rows, xStride, yStride));
       }
       state_->output->setFrameBuffer(frame);
       state_->output->writePixels(rows);
@@ -110,6 +125,7 @@ class ExrWriter final : public BandWriter {
   void abandon() override { state_.reset(); }
 
   std::unique_ptr<ExrState> state_;
+  std::vector<Imath::half> halves_;  // a band as half, for HALF channels
 };
 
 }  // namespace
@@ -130,8 +146,6 @@ Result<std::unique_ptr<ImageWriter>> openExrWriter(const std::filesystem::path& 
     Imf::Header header(desc.width, desc.totalRows());
     header.compression() = exrCompression(desc.encoding.compression);
     if (desc.encoding.compression != ExrCompression::none) useExrThreads();
-    // The frame buffer stays float; OpenEXR rounds to half (to nearest) as
-    // it writes HALF channels.
     const Imf::PixelType type = desc.encoding.half ? Imf::HALF : Imf::FLOAT;
     for (const std::string& name : desc.channels) {
       header.channels().insert(name, Imf::Channel(type));

@@ -75,7 +75,8 @@ Result<Plane> planeFromFields(const Fields& fields, const Variant& variant) {
   request.height = size->y;
   request.depth = size->z;
   if (request.depth > 1 && dim < 3) {
-    return usageError(field("size") + " " + fields.text("size") + ": a volume needs a 3D or 4D "
+    return usageError(field("size") + " " + fields.text("size") +
+                      ": a volume needs a 3D or 4D "
                       "variant (the slices step along z), and this one is " +
                       std::to_string(dim) + "D");
   }

@@ -39,3 +39,11 @@ add_dependencies(analyze_cli_test noisegen)
 # The short, fixed subset of the hash batteries through dieharder.
 add_test(NAME hash_battery COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/hash_battery_test.sh $<TARGET_FILE:noisegen>)
 set_tests_properties(hash_battery PROPERTIES LABELS cli TIMEOUT 120)
+
+# Outputs engines import (issue 17): volumes, atlases, KTX2, EXR compression and
+# half floats, 16-bit PNG, ranges, sRGB, normal maps, tiling, fBm lattice lines,
+# each read back by a reader that is not noisegen's own (numpy, OpenImageIO:
+# Debian's python3-numpy and python3-openimageio, whose python3 is /usr/bin's).
+find_program(NOISEGEN_PYTHON3 NAMES python3 HINTS /usr/bin)
+add_test(NAME outputs COMMAND ${NOISEGEN_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/outputs_test.py $<TARGET_FILE:noisegen>)
+set_tests_properties(outputs PROPERTIES LABELS cli TIMEOUT 600)

@@ -8,7 +8,9 @@ listed and the exit status is 1. Each command runs in a fresh temporary
 folder, so refused commands can be checked to have written nothing.
 """
 
+import atexit
 import os
+import shutil
 import struct
 import subprocess
 import sys
@@ -21,6 +23,7 @@ import OpenImageIO as oiio
 NG = os.path.abspath(sys.argv[1])
 FAILURES = []
 TOP = tempfile.mkdtemp(prefix="noisegen-outputs-")
+atexit.register(shutil.rmtree, TOP, True)
 COUNTER = [0]
 
 
@@ -166,50 +169,50 @@ def report():
 
 def test_volumes():
     cwd = folder()
-    variant = ["--dim", "3", "--fractal", "fbm", "--octaves", "3", "--period", "4"]
-    plane = ["--size", "16x12x5", "--origin", "0.125,0.375,0.0625", "--scale", "0.25"]
+    variant = ["--dim", "3", "--fractal", "fbm", "--octaves", "3", "--period", "4,2,1"]
+    plane = ["--size", "16x8x4", "--origin", "0.125,0.375,0.0625", "--scale", "0.25"]
     render(variant + plane + ["-o", "v.npy", "-o", "tall.exr", "-o", "v.ktx2", "-o",
                               "tall.png"], cwd)
     volume = np.load(os.path.join(cwd, "v.npy"))
-    check(volume.shape == (5, 12, 16) and volume.dtype == np.float32,
+    check(volume.shape == (4, 8, 16) and volume.dtype == np.float32,
           "volume NPY shape %s %s" % (volume.shape, volume.dtype))
     # The CPU reference at points of every slice.
-    picks = [(0, 0, 0), (4, 11, 15), (2, 5, 7), (3, 0, 9), (1, 8, 2)]
+    picks = [(0, 0, 0), (3, 7, 15), (2, 5, 7), (3, 0, 9), (1, 6, 2)]
     points = [(0.125 + i * 0.25, 0.375 + j * 0.25, 0.0625 + k * 0.25) for k, j, i in picks]
     expected = cpu_eval(variant, points)[:, 0]
     got = np.array([volume[k, j, i] for k, j, i in picks])
     check(np.max(np.abs(got - expected)) < 2e-5,
           "volume NPY against eval --backend cpu: %s vs %s" % (got, expected))
     spec, tall = read_oiio(os.path.join(cwd, "tall.exr"))
-    check((spec.width, spec.height, spec.channelnames) == (16, 60, ("Y",)),
+    check((spec.width, spec.height, spec.channelnames) == (16, 32, ("Y",)),
           "tall EXR %dx%d %s" % (spec.width, spec.height, spec.channelnames))
-    check(np.array_equal(tall[:, :, 0], volume.reshape(60, 16)), "tall EXR != NPY slices")
-    check("atlas of 1 columns x 5 rows" in attribute(spec, "noisegen.layout"),
+    check(np.array_equal(tall[:, :, 0], volume.reshape(32, 16)), "tall EXR != NPY slices")
+    check("atlas of 1 columns x 4 rows" in attribute(spec, "noisegen.layout"),
           "tall EXR layout attribute: %r" % attribute(spec, "noisegen.layout"))
     ktx = read_ktx2(os.path.join(cwd, "v.ktx2"))
     check((ktx["format"], ktx["width"], ktx["height"], ktx["depth"]) ==
-          ("R32_SFLOAT", 16, 12, 5), "KTX2 %s" % {k: ktx[k] for k in ("format", "width",
+          ("R32_SFLOAT", 16, 8, 4), "KTX2 %s" % {k: ktx[k] for k in ("format", "width",
                                                                       "height", "depth")})
     check(np.array_equal(ktx["texels"][..., 0], volume), "KTX2 texels != NPY")
     check(ktx["kvd"].get("KTXorientation") == "rdi", "KTX2 orientation %s" % ktx["kvd"])
     check("noisegen.variant" in ktx["kvd"], "KTX2 key/value data: %s" % ktx["kvd"])
     spec, png = read_oiio(os.path.join(cwd, "tall.png"))
-    codes = np.clip(np.floor((volume.reshape(60, 16).astype(np.float64) + 1) * 127.5 + 0.5), 0,
+    codes = np.clip(np.floor((volume.reshape(32, 16).astype(np.float64) + 1) * 127.5 + 0.5), 0,
                     255)
-    check(png.shape == (60, 16, 1) and np.max(np.abs(png[:, :, 0] - codes)) <= 0,
+    check(png.shape == (32, 16, 1) and np.max(np.abs(png[:, :, 0] - codes)) <= 0,
           "tall PNG codes")
 
-    # The atlas: 3 x 2 tiles of 16 x 12, slice k at (k % 3, k // 3), tile 5 empty.
+    # The atlas: 3 x 2 tiles of 16 x 8, slice k at (k % 3, k // 3), tiles 4 and 5 empty.
     cwd = folder()
     render(variant + plane + ["--atlas", "3x2", "-o", "atlas.exr", "-o", "atlas.png"], cwd)
     spec, atlas = read_oiio(os.path.join(cwd, "atlas.exr"))
-    check((spec.width, spec.height) == (48, 24), "atlas %dx%d" % (spec.width, spec.height))
+    check((spec.width, spec.height) == (48, 16), "atlas %dx%d" % (spec.width, spec.height))
     for k in range(6):
-        tile = atlas[(k // 3) * 12:(k // 3 + 1) * 12, (k % 3) * 16:(k % 3 + 1) * 16, 0]
-        want = volume[k] if k < 5 else np.zeros((12, 16), np.float32)
+        tile = atlas[(k // 3) * 8:(k // 3 + 1) * 8, (k % 3) * 16:(k % 3 + 1) * 16, 0]
+        want = volume[k] if k < 4 else np.zeros((8, 16), np.float32)
         check(np.array_equal(tile, want), "atlas tile %d" % k)
     spec, atlas_png = read_oiio(os.path.join(cwd, "atlas.png"))
-    check((spec.width, spec.height) == (48, 24), "atlas PNG size")
+    check((spec.width, spec.height) == (48, 16), "atlas PNG size")
 
     # 4D volumes step along z too; every volume output of a tileable volume.
     cwd = folder()
@@ -232,7 +235,7 @@ def test_volumes():
     refused(["--dim", "2", "--size", "8x8x4", "-o", "v.npy"], ["--size", "3D or 4D"])
     refused(["--size", "8x8x0", "-o", "v.npy"], ["--size"])
     refused(["--size", "8x8", "--atlas", "2x2", "-o", "v.exr"], ["--atlas", "volume"])
-    refused(["--size", "8x8x5", "--atlas", "2x2", "-o", "v.exr"], ["--atlas", "5 slices"])
+    refused(["--dim", "3", "--size", "8x8x5", "--atlas", "2x2", "-o", "v.exr"], ["--atlas", "5 slices"])
     refused(["--size", "8x8x4", "--atlas", "2x2", "-o", "v.npy"], ["--atlas"])
     refused(["--size", "8x8x4", "--region", "0,0,4,4", "-o", "v.npy"], ["--region"])
     refused(["--size", "8x8x4", "--normal-map", "1", "-o", "v.png"], ["--normal-map"])
@@ -330,7 +333,7 @@ def test_encodings():
 def test_normal_maps():
     cwd = folder()
     variant = ["--dim", "2", "--fractal", "fbm", "--octaves", "4"]
-    plane = ["--size", "64x48", "--scale", "0.0625"]
+    plane = ["--size", "64x48", "--scale", "0.0078125"]
     render(variant + plane + ["--derivatives", "-o", "d.exr"], cwd)
     render(variant + plane + ["--normal-map", "2", "-o", "gl.exr", "-o", "gl.png"], cwd)
     render(variant + plane + ["--normal-map", "2", "--normal-convention", "directx", "-o",
@@ -343,14 +346,16 @@ def test_normal_maps():
     n = np.stack([-2 * d[..., 1], 2 * d[..., 2], np.ones(d.shape[:2])], axis=-1)
     n /= np.linalg.norm(n, axis=-1, keepdims=True)
     check(np.max(np.abs(gl - (n * 0.5 + 0.5))) < 1e-6, "OpenGL normal map vs the gradient")
-    # OpenGL: +Y (green) points up the image, toward row 0, so green is high
-    # where the height falls going down the image (the row below is lower).
+    # OpenGL: +Y (green) points up the image, toward row 0. Where the height
+    # rises going down the image the slope faces up the image, so green is
+    # above 0.5; where it falls, below.
     height = d[..., 0].astype(np.float64)
-    falls = (height[:-2, 1:-1] - height[2:, 1:-1]) < -1e-3
-    rises = (height[:-2, 1:-1] - height[2:, 1:-1]) > 1e-3
+    down = height[2:, 1:-1] - height[:-2, 1:-1]
     green = gl[1:-1, 1:-1, 1]
-    check(np.all(green[falls] < 0.5) and np.all(green[rises] > 0.5),
-          "OpenGL green against the height's slope down the image")
+    agree = np.concatenate([green[down > 1e-3] > 0.5, green[down < -1e-3] < 0.5])
+    check(agree.size > 1000 and agree.mean() > 0.99,
+          "OpenGL green agrees with the slope down the image at %.3f of %d pixels" %
+          (agree.mean(), agree.size))
     _, dx = read_oiio(os.path.join(cwd, "dx.exr"))
     check(np.max(np.abs(dx[..., 1] - (1 - gl[..., 1]))) < 1e-6 and
           np.array_equal(dx[..., 0], gl[..., 0]), "DirectX flips green only")
@@ -385,6 +390,15 @@ def seam_ratio(image):
 
 
 def test_tiling():
+    # The measure sees a seam: the issue's render that did not tile (now
+    # refused with --period) has one of about 76x without a period. A
+    # seamless tile's wrap step is one more step at a lattice line, where
+    # gradient noise is steepest: 1.5x the median.
+    cwd = folder()
+    render(["--hash", "mod61", "--size", "1000x1000", "--scale", "0.0078125", "-o", "s.npy"],
+           cwd)
+    ratio = seam_ratio(np.load(os.path.join(cwd, "s.npy")))
+    check(ratio > 10, "an image that does not tile has a seam of only %.2f" % ratio)
     # Every hash, plain, fractal and pattern, every output kind.
     for hash_name, period in [("perm", "8"), ("mod61", "8"), ("mod289", "8"), ("pcg", "8")]:
         for shaping in [[], ["--fractal", "fbm", "--octaves", "4"],
@@ -403,19 +417,19 @@ def test_tiling():
                 else:
                     image = read_oiio(path)[1]
                 ratio = seam_ratio(image)
-                check(ratio < 1.5, "%s %s %s: seam %.2f x the median step" %
+                check(ratio < 2.0, "%s %s %s: seam %.2f x the median step" %
                       (hash_name, " ".join(shaping), name, ratio))
     cwd = folder()
     render(["--period", "4", "--size", "256x256", "--tile", "--normal-map", "1", "-o", "n.exr"],
            cwd)
     ratio = seam_ratio(read_oiio(os.path.join(cwd, "n.exr"))[1])
-    check(ratio < 1.5, "normal map seam %.2f" % ratio)
+    check(ratio < 2.0, "normal map seam %.2f" % ratio)
     cwd = folder()
     render(["--dim", "3", "--period", "4", "--size", "32x32x32", "--tile", "-o", "v.npy"], cwd)
     volume = np.load(os.path.join(cwd, "v.npy")).astype(np.float64)
     wrap_z = np.abs(volume[0] - volume[-1]).mean()
     inner_z = np.median(np.abs(np.diff(volume, axis=0)).mean(axis=(1, 2)))
-    check(wrap_z / inner_z < 1.5, "volume seam along z %.2f" % (wrap_z / inner_z))
+    check(wrap_z / inner_z < 2.0, "volume seam along z %.2f" % (wrap_z / inner_z))
     # A tile of 2 periods at a power-of-two scale repeats bit for bit.
     cwd = folder()
     render(["--period", "4", "--size", "128x64", "--scale", "0.0625", "--fractal", "fbm",

@@ -47,8 +47,8 @@ std::string library(const Variant& variant, const std::string& prefix, int table
 }
 
 TEST(LibraryCompose, ThreeLibrariesInOneShader) {
-  const Variant a = parsed("d3-edge-perm-quintic-compute");           // improved: tables
-  const Variant b = parsed("d2-sphere-perm-cubic-compute-s5");        // original: tables
+  const Variant a = parsed("d3-edge-perm-quintic-compute");                    // improved: tables
+  const Variant b = parsed("d2-sphere-perm-cubic-compute-s5");                 // original: tables
   const Variant c = parsed("d3-corner-mod61-quintic-compute-fbm-o4-l2-g0.5");  // no resources
   const std::string libA = library(a, "na_", 1);
   const std::string libB = library(b, "nb_", -1);
