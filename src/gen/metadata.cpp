@@ -112,13 +112,13 @@ std::string bindingMetadata(const Variant& variant, const GlslOptions& options, 
     // Each resource where gen/library_form.h places it, with its macros.
     for (const LibraryResource& r : libraryResources(variant, options)) {
       const bool tables = r.name == "tables";
-      Json entry = binding(r.set, r.binding, tables ? "uniform_buffer" : "combined_image_sampler",
-                           tables ? "NgTables" : "sampler2D",
-                           tables ? std::string("noise tables, std140, 5120 bytes")
-                                  : "lookup texture '" + r.name + "' of split " +
-                                        std::string(info(variant.split).name) +
-                                        ": noisegen bake --spec " + canonicalName(variant) +
-                                        " writes it");
+      Json entry =
+          binding(r.set, r.binding, tables ? "uniform_buffer" : "combined_image_sampler",
+                  tables ? "NgTables" : "sampler2D",
+                  tables ? std::string("noise tables, std140, 5120 bytes")
+                         : "lookup texture '" + r.name + "' of split " +
+                               std::string(info(variant.split).name) + ": noisegen bake --spec " +
+                               canonicalName(variant) + " writes it");
       std::string macro = options.prefix;
       for (char& c : macro) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
       std::string upperName = resourceName(r.glslName);

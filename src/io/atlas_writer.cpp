@@ -72,8 +72,7 @@ class AtlasWriter final : public ImageWriter {
 }  // namespace
 
 Result<std::unique_ptr<ImageWriter>> openAtlasWriter(const std::filesystem::path& path,
-                                                     const ImageDesc& desc, int columns,
-                                                     int rows) {
+                                                     const ImageDesc& desc, int columns, int rows) {
   if (columns < 1 || rows < 1 || static_cast<long long>(columns) * rows < desc.depth) {
     return usageError("cannot write '" + path.string() + "': an atlas of " +
                       std::to_string(columns) + "x" + std::to_string(rows) + " tiles cannot hold " +

@@ -115,8 +115,7 @@ std::string fileStart(const ImageDesc& desc, const Ktx2Format& format) {
   const std::size_t end = kvdOffset + kvd.size();
   const std::size_t levelOffset = (end + alignment - 1) / alignment * alignment;
   const std::uint64_t levelBytes = std::uint64_t(desc.width) * std::uint64_t(desc.height) *
-                                   std::uint64_t(desc.depth) *
-                                   std::uint64_t(format.texelBytes());
+                                   std::uint64_t(desc.depth) * std::uint64_t(format.texelBytes());
   std::string out(reinterpret_cast<const char*>(kIdentifier), sizeof kIdentifier);
   put32(out, format.vkFormat);
   put32(out, static_cast<std::uint32_t>(format.componentBytes));  // typeSize
@@ -213,8 +212,8 @@ Result<Ktx2Format> ktx2FormatFor(const ImageDesc& desc) {
     return usageError("KTX2 has sRGB formats for 8-bit colour only");
   }
   if (e.bitDepth == 8) {
-    if (e.srgb) return Ktx2Format{VK_FORMAT_R8G8B8A8_SRGB, "VK_FORMAT_R8G8B8A8_SRGB", 4, 1,
-                                  false, true};
+    if (e.srgb)
+      return Ktx2Format{VK_FORMAT_R8G8B8A8_SRGB, "VK_FORMAT_R8G8B8A8_SRGB", 4, 1, false, true};
     return pick(VK_FORMAT_R8_UNORM, "VK_FORMAT_R8_UNORM", VK_FORMAT_R8G8_UNORM,
                 "VK_FORMAT_R8G8_UNORM", VK_FORMAT_R8G8B8A8_UNORM, "VK_FORMAT_R8G8B8A8_UNORM", 1,
                 false, false);

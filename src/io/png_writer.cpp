@@ -73,8 +73,7 @@ struct PngHeader {
   int textCount;
 };
 
-bool guardedWriteHeader(png_structp png, png_infop info, std::FILE* file,
-                        const PngHeader& header) {
+bool guardedWriteHeader(png_structp png, png_infop info, std::FILE* file, const PngHeader& header) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_set_write_fn(png, file, onPngWrite, onPngFlush);
   // The default limits (1,000,000 pixels a side) guard readers, not writers.

@@ -49,10 +49,12 @@ Status readPlacement(const Fields& fields, std::string_view name, const Variant&
                       " shader use " + field("tables-set") + ", " + field("tables-binding") +
                       " and " + field("lookup-binding"));
   }
-  const std::string legacy = set ? "tables-set" : fields.given("tables-binding") ? "tables-binding"
-                                                                                  : "lookup-binding";
+  const std::string legacy = set                              ? "tables-set"
+                             : fields.given("tables-binding") ? "tables-binding"
+                                                              : "lookup-binding";
   if (fields.given(legacy)) {
-    return usageError(field(name) + "/" + field(legacy) + ": both place the same resources; give one");
+    return usageError(field(name) + "/" + field(legacy) +
+                      ": both place the same resources; give one");
   }
   const std::vector<LibraryResource> resources = libraryResources(variant, glsl);
   std::string names;
@@ -82,8 +84,9 @@ Status readPlacement(const Fields& fields, std::string_view name, const Variant&
     bool known = false;
     for (const LibraryResource& r : resources) known = known || r.name == resource;
     if (equals == std::string::npos || !known) {
-      return usageError(field(name) + " " + quoteToken(item) + ": expected NAME=N with NAME one of " +
-                        "the library's resources (" + names + ")");
+      return usageError(field(name) + " " + quoteToken(item) +
+                        ": expected NAME=N with NAME one of " + "the library's resources (" +
+                        names + ")");
     }
     auto value = parseInteger(item.substr(equals + 1), name, 0, limit);
     if (!value) return value.error();

@@ -744,9 +744,8 @@ std::vector<FieldInfo> commonFields() {
 std::vector<FieldInfo> buildTable() {
   std::vector<FieldInfo> out;
   for (auto part : {variantFields(), shapingFields(), lookupFields(), renderFields(),
-                    encodingFields(), emitFields(),
-                    evalFields(), bakeFields(), benchFields(), compareFields(), analyzeFields(),
-                    commonFields()}) {
+                    encodingFields(), emitFields(), evalFields(), bakeFields(), benchFields(),
+                    compareFields(), analyzeFields(), commonFields()}) {
     out.insert(out.end(), part.begin(), part.end());
   }
   return out;

@@ -86,8 +86,8 @@ Status readNormalMap(const Fields& fields, const Variant& variant, const Plane& 
                       ": must be greater than 0 and at most 1000");
   }
   if (variant.dim < 2) {
-    return usageError(field("normal-map") + ": a 1D variant has no surface (give " +
-                      field("dim") + " 2 to 4)");
+    return usageError(field("normal-map") + ": a 1D variant has no surface (give " + field("dim") +
+                      " 2 to 4)");
   }
   if (variant.shaping.pattern != Pattern::none) {
     return usageError(field("normal-map") + ": " + field("pattern") +
@@ -115,16 +115,17 @@ Status checkRange(const Fields& fields, const Variant& variant, const Formats& f
                   const OutputOptions& out) {
   const bool integerKtx2 = formats.ktx2 && out.bitDepth != 0;
   if (!formats.png && !integerKtx2) {
-    return notForOutputs("range", "integer outputs (.png, or .ktx2 with " + field("bit-depth") +
-                                      ")");
+    return notForOutputs("range",
+                         "integer outputs (.png, or .ktx2 with " + field("bit-depth") + ")");
   }
   if (rendersColour(variant)) {
     return usageError(field("range") + ": " + field("pattern") +
                       " gives a colour in [0, 1], which integer outputs write as sRGB");
   }
   if (out.normalStrength > 0) {
-    return usageError(field("range") + ": a normal map's components lie in [-1, 1] and are "
-                                       "written as n * 0.5 + 0.5");
+    return usageError(field("range") +
+                      ": a normal map's components lie in [-1, 1] and are "
+                      "written as n * 0.5 + 0.5");
   }
   if (formats.png && variant.shaping.derivatives) {
     return usageError(field("range") + ": the PNG of a " + field("derivatives") +

@@ -133,8 +133,7 @@ Status applyShaping(const Fields& fields, Variant& variant) {
     const std::string axis = fields.text("pattern-axis");
     const std::size_t at = std::string_view("xyz").find(axis);
     if (axis.size() != 1 || at == std::string_view::npos) {
-      return usageError(field("pattern-axis") + " " + quoteToken(axis) +
-                        ": must be x, y or z");
+      return usageError(field("pattern-axis") + " " + quoteToken(axis) + ": must be x, y or z");
     }
     if (s.pattern != Pattern::wood) {
       return usageError(field("pattern-axis") + ": needs " + field("pattern") +

@@ -42,10 +42,9 @@ std::string layoutText(const RenderRequest& request, const OutputFile& file) {
   }
   const int columns = file.atlasColumns > 0 ? file.atlasColumns : 1;
   const int rows = file.atlasRows > 0 ? file.atlasRows : plane.depth;
-  return volume + "an atlas of " + std::to_string(columns) + " columns x " +
-         std::to_string(rows) + " rows of slices, slice k at column k % " +
-         std::to_string(columns) + ", row k / " + std::to_string(columns) +
-         " (left to right, top to bottom; unused tiles 0), " + steps;
+  return volume + "an atlas of " + std::to_string(columns) + " columns x " + std::to_string(rows) +
+         " rows of slices, slice k at column k % " + std::to_string(columns) + ", row k / " +
+         std::to_string(columns) + " (left to right, top to bottom; unused tiles 0), " + steps;
 }
 
 }  // namespace
@@ -102,16 +101,16 @@ std::vector<OutputFile> describeOutputs(const RenderRequest& request) {
     const glm::dvec4 o = request.plane.origin;
     a.emplace_back("noisegen.plane", "origin " + number(o.x) + "," + number(o.y) + "," +
                                          number(o.z) + "," + number(o.w) + " scale " +
-                                         number(request.plane.scale) +
-                                         " lattice units per pixel");
+                                         number(request.plane.scale) + " lattice units per pixel");
     a.emplace_back("noisegen.layout", layoutText(request, file));
     if (file.kind == OutputKind::normal) {
       const bool gl = options.normalConvention == NormalConvention::opengl;
-      a.emplace_back("noisegen.normal",
-                     std::string("tangent space, ") + (gl ? "opengl (+Y: green up the image)"
-                                                          : "directx (-Y: green down the image)") +
-                         ", RGB = n * 0.5 + 0.5, height = " + number(options.normalStrength) +
-                         " * value (lattice units)");
+      a.emplace_back(
+          "noisegen.normal",
+          std::string("tangent space, ") +
+              (gl ? "opengl (+Y: green up the image)" : "directx (-Y: green down the image)") +
+              ", RGB = n * 0.5 + 0.5, height = " + number(options.normalStrength) +
+              " * value (lattice units)");
     }
     if (rendersColour(variant) && file.kind != OutputKind::normal) {
       a.emplace_back("noisegen.colour", e.srgb ? "sRGB" : "linear, Rec. 709 primaries");
@@ -128,8 +127,7 @@ void setRange(OutputFile& file, double low, double high) {
   if (!(high > low)) high = low + 1.0;  // a constant image: any range holds it
   file.desc.encoding.rangeMin = low;
   file.desc.encoding.rangeMax = high;
-  file.desc.attributes.emplace_back("noisegen.range",
-                                    number(low) + "," + number(high) + " (auto)");
+  file.desc.attributes.emplace_back("noisegen.range", number(low) + "," + number(high) + " (auto)");
 }
 
 std::vector<float> outputSamples(const RenderRequest& request, OutputKind kind,

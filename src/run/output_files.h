@@ -27,7 +27,7 @@ enum class OutputKind {
 struct OutputFile {
   std::string path;
   OutputKind kind = OutputKind::raw;
-  io::ImageDesc desc;  // the volume or plane, with encoding and attributes
+  io::ImageDesc desc;    // the volume or plane, with encoding and attributes
   int atlasColumns = 0;  // EXR and PNG of a volume
   int atlasRows = 0;
   // The integer range comes from the rendered minimum and maximum.

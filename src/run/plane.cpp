@@ -22,8 +22,8 @@ Result<Plane> makePlane(const PlaneRequest& request) {
                       std::to_string(kMaxRenderSide));
   }
   if (request.depth > 1 && request.region) {
-    return usageError(field("region") + ": renders a rectangle of one plane, and " +
-                      field("size") + " asks for a volume");
+    return usageError(field("region") + ": renders a rectangle of one plane, and " + field("size") +
+                      " asks for a volume");
   }
   Plane plane;
   plane.width = request.width;

@@ -99,23 +99,23 @@ Result<RenderReport> renderToFiles(const RenderRequest& request, const RowProgre
     if (!writer) return writer.error();
     writers.push_back(std::move(*writer));
   }
-  NG_TRY(renderAll(*renderer, request,
-                   [&](int y, int rows, std::span<const float> values) -> Status {
-                     // Outputs of the same kind share one conversion.
-                     std::vector<float> converted[3];
-                     for (std::size_t i = 0; i < writers.size(); ++i) {
-                       const OutputKind kind = files[i].kind;
-                       const float* data = values.data();
-                       if (kind != OutputKind::raw) {
-                         auto& samples = converted[static_cast<int>(kind)];
-                         if (samples.empty()) samples = outputSamples(request, kind, values);
-                         data = samples.data();
-                       }
-                       NG_TRY(writers[i]->writeRows(y, rows, data));
-                     }
-                     if (progress) progress(y + rows);
-                     return okStatus();
-                   }));
+  NG_TRY(
+      renderAll(*renderer, request, [&](int y, int rows, std::span<const float> values) -> Status {
+        // Outputs of the same kind share one conversion.
+        std::vector<float> converted[3];
+        for (std::size_t i = 0; i < writers.size(); ++i) {
+          const OutputKind kind = files[i].kind;
+          const float* data = values.data();
+          if (kind != OutputKind::raw) {
+            auto& samples = converted[static_cast<int>(kind)];
+            if (samples.empty()) samples = outputSamples(request, kind, values);
+            data = samples.data();
+          }
+          NG_TRY(writers[i]->writeRows(y, rows, data));
+        }
+        if (progress) progress(y + rows);
+        return okStatus();
+      }));
   for (auto& writer : writers) NG_TRY(writer->finish());
   NG_TRY(transaction.publish());
   RenderReport report;

@@ -36,9 +36,8 @@ Result<double> tileScale(const Variant& variant, int width, int height, int dept
       return usageError(field("tile") + ": one period is " + std::to_string(s.period[0]) +
                         " cells over " + std::to_string(width) + " pixels along x but " +
                         std::to_string(s.period[static_cast<std::size_t>(axis)]) + " over " +
-                        std::to_string(pixels) + " along " + axisName(axis) +
-                        "; give a " + field("size") + " in the proportions of the " +
-                        field("period"));
+                        std::to_string(pixels) + " along " + axisName(axis) + "; give a " +
+                        field("size") + " in the proportions of the " + field("period"));
     }
   }
   return scale;
@@ -57,8 +56,10 @@ Status checkTiles(const Variant& variant, int width, int height, int depth, doub
     return usageError(field("period") + " " + std::to_string(period) + ": the image spans " +
                       messageNumber(span) + " lattice units along " + axisName(axis) + " (" +
                       std::to_string(pixels) + " pixels x " + field("scale") + " " +
-                      messageNumber(scale) + "), not a whole number of periods, so it would not "
-                      "tile; give " + field("tile") + " (" + field("scale") + " " +
+                      messageNumber(scale) +
+                      "), not a whole number of periods, so it would not "
+                      "tile; give " +
+                      field("tile") + " (" + field("scale") + " " +
                       messageNumber(double(period) / double(pixels)) + ")");
   }
   return okStatus();

@@ -25,7 +25,7 @@
 #define NG_GAIN 0.5
 #define NG_FRACTAL_NORM 1.875
 #define NG_CELL_MODULUS ivec4(61, 61, 61, 0)
-#define NG_OCTAVE_SHIFT 0.6179199
+#define NG_OCTAVE_SHIFT vec4(0.6179199, 0.7548828, 0.5698242, 0.38183594)
 #define NG_PATTERN 0
 #define NG_LOCAL_SIZE_X 16
 #define NG_LOCAL_SIZE_Y 16
@@ -389,7 +389,8 @@ NgValueGradient ng_lattice_vg(ivec4 cell, vec4 f) {
 }
 #line 1 "templates/shaping/fractal.glsl"
 // Fractal sums of octaves (docs/shaping.md "Fractals"). Octave k samples the
-// lattice noise at L^k p + k * NG_OCTAVE_SHIFT * e_x with weight gain^k:
+// lattice noise at L^k p + k * NG_OCTAVE_SHIFT (a shift on every axis, so no
+// two octaves share lattice rows) with weight gain^k:
 //   fbm         sum g^k n_k / sum g^k                   in [-N, N]
 //   turbulence  sum g^k |n_k| / sum g^k                 in [0, N]
 //   ridged      sum g^k (1 - min(|n_k|, 1))^2 / sum g^k in [0, 1]
@@ -464,10 +465,14 @@ NgValueGradient ng_fractal(ivec4 cell0, vec4 f0) {
       ck = ivec4(whole);
       fk = x - whole;
 #endif
-      float shifted = fk.x + float(k) * NG_OCTAVE_SHIFT;
-      float wholeX = floor(shifted);
-      fk.x = shifted - wholeX;
-      ck.x += int(wholeX);
+      // k * shift = whole + part: whole cells to the cell, the part (< 1) to
+      // the fraction, which so keeps its precision. Both are exact in float.
+      vec4 shift = float(k) * NG_OCTAVE_SHIFT;
+      vec4 shiftWhole = floor(shift);
+      vec4 shifted = ng_in_dimensions(fk + (shift - shiftWhole));
+      vec4 whole = floor(shifted);
+      fk = shifted - whole;
+      ck += ng_in_dimensions(ivec4(whole) + ivec4(shiftWhole));
     }
     NgValueGradient n = ng_lattice_vg(ck, fk);
     float value = n.v;
@@ -494,18 +499,27 @@ NgValueGradient ng_fractal(ivec4 cell0, vec4 f0) {
 #line 1 "templates/shaping/pattern.glsl"
 // Wood and marble (docs/shaping.md "Patterns"), colours in [0, 1]; v is the
 // fractal stage's value at the point.
-//   wood:   t = fract(frequency * |p.xy| + strength * v), rings around the z
-//           axis; colour from light to dark wood by t^2.
+//   wood:   t = fract(frequency * r + strength * v), rings around the
+//           NG_PATTERN_AXIS axis (0 x, 1 y, 2 z) at distance r from it;
+//           colour from light to dark wood by t^2.
 //   marble: w = sqrt(0.5 + 0.5 sin(2 pi (frequency * p.x + strength * v))),
 //           from the vein colour to the stone's.
-// Needs: NG_PATTERN_WOOD or NG_PATTERN_MARBLE, NG_PATTERN_FREQUENCY,
-// NG_PATTERN_STRENGTH.
+// Needs: NG_PATTERN_WOOD (with NG_PATTERN_AXIS) or NG_PATTERN_MARBLE,
+// NG_PATTERN_FREQUENCY, NG_PATTERN_STRENGTH.
 
 #if NG_PATTERN
 vec3 ng_pattern(ivec4 cell, vec4 f, float v) {
   vec4 p = vec4(cell) + f;
 #if defined(NG_PATTERN_WOOD)
-  float ring = NG_PATTERN_FREQUENCY * sqrt(p.x * p.x + p.y * p.y) + NG_PATTERN_STRENGTH * v;
+#if NG_PATTERN_AXIS == 0
+  vec2 across = p.yz;
+#elif NG_PATTERN_AXIS == 1
+  vec2 across = p.xz;
+#else
+  vec2 across = p.xy;
+#endif
+  float ring = NG_PATTERN_FREQUENCY * sqrt(across.x * across.x + across.y * across.y) +
+               NG_PATTERN_STRENGTH * v;
   float t = ring - floor(ring);
   vec3 light = vec3(0.86, 0.64, 0.40);
   vec3 dark = vec3(0.52, 0.30, 0.12);
