@@ -56,11 +56,11 @@ std::vector<FieldInfo> shapingFields() {
       {"pattern", 0, "Shaping", text, "NAME", "Pattern: " + joinedNames(patterns()), "none",
        kShapingCommands, true},
       {"pattern-frequency", 0, "Shaping", text, "F",
-       "Rings (wood, default 4) or veins (marble, default 0.75) per lattice unit, " +
+       "Rings (wood, default 1) or veins (marble, default 0.75) per lattice unit, " +
            rangeText(kPatternFrequencyRange),
        "", kShapingCommands, true},
       {"pattern-strength", 0, "Shaping", text, "A",
-       "How far the noise moves rings (default 0.5) or veins (default 0.75), " +
+       "How far the noise moves rings (default 0.35) or veins (default 0.75), " +
            rangeText(kPatternStrengthRange),
        "", kShapingCommands, true},
       {"pattern-axis", 0, "Shaping", text, "AXIS",

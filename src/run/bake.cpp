@@ -1,5 +1,7 @@
 #include "run/bake.h"
 
+#include "gen/library_form.h"
+
 #include <OpenEXR/Iex.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -20,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gen/generate.h"
+#include "gen/library_form.h"
 #include "io/atomic_file.h"
 #include "io/exr_file_stream.h"
 #include "io/read_file.h"
@@ -109,13 +112,28 @@ std::string bakeSidecar(const Variant& variant, const SplitOptions& options,
     texture["height"] = desc.height;
     texture["vk_format"] = vk::formatName(desc.vkFormat());
     texture["bytes"] = desc.imageBytes();
-    texture["binding"] = {{"set", 0},
-                          {"shader", lookupBinding(shader) + int(i)},
-                          {"library", lookupBinding(library) + int(i)}};
-    Json channels = Json::array();
-    for (const LookupChannel& channel : desc.named) {
-      channels.push_back({{"name", channel.name}, {"meaning", channel.meaning}});
+    // The library form's binding is where it declares the texture
+    // (gen/library_form.h: from 0, after the tables when it reads them).
+    int libraryBinding = lookupBinding(library) + int(i);
+    for (const LibraryResource& resource : libraryResources(variant, library)) {
+      if (resource.name == desc.name) libraryBinding = resource.binding;
     }
+    texture["binding"] = {
+        {"set", 0}, {"shader", lookupBinding(shader) + int(i)}, {"library", libraryBinding}};
+    Json channels = Json::array();
+    // Generic importers (engines, DCC tools) read EXR channels R, G, B, A:
+    // the named channels in that order are the texture's components, which
+    // `oiiotool lut.exr --subimage NAME --ch R=zconst,G=zgrad -o ...` renames
+    // (docs/splits.md "Baking for an engine").
+    Json rgba = Json::object();
+    for (std::size_t c = 0; c < desc.named.size(); ++c) {
+      const LookupChannel& channel = desc.named[c];
+      const std::string component(1, "RGBA"[c]);
+      channels.push_back(
+          {{"name", channel.name}, {"component", component}, {"meaning", channel.meaning}});
+      rgba[component] = channel.name;
+    }
+    texture["rgba"] = rgba;
     if (desc.channels > int(desc.named.size())) {
       channels.push_back(
           {{"name", "(padding)"},

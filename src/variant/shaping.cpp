@@ -18,12 +18,15 @@ constexpr std::array kFractals{
     FractalInfo{Fractal::ridged, "ridged", "Musgrave's ridged multifractal, in [0, 1]"},
 };
 
-// Defaults: wood has 4 rings per lattice unit of distance from the z axis
-// moved by 0.5; marble is sin(2 pi (f x + a t)), three veins per four
+// Defaults: wood has 1 ring per lattice unit of distance from its axis
+// moved by 0.35; marble is sin(2 pi (f x + a t)), three veins per four
 // lattice units moved by 0.75.
 constexpr std::array kPatterns{
     PatternInfo{Pattern::none, "none", "no pattern", 0.0, 0.0},
-    PatternInfo{Pattern::wood, "wood", "noise-perturbed rings around the z axis", 4.0, 0.5},
+    // About 11 rings across the default 8-unit frame (4 rings per unit drew
+    // ~45, a fingerprint).
+    PatternInfo{Pattern::wood, "wood", "noise-perturbed rings around an axis (z by default)", 1.0,
+                0.35},
     PatternInfo{Pattern::marble, "marble", "sin(x + turbulence) veins", 0.75, 0.75},
 };
 

@@ -43,20 +43,22 @@ Status checkSampledFormat(const Context& context, VkFormat format, bool linear,
 
 Result<SampledImage> SampledImage::create(const Context& context, std::uint32_t width,
                                           std::uint32_t height, VkFormat format,
-                                          std::string_view label) {
+                                          std::string_view label, std::uint32_t depth) {
   const VkDevice device = context.device();
-  const std::string object = std::string(label) + ", " + std::to_string(width) + "x" +
-                             std::to_string(height) + " " + formatName(format);
+  const std::string object =
+      std::string(label) + ", " + std::to_string(width) + "x" + std::to_string(height) +
+      (depth > 1 ? "x" + std::to_string(depth) : std::string()) + " " + formatName(format);
   SampledImage out;
   out.width_ = width;
   out.height_ = height;
+  out.depth_ = depth;
   out.format_ = format;
   out.label_ = object;
 
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-  info.imageType = VK_IMAGE_TYPE_2D;
+  info.imageType = depth > 1 ? VK_IMAGE_TYPE_3D : VK_IMAGE_TYPE_2D;
   info.format = format;
-  info.extent = {width, height, 1};
+  info.extent = {width, height, depth};
   info.mipLevels = 1;
   info.arrayLayers = 1;
   info.samples = VK_SAMPLE_COUNT_1_BIT;
@@ -83,7 +85,7 @@ Result<SampledImage> SampledImage::create(const Context& context, std::uint32_t 
 
   VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   viewInfo.image = image;
-  viewInfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  viewInfo.viewType = depth > 1 ? VK_IMAGE_VIEW_TYPE_3D : VK_IMAGE_VIEW_TYPE_2D;
   viewInfo.format = format;
   viewInfo.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
   VkImageView view = VK_NULL_HANDLE;
@@ -94,6 +96,10 @@ Result<SampledImage> SampledImage::create(const Context& context, std::uint32_t 
 
 Status SampledImage::upload(const Context& context, const Buffer& source, std::uint32_t rowLength,
                             std::uint32_t firstRow, std::uint32_t rows) {
+  if (depth_ > 1 && (firstRow != 0 || rows != height_)) {
+    return runtimeError(label_ + ": a 3D image is uploaded whole, not rows " +
+                        std::to_string(firstRow) + " to " + std::to_string(firstRow + rows));
+  }
   const VkDevice device = context.device();
   VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   poolInfo.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
@@ -141,7 +147,7 @@ Status SampledImage::upload(const Context& context, const Buffer& source, std::u
   region.bufferImageHeight = rows;
   region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
   region.imageOffset = {0, static_cast<std::int32_t>(firstRow), 0};
-  region.imageExtent = {width_, rows, 1};
+  region.imageExtent = {width_, rows, depth_};
   vkCmdCopyBufferToImage(commands, source.handle(), image_.get(),
                          VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
 

@@ -81,8 +81,12 @@ TEST_F(EmitTest, FormatOverridesTheExtension) {
 TEST_F(EmitTest, LibraryHasPublicFunctionsWithPrefix) {
   ASSERT_EQ(run({"emit", "--as", "library", "--prefix", "my_", "-o", "lib.glsl"}).exitStatus, 0);
   const std::string glsl = read("lib.glsl");
-  EXPECT_TRUE(contains(glsl, "#define NG_ENTRY my_noise3"));
-  EXPECT_TRUE(contains(glsl, "#define NG_ENTRY_CELL my_noise3_cell"));
+  // Every global name carries the prefix, macros and guards too (issue 17).
+  EXPECT_TRUE(contains(glsl, "#define MY_ENTRY my_noise3"));
+  EXPECT_TRUE(contains(glsl, "#define MY_ENTRY_CELL my_noise3_cell"));
+  EXPECT_TRUE(contains(glsl, "#ifndef MY_LIBRARY_D3_CORNER_MOD61_QUINTIC_COMPUTE"));
+  EXPECT_FALSE(contains(glsl, "NG_"));
+  EXPECT_FALSE(contains(glsl, "ng_"));
   EXPECT_FALSE(contains(glsl, "#version"));
   EXPECT_FALSE(contains(glsl, "void main"));
 }

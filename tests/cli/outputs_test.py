@@ -470,8 +470,38 @@ def test_fbm_lines():
           (rows, columns))
 
 
+# --- 7. Lookup EXRs for generic importers -------------------------------------
+
+def test_lookup_rgba():
+    import json
+    cwd = folder()
+    r = run(["bake", "--spec", "d3-corner-mod61-quintic-factorized", "-o", "lut.exr"], cwd)
+    check(r.returncode == 0, "bake: %s" % r.stderr)
+    sidecar = json.load(open(os.path.join(cwd, "lut.json")))
+    texture = sidecar["textures"][0]
+    check(texture["rgba"] == {"R": "zconst", "G": "zgrad"}, "rgba map %s" % texture["rgba"])
+    check([c.get("component") for c in texture["channels"]][:2] == ["R", "G"],
+          "channel components %s" % texture["channels"])
+    check(texture["binding"]["library"] == 0, "library binding %s" % texture["binding"])
+    mapping = ",".join("%s=%s" % item for item in texture["rgba"].items())
+    r = subprocess.run(["oiiotool", os.path.join(cwd, "lut.exr"), "--subimage", texture["name"],
+                        "--ch", mapping, "-o", os.path.join(cwd, "rgba.exr")],
+                       capture_output=True, text=True)
+    check(r.returncode == 0, "oiiotool --ch %s: %s" % (mapping, r.stderr))
+    spec, rgba = read_oiio(os.path.join(cwd, "rgba.exr"))
+    check(spec.channelnames == ("R", "G"), "renamed channels %s" % (spec.channelnames,))
+    named = oiio.ImageInput.open(os.path.join(cwd, "lut.exr"))
+    nspec = named.spec()
+    pixels = np.asarray(named.read_image(oiio.UNKNOWN)).reshape(nspec.height, nspec.width,
+                                                                 nspec.nchannels)
+    named.close()
+    order = [nspec.channelnames.index(texture["rgba"][c]) for c in "RG"]
+    check(np.array_equal(rgba, pixels[:, :, order]), "R, G are zconst, zgrad bit for bit")
+
+
 def main():
-    tests = [test_volumes, test_encodings, test_normal_maps, test_tiling, test_fbm_lines]
+    tests = [test_volumes, test_encodings, test_normal_maps, test_tiling, test_fbm_lines,
+             test_lookup_rgba]
     chosen = [t for t in tests if len(sys.argv) < 3 or t.__name__ in sys.argv[2:]]
     for test in chosen:
         print("==", test.__name__)

@@ -246,7 +246,7 @@ TEST_F(CliTest, ManifestKeysEqualTheFlags) {
   ASSERT_EQ(manifest.exitStatus, 0) << describe(manifest);
   EXPECT_EQ(read("flags.glsl"), read("manifest.glsl"));
   EXPECT_EQ(read("flags.json"), read("manifest.json"));
-  EXPECT_TRUE(contains(read("manifest.glsl"), "#define NG_TABLE_GEMS 0"));
+  EXPECT_TRUE(contains(read("manifest.glsl"), "#define P_TABLE_GEMS 0"));
 }
 
 TEST_F(CliTest, ManifestShapingKeysEqualTheFlags) {

@@ -71,13 +71,17 @@ TEST_F(CliTest, PatternsAreRgb) {
 }
 
 TEST_F(CliTest, TiledRenderRepeatsAtTheEdges) {
-  // 4 cells in 64 pixels: pixel 64 is the start of the next tile.
+  // 4 cells in 64 pixels: two periods across 128 pixels, and pixel 64 starts
+  // the next tile. (A 65-pixel image would span a fraction of a period and
+  // is refused: outputs_test.py.)
   const auto v = renderNpy({"--period", "4", "--fractal", "fbm", "--octaves", "5", "--scale",
-                            "0.0625", "--size", "65x65", "--origin", "0,0,0.5"});
-  ASSERT_EQ(v.size(), 65u * 65u);
-  for (int k = 0; k < 65; ++k) {
-    EXPECT_EQ(v[std::size_t(k) * 65], v[std::size_t(k) * 65 + 64]) << "row " << k;
-    EXPECT_EQ(v[std::size_t(k)], v[64u * 65u + std::size_t(k)]) << "column " << k;
+                            "0.0625", "--size", "128x128", "--origin", "0,0,0.5"});
+  ASSERT_EQ(v.size(), 128u * 128u);
+  for (std::size_t k = 0; k < 128; ++k) {
+    for (std::size_t i = 0; i < 64; i += 7) {
+      EXPECT_EQ(v[k * 128 + i], v[k * 128 + i + 64]) << "row " << k << " column " << i;
+      EXPECT_EQ(v[i * 128 + k], v[(i + 64) * 128 + k]) << "column " << k << " row " << i;
+    }
   }
   EXPECT_NE(v[1], v[63]);
 }
