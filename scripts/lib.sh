@@ -5,7 +5,7 @@ NOISEGEN_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 # Debian 12 packages the build, the tests and the default render need.
 NOISEGEN_PACKAGES=(
-  cmake ninja-build g++ pkg-config
+  cmake ninja-build make g++ pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers
   glslang-dev glslang-tools spirv-tools
   libglm-dev libopenexr-dev libcli11-dev nlohmann-json3-dev libpng-dev libstb-dev

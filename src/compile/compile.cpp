@@ -2,6 +2,7 @@
 
 #include <mutex>
 #include <string>
+#include <string_view>
 
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
@@ -44,6 +45,34 @@ std::string trimTrailingNewlines(std::string text) {
   return text;
 }
 
+// glslang's log as two lines: a summary naming the first error and the
+// count, then every message on the second line (so a caller that shows one
+// line still says what went wrong, and a long log stays two lines).
+std::string summarizeLog(std::string_view what, const std::string& log) {
+  std::string first;
+  std::string all;
+  int errors = 0;
+  std::size_t start = 0;
+  while (start < log.size()) {
+    std::size_t end = log.find('\n', start);
+    if (end == std::string::npos) end = log.size();
+    std::string line = log.substr(start, end - start);
+    start = end + 1;
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    if (line.empty()) continue;
+    all += (all.empty() ? "" : " | ") + line;
+    constexpr std::string_view kError = "ERROR: ";
+    // glslang closes with "ERROR: N compilation errors.  No code generated."
+    if (line.rfind(kError, 0) == 0 && line.find("compilation errors") == std::string::npos) {
+      if (++errors == 1) first = line.substr(kError.size());
+    }
+  }
+  if (first.empty()) first = all.substr(0, all.find(" | "));
+  const std::string count =
+      errors > 1 ? " (and " + std::to_string(errors - 1) + " more)" : std::string();
+  return std::string(what) + ": " + first + count + "\nglslang: " + all;
+}
+
 }  // namespace
 
 Result<SpirvModule> compileCompute(std::string_view glsl, std::string_view sourceName,
@@ -63,12 +92,12 @@ Result<SpirvModule> compileCompute(std::string_view glsl, std::string_view sourc
   shader.setEnvTarget(glslang::EShTargetSpv, env.spirv);
   const auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
   if (!shader.parse(GetDefaultResources(), 450, false, messages)) {
-    return runtimeError("GLSL compile failed:\n" + trimTrailingNewlines(shader.getInfoLog()));
+    return runtimeError(summarizeLog("GLSL compile failed", shader.getInfoLog()));
   }
   glslang::TProgram program;
   program.addShader(&shader);
   if (!program.link(messages)) {
-    return runtimeError("GLSL link failed:\n" + trimTrailingNewlines(program.getInfoLog()));
+    return runtimeError(summarizeLog("GLSL link failed", program.getInfoLog()));
   }
 
   SpirvModule module;

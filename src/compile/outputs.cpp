@@ -5,10 +5,12 @@
 namespace noisegen {
 namespace {
 
+// Make and Ninja both read "\ ", "\#", "\:" and "$$" in a depfile as a
+// space, '#', ':' and '$' (checked with both: tests/cli/depfile_test.sh).
 std::string escapeMakePath(std::string_view path) {
   std::string out;
   for (char c : path) {
-    if (c == ' ' || c == '#') out += '\\';
+    if (c == ' ' || c == '#' || c == ':') out += '\\';
     if (c == '$') out += '$';
     out += c;
   }
@@ -55,6 +57,10 @@ std::string cHeader(const SpirvModule& module, std::string_view name, std::strin
          "_size = " + std::to_string(module.words.size() * sizeof(std::uint32_t)) + "u;\n\n";
   out += "#endif\n";
   return out;
+}
+
+bool canNameInDepfile(std::string_view path) {
+  return path.find_first_of("\n\r\t") == std::string_view::npos;
 }
 
 std::string makeDepfile(const std::vector<std::string>& targets,

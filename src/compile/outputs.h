@@ -20,7 +20,11 @@ bool isCIdentifier(std::string_view name);
 // `static const uint32_t NAME_size` (bytes). `comment` heads the file.
 std::string cHeader(const SpirvModule& module, std::string_view name, std::string_view comment);
 
-// "target1 target2: dep1 dep2\n" in make syntax (spaces, '#' and '$' escaped), which
+// False for a path no depfile can hold: Make and Ninja end a rule at a
+// newline and split at a tab, and neither has an escape for them.
+bool canNameInDepfile(std::string_view path);
+
+// "target1 target2: dep1 dep2\n" in make syntax (spaces, '#', ':' and '$' escaped), which
 // CMake's DEPFILE and Ninja's deps = gcc read. Each dependency also gets an
 // empty rule, as gcc -MP writes, so deleting one does not break the build.
 std::string makeDepfile(const std::vector<std::string>& targets,

@@ -49,13 +49,19 @@ std::string temporaryName(const std::string& name) {
 }
 
 // Where the bytes really go: a symbolic link's final target (the link
-// stays a link), else the path itself.
+// stays a link), else the path itself. A dangling link gets its target
+// created, as `cp` and shells' `>` do; a loop is refused.
 Result<fs::path> followLinks(const fs::path& destination) {
-  std::error_code error;
-  if (!fs::is_symlink(destination, error)) return destination;
-  fs::path target = fs::weakly_canonical(fs::absolute(destination, error), error);
-  if (error) return fileError(destination, error.value());
-  return target;
+  constexpr int kMaxLinks = 40;  // the kernel's own limit (ELOOP)
+  fs::path path = destination;
+  for (int hop = 0; hop < kMaxLinks; ++hop) {
+    std::error_code error;
+    if (!fs::is_symlink(path, error)) return path;
+    const fs::path target = fs::read_symlink(path, error);
+    if (error) return fileError(destination, error.value());
+    path = target.is_absolute() ? target : path.parent_path() / target;
+  }
+  return fileError(destination, ELOOP);
 }
 
 Result<std::FILE*> openDirect(const fs::path& destination) {

@@ -1,45 +1,34 @@
 #include "run/compare_job.h"
 
 #include "io/image_writer.h"
+#include "run/comparison.h"
+#include "run/panel_strip.h"
 #include "run/shaping_figure.h"
-#include "variant/registry.h"
 #include "vk/context.h"
 
 namespace noisegen {
-namespace {
-
-Status writeImage(const std::string& path, int width, int height, std::vector<std::string> channels,
-                  const std::vector<float>& pixels) {
-  auto writer = io::openImageWriter(path, {width, height, std::move(channels)});
-  if (!writer) return writer.error();
-  NG_TRY((*writer)->writeRows(0, height, pixels.data()));
-  return (*writer)->finish();
-}
-
-}  // namespace
 
 Result<CompareReport> writeCompareFigure(const CompareRequest& request) {
   auto context = vk::Context::create({request.device, false});
   if (!context) return context.error();
-  CompareReport report;
-  if (request.shapingFigure) {
-    auto figure = renderShapingFigure(**context, request.figure);
-    if (!figure) return figure.error();
-    NG_TRY(
-        writeImage(request.output, figure->width, figure->height, {"R", "G", "B"}, figure->pixels));
-    report.width = figure->width;
-    report.height = figure->height;
-    for (const ShapingPanel& panel : shapingPanels()) {
-      report.panels += (report.panels.empty() ? "" : ", ") + panel.label;
-    }
-    return report;
+  const std::vector<StripPanel> panels =
+      request.shapingFigure ? shapingPanels() : comparisonPanels();
+  const int channels = request.shapingFigure ? 3 : 1;
+  const StripSize size = stripSize(int(panels.size()), request.figure.panel);
+  std::vector<std::string> names =
+      channels == 3 ? std::vector<std::string>{"R", "G", "B"} : std::vector<std::string>{"Y"};
+  auto writer = io::openImageWriter(request.output, {size.width, size.height, std::move(names)});
+  if (!writer) return writer.error();
+  // Band by band into the writer: the figure is never whole in memory.
+  NG_TRY(renderStrip(**context, request.figure, panels, channels,
+                     [&](int y, int rows, std::span<const float> pixels) {
+                       return (*writer)->writeRows(y, rows, pixels.data());
+                     }));
+  NG_TRY((*writer)->finish());
+  CompareReport report{size.width, size.height, {}};
+  for (const StripPanel& panel : panels) {
+    report.panels += (report.panels.empty() ? "" : ", ") + panel.label;
   }
-  auto figure = renderComparison(**context, request.figure);
-  if (!figure) return figure.error();
-  NG_TRY(writeImage(request.output, figure->width, figure->height, {"Y"}, figure->pixels));
-  report.width = figure->width;
-  report.height = figure->height;
-  report.panels = joinedNames(presets());
   return report;
 }
 

@@ -2,20 +2,13 @@
 // improved, corner, modified), each the same 2D slice of 3D noise.
 #pragma once
 
-#include <string>
 #include <vector>
 
-#include "run/plane.h"
-#include "util/result.h"
-#include "vk/context.h"
+#include <glm/glm.hpp>
 
 namespace noisegen {
 
-struct Figure {
-  int width = 0;
-  int height = 0;
-  std::vector<float> pixels;  // one channel, row-major, values in [-1, 1]
-};
+struct StripPanel;
 
 struct ComparisonOptions {
   int panel = 256;                        // each panel is panel x panel pixels
@@ -23,8 +16,8 @@ struct ComparisonOptions {
   double scale = 1.0 / 32.0;              // lattice units per pixel
 };
 
-// Renders every preset at `dim` 3 on the device and lays the panels out in a
-// row, each under its name.
-Result<Figure> renderComparison(const vk::Context& context, const ComparisonOptions& options);
+// Every preset at dim 3, under its name, in registry order (rendered by
+// run/panel_strip.h with one channel: the noise values themselves).
+std::vector<StripPanel> comparisonPanels();
 
 }  // namespace noisegen

@@ -69,6 +69,21 @@ std::vector<std::string> templateFiles(const TemplateSource& source,
   return files;
 }
 
+// A depfile names every output and dependency; one it cannot write is
+// refused before any work.
+Status checkDepfileNames(const EmitJob& job) {
+  if (!job.depfilePerOutput && job.depfile.empty()) return okStatus();
+  const auto check = [](const std::string& path, const char* name) -> Status {
+    if (canNameInDepfile(path)) return okStatus();
+    return usageError(field(name) + " " + quoteToken(path) +
+                      ": a depfile cannot name a path with a newline, carriage return or tab");
+  };
+  for (const ManifestEntry& entry : job.entries) NG_TRY(check(entry.output, "output"));
+  if (!job.manifest.empty()) NG_TRY(check(job.manifest, "manifest"));
+  if (job.templateDir) NG_TRY(check(job.templateDir->string(), "template-dir"));
+  return okStatus();
+}
+
 }  // namespace
 
 Result<EmitJob> emitJobFromFields(const Fields& fields) {
@@ -99,6 +114,7 @@ Result<EmitJob> emitJobFromFields(const Fields& fields) {
     job.entries.push_back(std::move(*entry));
   }
   NG_TRY(checkDistinct(job));
+  NG_TRY(checkDepfileNames(job));
   return job;
 }
 

@@ -5,32 +5,13 @@
 #include <string>
 #include <vector>
 
-#include "run/comparison.h"
-#include "util/result.h"
-#include "variant/variant.h"
-#include "vk/context.h"
+#include "run/panel_strip.h"
 
 namespace noisegen {
 
-struct ShapingPanel {
-  std::string label;
-  Variant variant;
-};
-
 // The four panels, in order: noise, turbulence, wood, marble (modified noise,
-// 3D; the parameters are docs/shaping.md's).
-std::vector<ShapingPanel> shapingPanels();
-
-struct ColorFigure {
-  int width = 0;
-  int height = 0;
-  std::vector<float> pixels;  // R, G, B interleaved, row-major, display values in [-1, 1]
-};
-
-// Renders every panel on the device (options as for the comparison figure)
-// and lays them out in a row under their labels; each panel is its PNG
-// preview (run/preview.h), gray panels in all three channels.
-Result<ColorFigure> renderShapingFigure(const vk::Context& context,
-                                        const ComparisonOptions& options);
+// 3D; the parameters are docs/shaping.md's), rendered by run/panel_strip.h
+// with three channels: each panel's PNG preview (run/preview.h).
+std::vector<StripPanel> shapingPanels();
 
 }  // namespace noisegen

@@ -5,6 +5,7 @@ target_sources(noisegen_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/descriptors.cpp
   ${CMAKE_CURRENT_LIST_DIR}/evaluator.cpp
   ${CMAKE_CURRENT_LIST_DIR}/comparison.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/panel_strip.cpp
   ${CMAKE_CURRENT_LIST_DIR}/emit.cpp
   ${CMAKE_CURRENT_LIST_DIR}/lookup_textures.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bake.cpp

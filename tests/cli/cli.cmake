@@ -39,3 +39,8 @@ add_dependencies(analyze_cli_test noisegen)
 # The short, fixed subset of the hash batteries through dieharder.
 add_test(NAME hash_battery COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/hash_battery_test.sh $<TARGET_FILE:noisegen>)
 set_tests_properties(hash_battery PROPERTIES LABELS cli TIMEOUT 120)
+
+# Depfiles read by Make and Ninja themselves (escaped names, rebuilds).
+add_test(NAME depfile COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/depfile_test.sh $<TARGET_FILE:noisegen>
+                              ${PROJECT_SOURCE_DIR})
+set_tests_properties(depfile PROPERTIES LABELS cli TIMEOUT 120)

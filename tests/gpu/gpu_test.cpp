@@ -11,7 +11,9 @@
 #include "ref/reference.h"
 #include "run/comparison.h"
 #include "run/evaluator.h"
+#include "run/panel_strip.h"
 #include "run/renderer.h"
+#include "run/shaping_figure.h"
 #include "variant/registry.h"
 
 namespace noisegen {
@@ -215,11 +217,39 @@ TEST(Gpu, RepeatedRendersAreByteIdentical) {
 namespace noisegen {
 namespace {
 
+struct Figure {
+  int width = 0;
+  int height = 0;
+  std::vector<float> pixels;
+};
+
+// The strip as its sink receives it, checking that the rows come in order
+// and cover the figure.
+Result<Figure> collectStrip(const ComparisonOptions& options, const std::vector<StripPanel>& panels,
+                            int channels, std::size_t bandFloats = kStripBandFloats) {
+  const StripSize size = stripSize(int(panels.size()), options.panel);
+  Figure figure{size.width, size.height, {}};
+  int nextRow = 0;
+  NG_TRY(renderStrip(
+      testing::vulkan(), options, panels, channels,
+      [&](int y, int rows, std::span<const float> pixels) -> Status {
+        if (y != nextRow) return runtimeError("row " + std::to_string(y) + " out of order");
+        if (pixels.size() != std::size_t(rows) * std::size_t(size.width) * std::size_t(channels))
+          return runtimeError("band of the wrong size");
+        figure.pixels.insert(figure.pixels.end(), pixels.begin(), pixels.end());
+        nextRow += rows;
+        return okStatus();
+      },
+      bandFloats));
+  if (nextRow != size.height) return runtimeError("rows missing");
+  return figure;
+}
+
 // The comparison figure's panels are the presets' renders, in registry order.
 TEST(Gpu, ComparisonFigureHoldsOnePanelPerPreset) {
   ComparisonOptions options;
   options.panel = 32;
-  auto figure = renderComparison(testing::vulkan(), options);
+  auto figure = collectStrip(options, comparisonPanels(), 1);
   ASSERT_TRUE(figure.ok()) << figure.error().message;
   ASSERT_EQ(figure->pixels.size(), std::size_t(figure->width) * std::size_t(figure->height));
   const int labelHeight = 7 * 2 + 16;
@@ -252,6 +282,26 @@ TEST(Gpu, ComparisonFigureHoldsOnePanelPerPreset) {
       }
     }
     EXPECT_TRUE(ink) << presets()[index].name;
+  }
+}
+
+// Streamed in bands of a few rows (as compare --panel 4096 is, to bound its
+// memory), both figures equal the figure rendered in one band, bit for bit.
+TEST(Gpu, FiguresStreamedInBandsEqualOneBand) {
+  ComparisonOptions options;
+  options.panel = 37;  // odd: the last band is short
+  for (int channels : {1, 3}) {
+    const std::vector<StripPanel> panels = channels == 1 ? comparisonPanels() : shapingPanels();
+    auto whole = collectStrip(options, panels, channels);
+    const std::size_t rowFloats = std::size_t(stripSize(int(panels.size()), 37).width) * channels;
+    auto banded = collectStrip(options, panels, channels, rowFloats * 5);
+    ASSERT_TRUE(whole.ok()) << whole.error().message;
+    ASSERT_TRUE(banded.ok()) << banded.error().message;
+    ASSERT_EQ(whole->pixels.size(), banded->pixels.size());
+    EXPECT_EQ(std::memcmp(whole->pixels.data(), banded->pixels.data(),
+                          whole->pixels.size() * sizeof(float)),
+              0)
+        << channels << " channels";
   }
 }
 
