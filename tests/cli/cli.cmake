@@ -44,3 +44,10 @@ set_tests_properties(hash_battery PROPERTIES LABELS cli TIMEOUT 120)
 add_test(NAME depfile COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/depfile_test.sh $<TARGET_FILE:noisegen>
                               ${PROJECT_SOURCE_DIR})
 set_tests_properties(depfile PROPERTIES LABELS cli TIMEOUT 120)
+
+# docs/cli.md's output promises tried as an attacker would (issue 19):
+# device nodes made with mknod in a temporary folder, FIFOs, links, signals,
+# aliases, transactions, bounded inputs.
+add_test(NAME outputs COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/outputs_test.sh $<TARGET_FILE:noisegen>
+                              ${PROJECT_SOURCE_DIR})
+set_tests_properties(outputs PROPERTIES LABELS cli TIMEOUT 900)

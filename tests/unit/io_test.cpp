@@ -616,6 +616,11 @@ TEST(ParsePoints, RejectsABadLineWithItsNumberAndReason) {
       {"1 2 -inf\n", 3, "points.txt line 1: '-inf' is not finite"},
       {"1 2 infinity\n", 3, "points.txt line 1: 'infinity' is not finite"},
       {"1 2 1e400\n", 3, "points.txt line 1: '1e400' is out of range for a double"},
+      // Beyond the documented range every backend would give one value.
+      {"1 2 1000000000.5\n", 3, "points.txt line 1: '1000000000.5' is outside +-1e9 lattice units"},
+      {"-3e9\n", 1, "points.txt line 1: '-3e9' is outside +-1e9 lattice units"},
+      // Odd bytes are shown escaped, never sent to the terminal.
+      {"1 \x1b[31m 3\n", 3, "points.txt line 1: '\\x1b[31m' is not a number"},
   };
   for (const Case& c : cases) {
     const auto points = parse(c.text, c.dim);
@@ -623,6 +628,23 @@ TEST(ParsePoints, RejectsABadLineWithItsNumberAndReason) {
     EXPECT_EQ(points.error().kind, ErrorKind::usage) << c.text;
     EXPECT_EQ(points.error().message, c.message);
   }
+}
+
+// A NUL inside a line is a byte of a token, not the line's end.
+TEST(ParsePoints, ANulByteIsShownEscaped) {
+  const auto points = parse(std::string("1 2\0x 3\n", 9), 3);
+  ASSERT_FALSE(points.ok());
+  EXPECT_EQ(points.error().message, "points.txt line 1: '2\\x00x' is not a number");
+}
+
+// A long line or token costs bounded memory and a short message.
+TEST(ParsePoints, LongLinesAndTokensAreRefusedShortly) {
+  const auto line = parse(std::string(5000, '1') + "\n", 1);
+  ASSERT_FALSE(line.ok());
+  EXPECT_EQ(line.error().message, "points.txt line 1: longer than 4096 characters");
+  const auto token = parse(std::string(4000, 'x') + "\n", 1);
+  ASSERT_FALSE(token.ok());
+  EXPECT_LT(token.error().message.size(), 100u) << token.error().message;
 }
 
 TEST(ParsePoints, RejectsADimensionOutsideOneToFour) {
