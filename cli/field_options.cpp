@@ -80,12 +80,6 @@ int reportError(const Error& error) {
   std::string message = spellFields(error.message, flagSpelling);
   if (error.kind == ErrorKind::usage) message = message.substr(0, message.find('\n'));
   std::fprintf(stderr, "noisegen: error: %s\n", message.c_str());
-  if (error.kind == ErrorKind::deviceHung) {
-    // The device still uses the objects a normal return would destroy.
-    io::removeTemporariesNow();
-    std::fflush(stderr);
-    std::_Exit(kExitRuntime);
-  }
   return error.kind == ErrorKind::usage ? kExitUsage : kExitRuntime;
 }
 

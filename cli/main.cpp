@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "cli/list_command.h"
 #include "cli/render_command.h"
 #include "io/temporaries.h"
+#include "vk/context.h"
 
 namespace {
 
@@ -70,6 +72,15 @@ bool occupyClosedStandardStreams() {
 
 // What a command printed must have reached stdout: a full disk, a closed
 // pipe end or /dev/full is a failure, not a silent success.
+// A hung device still writes into memory that returning would free, so the
+// command ends here: one line, the temporaries removed, exit 1.
+[[noreturn]] void exitOnHungDevice(const std::string& message) {
+  std::fprintf(stderr, "noisegen: error: %s\n", message.c_str());
+  std::fflush(stderr);
+  noisegen::io::removeTemporariesNow();
+  std::_Exit(noisegen::cli::kExitRuntime);
+}
+
 int checkStandardOutput(int status, bool stdoutClosed) {
   if (std::fflush(stdout) == 0 && std::ferror(stdout) == 0) return status;
   if (status != 0) return status;  // the command has reported its own failure
@@ -84,6 +95,7 @@ int main(int argc, char** argv) {
   using namespace noisegen::cli;
   const bool stdoutClosed = occupyClosedStandardStreams();
   noisegen::io::removeTemporariesOnSignals();
+  noisegen::vk::setDeviceHungHandler(exitOnHungDevice);
   CLI::App app("noisegen: specialized GLSL/SPIR-V noise, rendered on Vulkan", "noisegen");
   app.set_version_flag("--version", "noisegen " NOISEGEN_VERSION);
   app.require_subcommand(1);

@@ -14,7 +14,7 @@ namespace noisegen {
 // runtime error after which the Vulkan objects still in use cannot be
 // destroyed: a front end should end the process (the CLI removes its
 // temporaries and exits 1 at once).
-enum class ErrorKind { usage, runtime, deviceHung };
+enum class ErrorKind { usage, runtime };
 
 // `message` names the request fields it is about as "{octaves}" (see
 // field() below): the library does not know whether a field came from a

@@ -1,6 +1,7 @@
 #include "vk/context.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -176,14 +177,22 @@ struct Context::Validation {
 
 Context::~Context() = default;
 
+namespace {
+std::atomic<DeviceHungHandler> deviceHungHandler{nullptr};
+}  // namespace
+
+void setDeviceHungHandler(DeviceHungHandler handler) { deviceHungHandler.store(handler); }
+
 Status Context::waitForFence(VkFence fence, std::string_view what) const {
   const std::uint64_t timeoutNs =
       fenceTimeoutMs_ >= UINT64_MAX / 1000000 ? UINT64_MAX : fenceTimeoutMs_ * 1000000;
-  const VkResult result = vkWaitForFences(device(), 1, &fence, VK_TRUE, timeoutNs);
+  VkResult result = vkWaitForFences(device(), 1, &fence, VK_TRUE, timeoutNs);
   if (result == VK_TIMEOUT) {
-    return Error{ErrorKind::deviceHung, "the device did not finish " + std::string(what) +
-                                            " within " + std::to_string(fenceTimeoutMs_) +
-                                            " ms (NOISEGEN_FENCE_TIMEOUT_MS)"};
+    if (const DeviceHungHandler handler = deviceHungHandler.load()) {
+      handler("the device did not finish " + std::string(what) + " within " +
+              std::to_string(fenceTimeoutMs_) + " ms (NOISEGEN_FENCE_TIMEOUT_MS)");
+    }
+    result = vkWaitForFences(device(), 1, &fence, VK_TRUE, UINT64_MAX);
   }
   NG_VK_CHECK(result, what);
   return okStatus();

@@ -36,6 +36,14 @@ struct ContextOptions {
   std::uint64_t fenceTimeoutMs = 600000;
 };
 
+// Called with the message when a fence wait times out. A hung device still
+// writes into memory that any normal return would free (destructors run as
+// the error travels up), so the handler must not return: the command line's
+// removes the temporaries and exits 1. Without one, waitForFence goes on
+// waiting, as Vulkan itself would.
+using DeviceHungHandler = void (*)(const std::string& message);
+void setDeviceHungHandler(DeviceHungHandler handler);
+
 class Context {
  public:
   static Result<std::unique_ptr<Context>> create(const ContextOptions& options);
@@ -52,7 +60,8 @@ class Context {
   // Nanoseconds per timestamp tick; 0 when the queue has no timestamps.
   double timestampPeriodNs() const { return timestampPeriodNs_; }
 
-  // Waits for `fence`; past the timeout, a deviceHung error naming `what`.
+  // Waits for `fence`; past the timeout, the device-hung handler is called
+  // with a message naming `what` (see setDeviceHungHandler).
   Status waitForFence(VkFence fence, std::string_view what) const;
   const VkPhysicalDeviceLimits& limits() const { return limits_; }
 

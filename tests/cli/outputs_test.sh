@@ -246,6 +246,12 @@ expect 2 timeout 20 "$noisegen" emit --template-dir fifo-templates -o f.spv && s
 rm fifo-templates/templates/fade.glsl
 mkdir fifo-templates/templates/fade.glsl
 expect 2 timeout 20 "$noisegen" emit --template-dir fifo-templates -o f.spv && says "directory"
+# A dispatch past the fence timeout: one line, exit 1, nothing left behind
+# (the command ends at once: a hung device still writes into its buffers).
+printf old >hung.npy
+NOISEGEN_FENCE_TIMEOUT_MS=1 expect 1 "$noisegen" render --size 4096x4096 -o hung.npy &&
+  says "did not finish"
+[ "$(cat hung.npy)" = old ] || fail "a hung render changed hung.npy"
 long=$(printf 'n%.0s' {1..251}).spv
 expect 0 "$noisegen" emit -o "$long"
 [ -f "$long" ] || fail "a legal 255-byte name was not written"
