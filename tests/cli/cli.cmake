@@ -40,10 +40,22 @@ add_dependencies(analyze_cli_test noisegen)
 add_test(NAME hash_battery COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/hash_battery_test.sh $<TARGET_FILE:noisegen>)
 set_tests_properties(hash_battery PROPERTIES LABELS cli TIMEOUT 120)
 
+# Depfiles read by Make and Ninja themselves (escaped names, rebuilds).
+add_test(NAME depfile COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/depfile_test.sh $<TARGET_FILE:noisegen>
+                              ${PROJECT_SOURCE_DIR})
+set_tests_properties(depfile PROPERTIES LABELS cli TIMEOUT 120)
+
+# docs/cli.md's output promises tried as an attacker would (issue 19):
+# device nodes made with mknod in a temporary folder, FIFOs, links, signals,
+# aliases, transactions, bounded inputs.
+add_test(NAME outputs COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/outputs_test.sh $<TARGET_FILE:noisegen>
+                              ${PROJECT_SOURCE_DIR})
+set_tests_properties(outputs PROPERTIES LABELS cli TIMEOUT 900)
+
 # Outputs engines import (issue 17): volumes, atlases, KTX2, EXR compression and
 # half floats, 16-bit PNG, ranges, sRGB, normal maps, tiling, fBm lattice lines,
 # each read back by a reader that is not noisegen's own (numpy, OpenImageIO:
 # Debian's python3-numpy and python3-openimageio, whose python3 is /usr/bin's).
 find_program(NOISEGEN_PYTHON3 NAMES python3 HINTS /usr/bin)
-add_test(NAME outputs COMMAND ${NOISEGEN_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/outputs_test.py $<TARGET_FILE:noisegen>)
-set_tests_properties(outputs PROPERTIES LABELS cli TIMEOUT 600)
+add_test(NAME engine_outputs COMMAND ${NOISEGEN_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/engine_outputs_test.py $<TARGET_FILE:noisegen>)
+set_tests_properties(engine_outputs PROPERTIES LABELS cli TIMEOUT 600)

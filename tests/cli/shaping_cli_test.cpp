@@ -73,7 +73,7 @@ TEST_F(CliTest, PatternsAreRgb) {
 TEST_F(CliTest, TiledRenderRepeatsAtTheEdges) {
   // 4 cells in 64 pixels: two periods across 128 pixels, and pixel 64 starts
   // the next tile. (A 65-pixel image would span a fraction of a period and
-  // is refused: outputs_test.py.)
+  // is refused: engine_outputs_test.py.)
   const auto v = renderNpy({"--period", "4", "--fractal", "fbm", "--octaves", "5", "--scale",
                             "0.0625", "--size", "128x128", "--origin", "0,0,0.5"});
   ASSERT_EQ(v.size(), 128u * 128u);

@@ -3,7 +3,7 @@ noisegen's own: numpy for NPY, OpenImageIO for EXR and PNG, and for KTX2 a
 parser written here from the KTX 2.0 specification (identifier, header,
 level index, data format descriptor, key/value data, texels).
 
-Usage: outputs_test.py NOISEGEN_BINARY. Every check can fail; failures are
+Usage: engine_outputs_test.py NOISEGEN_BINARY. Every check can fail; failures are
 listed and the exit status is 1. Each command runs in a fresh temporary
 folder, so refused commands can be checked to have written nothing.
 """
