@@ -157,6 +157,29 @@ def read_ktx2(path):
             "transfer": transfer, "texels": texels.reshape(shape)}
 
 
+def ktx_parse_check(paths):
+    """The files read by ktx-parse (npm), when NODE_PATH holds it: its
+    header, level and DFD reading must agree with read_ktx2()'s."""
+    script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "ktx2_parse_check.mjs")
+    if shutil.which("node") is None or not os.environ.get("NODE_PATH"):
+        print("skipped: ktx-parse (set NODE_PATH to a node_modules with `npm install "
+              "ktx-parse`)")
+        return
+    r = subprocess.run(["node", script] + paths, capture_output=True, text=True)
+    if not check(r.returncode == 0, "ktx-parse: %s" % r.stderr.strip()):
+        return
+    import json
+    for path, theirs in zip(paths, json.loads(r.stdout)):
+        ours = read_ktx2(path)
+        name = [k for k, v in VK_FORMATS.items() if v[0] == ours["format"]][0]
+        check((theirs["vkFormat"], theirs["width"], theirs["height"], theirs["depth"],
+               theirs["levels"], theirs["bytes"], theirs["transfer"]) ==
+              (name, ours["width"], ours["height"], ours["depth"], 1, ours["texels"].nbytes,
+               ours["transfer"]), "ktx-parse reads %s as %s" % (path, theirs))
+        check(theirs["keys"] == sorted(ours["kvd"]), "ktx-parse keys %s" % theirs["keys"])
+    print("ktx-parse agrees on %d files" % len(paths))
+
+
 def report():
     if FAILURES:
         print("%d check(s) failed" % len(FAILURES))
@@ -231,6 +254,11 @@ def test_volumes():
     want = np.clip(np.floor((volume.astype(np.float64) + 1) * 127.5 + 0.5), 0, 255)
     check(k8["format"] == "R8_UNORM" and np.array_equal(k8["texels"][..., 0], want),
           "R8_UNORM volume codes")
+
+    volumes = cwd
+    cwd = folder()
+    render(["--size", "16x16", "--pattern", "wood", "--bit-depth", "8", "-o", "w.ktx2"], cwd)
+    ktx_parse_check([os.path.join(cwd, "w.ktx2"), os.path.join(volumes, "v8.ktx2")])
 
     refused(["--dim", "2", "--size", "8x8x4", "-o", "v.npy"], ["--size", "3D or 4D"])
     refused(["--size", "8x8x0", "-o", "v.npy"], ["--size"])
