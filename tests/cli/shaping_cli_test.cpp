@@ -26,10 +26,11 @@ TEST_F(CliTest, FractalRenderNamesTheVariant) {
 
 TEST_F(CliTest, SpecSuffixEqualsTheOptions) {
   const auto a = renderNpy(
-      {"--fractal", "ridged", "--octaves", "3", "--period", "8", "--size", "16x16"}, "a.npy");
-  const auto b = renderNpy(
-      {"--spec", "d3-corner-mod61-quintic-compute-ridged-o3-l2-g0.5-p8", "--size", "16x16"},
-      "b.npy");
+      {"--fractal", "ridged", "--octaves", "3", "--period", "8", "--size", "16x16", "--tile"},
+      "a.npy");
+  const auto b = renderNpy({"--spec", "d3-corner-mod61-quintic-compute-ridged-o3-l2-g0.5-p8",
+                            "--size", "16x16", "--tile"},
+                           "b.npy");
   EXPECT_EQ(a, b);
   for (float v : a) EXPECT_TRUE(v >= 0.0f && v <= 1.0f) << v;  // ridged is in [0, 1]
 }

@@ -476,9 +476,9 @@ NgValueGradient ng_fractal(ivec4 cell0, vec4 f0) {
       vec4 shift = float(k) * NG_OCTAVE_SHIFT;
       vec4 shiftWhole = floor(shift);
       vec4 shifted = ng_in_dimensions(fk + (shift - shiftWhole));
-      vec4 whole = floor(shifted);
-      fk = shifted - whole;
-      ck += ng_in_dimensions(ivec4(whole) + ivec4(shiftWhole));
+      vec4 carried = floor(shifted);
+      fk = shifted - carried;
+      ck += ng_in_dimensions(ivec4(carried) + ivec4(shiftWhole));
     }
     NgValueGradient n = ng_lattice_vg(ck, fk);
     float value = n.v;

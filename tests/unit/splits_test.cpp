@@ -3,12 +3,14 @@
 // split reads (run/lookup_textures.h).
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <random>
 
 #include "compile/compile.h"
 #include "gen/generate.h"
+#include "gen/split_glsl.h"
 #include "ref/factorized.h"
 #include "ref/reference.h"
 #include "run/lookup_textures.h"
@@ -193,7 +195,8 @@ TEST(Lookups, DensityOutsideTheRangeOrTheMemoryLimitIsBadUsage) {
 
 // The library form of every texture-based split, included into a user's
 // compute shader, compiles and validates: its samplers sit at the bindings
-// after the tables (library form: 1, 2).
+// from 0, after the tables when it reads them, each placed by its own macro
+// (NG_FACTOR_BINDING, ...: gen/library_form.h).
 TEST(Splits, LibraryFormCompilesInsideAUserShader) {
   int compiled = 0;
   for (const Variant& variant : allVariants()) {
@@ -205,7 +208,12 @@ TEST(Splits, LibraryFormCompilesInsideAUserShader) {
       options.tableLayout = layout;
       auto library = generateGlsl(variant, options);
       ASSERT_TRUE(library.ok()) << canonicalName(variant) << ": " << library.error().message;
-      EXPECT_NE(library->source.find("binding = NG_LOOKUP_BINDING"), std::string::npos);
+      for (const std::string& texture : lookupTextureNames(variant, layout)) {
+        std::string macro = "binding = NG_" + texture + "_BINDING";
+        for (char& c : macro) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+        macro.replace(0, 10, "binding = ");
+        EXPECT_NE(library->source.find(macro), std::string::npos) << macro;
+      }
       const char* argument[] = {"", "0.25", "vec2(0.25, 1.5)", "vec3(0.25, 1.5, -2.0)",
                                 "vec4(0.25, 1.5, -2.0, 3.0)"};
       const std::string user =
