@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "compile/spirv_cache.h"
 #include "io/temporaries.h"
 #include "util/error_text.h"
 
@@ -61,12 +62,31 @@ Fields FieldOptions::fields() const {
   return out;
 }
 
+namespace {
+
+// Commands with --no-cache reuse compiled SPIR-V unless it is given or
+// NOISEGEN_NO_CACHE is set (compile/spirv_cache.h); the others (bench times
+// the compile) never do.
+void useSpirvCache(Command which, const Fields& fields) {
+  if (findField(which, "no-cache") == nullptr || fields.given("no-cache")) return;
+  const char* off = std::getenv("NOISEGEN_NO_CACHE");
+  if (off != nullptr && off[0] != '\0' && std::string_view(off) != "0") return;
+  if (const auto directory = defaultSpirvCacheDirectory()) enableSpirvCache({*directory});
+}
+
+}  // namespace
+
 void registerFieldCommand(CLI::App& app, Action& action, Command which, std::string description,
                           std::function<int(const Fields&)> run) {
   CLI::App* command = app.add_subcommand(std::string(commandName(which)), std::move(description));
   auto options = std::make_shared<FieldOptions>(*command, which);
-  command->callback(
-      [options, run, &action] { action = [options, run] { return run(options->fields()); }; });
+  command->callback([options, run, which, &action] {
+    action = [options, run, which] {
+      const Fields fields = options->fields();
+      useSpirvCache(which, fields);
+      return run(fields);
+    };
+  });
 }
 
 std::string flagSpelling(std::string_view name) {

@@ -7,8 +7,11 @@
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 #include <glslang/SPIRV/GlslangToSpv.h>
+#include <glslang/build_info.h>
 #include <spirv-tools/libspirv.hpp>
 #include <spirv-tools/optimizer.hpp>
+
+#include "compile/spirv_cache.h"
 
 namespace noisegen {
 namespace {
@@ -73,10 +76,38 @@ std::string summarizeLog(std::string_view what, const std::string& log) {
   return std::string(what) + ": " + first + count + "\nglslang: " + all;
 }
 
+// Everything the words depend on (compile/spirv_cache.h).
+std::string cacheKey(std::string_view glsl, std::string_view sourceName,
+                     const CompileOptions& options) {
+  std::string key = "noisegen " NOISEGEN_VERSION "; glslang ";
+  key += std::to_string(GLSLANG_VERSION_MAJOR) + "." + std::to_string(GLSLANG_VERSION_MINOR) + "." +
+         std::to_string(GLSLANG_VERSION_PATCH) + "; target " +
+         std::to_string(static_cast<int>(options.target)) + "; optimize " +
+         (options.optimize ? "1" : "0") + "; name ";
+  key += sourceName;
+  key += "\n";
+  key += glsl;
+  return key;
+}
+
+Result<SpirvModule> compileUncached(std::string_view glsl, std::string_view sourceName,
+                                    const CompileOptions& options);
+
 }  // namespace
 
 Result<SpirvModule> compileCompute(std::string_view glsl, std::string_view sourceName,
                                    const CompileOptions& options) {
+  const std::string key = cacheKey(glsl, sourceName, options);
+  if (auto words = loadCachedSpirv(key)) return SpirvModule{std::move(*words)};
+  auto module = compileUncached(glsl, sourceName, options);
+  if (module) storeCachedSpirv(key, module->words);
+  return module;
+}
+
+namespace {
+
+Result<SpirvModule> compileUncached(std::string_view glsl, std::string_view sourceName,
+                                    const CompileOptions& options) {
   initializeGlslangOnce();
   const EnvVersions env = versionsOf(options.target);
   const std::string source(glsl);
@@ -127,6 +158,8 @@ Result<SpirvModule> compileCompute(std::string_view glsl, std::string_view sourc
   }
   return module;
 }
+
+}  // namespace
 
 Status validateSpirv(const SpirvModule& module, TargetEnv target) {
   spvtools::SpirvTools tools(versionsOf(target).tools);

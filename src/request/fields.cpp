@@ -625,6 +625,17 @@ std::vector<FieldInfo> commonFields() {
        "",
        {render, emit},
        false},
+      // bench has none: it times the compile, so it never reads the cache.
+      {"no-cache",
+       0,
+       "Device",
+       flag,
+       "",
+       "Compile the shaders again instead of reusing the SPIR-V cached under "
+       "$XDG_CACHE_HOME/noisegen (also NOISEGEN_NO_CACHE=1)",
+       "",
+       {render, eval, bake, compare, emit, analyze},
+       false},
   };
 }
 

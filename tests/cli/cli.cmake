@@ -51,3 +51,7 @@ set_tests_properties(depfile PROPERTIES LABELS cli TIMEOUT 120)
 add_test(NAME outputs COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/outputs_test.sh $<TARGET_FILE:noisegen>
                               ${PROJECT_SOURCE_DIR})
 set_tests_properties(outputs PROPERTIES LABELS cli TIMEOUT 900)
+
+# The SPIR-V cache from the command line (compile/spirv_cache.h).
+add_test(NAME spirv_cache_cli COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cache_test.sh $<TARGET_FILE:noisegen>)
+set_tests_properties(spirv_cache_cli PROPERTIES LABELS cli TIMEOUT 120)
