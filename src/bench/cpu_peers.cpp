@@ -79,6 +79,31 @@ void fillStbPerlin(const Plane& plane, int firstRow, int lastRow, float* out) {
     return stb_perlin_noise3(float(x), float(y), float(z), 0, 0, 0);
   });
 }
+
+// The fractal rows' peers, with the bench's fractal parameters: 4 octaves,
+// lacunarity 2, gain 0.5 (d3-...-fbm-o4-l2-g0.5 and its kin).
+constexpr float kLacunarity = 2.0f;
+constexpr float kGain = 0.5f;
+constexpr int kOctaves = 4;
+
+void fillStbFbm(const Plane& plane, int firstRow, int lastRow, float* out) {
+  fillGrid(plane, firstRow, lastRow, out, [](double x, double y, double z) {
+    return stb_perlin_fbm_noise3(float(x), float(y), float(z), kLacunarity, kGain, kOctaves);
+  });
+}
+
+void fillStbTurbulence(const Plane& plane, int firstRow, int lastRow, float* out) {
+  fillGrid(plane, firstRow, lastRow, out, [](double x, double y, double z) {
+    return stb_perlin_turbulence_noise3(float(x), float(y), float(z), kLacunarity, kGain, kOctaves);
+  });
+}
+
+void fillStbRidge(const Plane& plane, int firstRow, int lastRow, float* out) {
+  fillGrid(plane, firstRow, lastRow, out, [](double x, double y, double z) {
+    return stb_perlin_ridge_noise3(float(x), float(y), float(z), kLacunarity, kGain, 1.0f,
+                                   kOctaves);
+  });
+}
 #endif
 
 #if NOISEGEN_HAVE_LIBNOISE
@@ -99,6 +124,11 @@ constexpr CpuPeer kPeers[] = {
     {"glm::simplex", "glm::simplex(glm::vec3), <glm/gtc/noise.hpp>", fillGlmSimplex},
 #if NOISEGEN_HAVE_STB_PERLIN
     {"stb_perlin_noise3", "stb_perlin_noise3(x, y, z, 0, 0, 0), libstb-dev", fillStbPerlin},
+    {"stb_perlin_fbm_noise3", "stb_perlin_fbm_noise3(x, y, z, 2, 0.5, 4), libstb-dev", fillStbFbm},
+    {"stb_perlin_turbulence_noise3", "stb_perlin_turbulence_noise3(x, y, z, 2, 0.5, 4), libstb-dev",
+     fillStbTurbulence},
+    {"stb_perlin_ridge_noise3", "stb_perlin_ridge_noise3(x, y, z, 2, 0.5, 1, 4), libstb-dev",
+     fillStbRidge},
 #endif
 #if NOISEGEN_HAVE_LIBNOISE
     {"libnoise Perlin", "noise::module::Perlin, SetOctaveCount(1), libnoise-dev",

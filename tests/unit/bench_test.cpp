@@ -3,6 +3,7 @@
 // function, CPU peers) at 64x64.
 #include <gtest/gtest.h>
 
+#include <stb/stb_perlin.h>  // declarations only: bench/cpu_peers.cpp holds the code
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -333,6 +334,52 @@ TEST(BenchCpu, EveryPeerRunsWithAFiniteChecksumOnAnyThreadCount) {
     EXPECT_EQ(*three->checksum, *one->checksum) << peer.name;
   }
   EXPECT_FALSE(benchCpuPeer(cpuPeers()[0], 0, tinyOptions()).ok());
+}
+
+// The fractal peers are stb's sums as its header describes them: octave i at
+// frequency 2^i, amplitude 0.5^i, seeded with i; turbulence sums |noise|;
+// ridge squares (offset - |noise|), starts at amplitude 0.5 and weights each
+// octave by the previous.
+TEST(BenchCpu, StbFractalPeersAreStbsSums) {
+  const auto find = [](std::string_view name) {
+    return std::find_if(cpuPeers().begin(), cpuPeers().end(),
+                        [&](const CpuPeer& p) { return p.name == name; });
+  };
+  const auto fbm = find("stb_perlin_fbm_noise3");
+  const auto turbulence = find("stb_perlin_turbulence_noise3");
+  const auto ridge = find("stb_perlin_ridge_noise3");
+  ASSERT_NE(fbm, cpuPeers().end());
+  ASSERT_NE(turbulence, cpuPeers().end());
+  ASSERT_NE(ridge, cpuPeers().end());
+  const Plane plane = benchPlane(tinyOptions());
+  std::vector<float> fbmImage(64 * 64), turbulenceImage(64 * 64), ridgeImage(64 * 64);
+  fbm->fillRows(plane, 0, 64, fbmImage.data());
+  turbulence->fillRows(plane, 0, 64, turbulenceImage.data());
+  ridge->fillRows(plane, 0, 64, ridgeImage.data());
+  for (int j = 0; j < 64; j += 7) {
+    for (int i = 0; i < 64; i += 5) {
+      const float x = float(plane.origin.x + plane.scale * i);
+      const float y = float(plane.origin.y + plane.scale * j);
+      const float z = float(plane.origin.z);
+      float frequency = 1, amplitude = 1, sum = 0, absSum = 0, ridgeSum = 0, previous = 1;
+      for (int octave = 0; octave < 4; ++octave) {
+        const float n =
+            stb_perlin_noise3_seed(x * frequency, y * frequency, z * frequency, 0, 0, 0, octave);
+        sum += n * amplitude;
+        absSum += std::fabs(n) * amplitude;
+        float r = 1.0f - std::fabs(n);
+        r = r * r;
+        ridgeSum += r * (amplitude * 0.5f) * previous;  // stb starts ridge at 0.5
+        previous = r;
+        frequency *= 2;
+        amplitude *= 0.5f;
+      }
+      const std::size_t at = std::size_t(j) * 64 + std::size_t(i);
+      EXPECT_NEAR(fbmImage[at], sum, 1e-6) << i << "," << j;
+      EXPECT_NEAR(turbulenceImage[at], absSum, 1e-6) << i << "," << j;
+      EXPECT_NEAR(ridgeImage[at], ridgeSum, 1e-6) << i << "," << j;
+    }
+  }
 }
 
 }  // namespace
