@@ -19,10 +19,12 @@ struct ListOptions {
 void printPresets() {
   std::printf("presets:\n");
   for (const Preset& preset : presets()) {
-    std::printf("  %-10s gradient=%-7s hash=%-7s fade=%-8s %s\n", std::string(preset.name).c_str(),
-                std::string(info(preset.gradient).name).c_str(),
-                std::string(info(preset.hash).name).c_str(),
-                std::string(info(preset.fade).name).c_str(),
+    const FamilyInfo& family = info(preset.family);
+    const std::string gradient = family.gradients.empty() ? "-" : std::string(info(preset.gradient).name);
+    const std::string fade = family.fades ? std::string(info(preset.fade).name) : "-";
+    std::printf("  %-10s family=%-8s gradient=%-7s hash=%-7s fade=%-8s %s\n",
+                std::string(preset.name).c_str(), std::string(family.name).c_str(),
+                gradient.c_str(), std::string(info(preset.hash).name).c_str(), fade.c_str(),
                 std::string(preset.description).c_str());
   }
 }
@@ -34,6 +36,11 @@ std::string sliceText(const HashInfo& hash) {
 }
 
 void printAxes() {
+  std::printf("families:\n");
+  for (const FamilyInfo& family : families()) {
+    std::printf("  %-10s %s (dims %d-%d)\n", std::string(family.name).c_str(),
+                std::string(family.description).c_str(), family.minDim, family.maxDim);
+  }
   std::printf("gradients:\n");
   for (const GradientInfo& gradient : gradients()) {
     std::printf("  %-10s %s\n", std::string(gradient.name).c_str(),

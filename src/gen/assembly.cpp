@@ -19,17 +19,22 @@ std::string hashFile(const Variant& v, ShaderForm) { return fixed(info(v.hash).t
 std::string hashSkeletonFile(const Variant& v, ShaderForm) {
   return fixed(info(v.hash).skeletonFile);
 }
-std::string gradientFile(const Variant& v, ShaderForm) {
-  return fixed(info(v.gradient).templateFile);
-}
+std::string gradientFile(const Variant& v, ShaderForm) { return fixed(gradientTemplate(v)); }
 // Split table reads the corners' gradients from textures, before lattice.glsl.
 std::string cornerFile(const Variant& v, ShaderForm form) {
   return form == ShaderForm::bake ? "" : fixed(info(v.split).cornerTemplate);
 }
-std::string latticeFile(const Variant&, ShaderForm) { return "templates/lattice.glsl"; }
+std::string latticeFile(const Variant& v, ShaderForm) {
+  return fixed(info(v.family).latticeTemplate);
+}
 
+// The family's noise template, "{dim}" replaced by the dimension.
 std::string latticeNoiseFile(const Variant& v) {
-  return "templates/noise/noise" + std::to_string(v.dim) + ".glsl";
+  std::string file = fixed(info(v.family).noiseTemplate);
+  if (const auto at = file.find("{dim}"); at != std::string::npos) {
+    file.replace(at, 5, std::to_string(v.dim));
+  }
+  return file;
 }
 
 std::string noiseFile(const Variant& v, ShaderForm form) {
@@ -39,7 +44,7 @@ std::string noiseFile(const Variant& v, ShaderForm form) {
 }
 
 std::string shapingLatticeFile(const Variant& v, ShaderForm form) {
-  return shapedForm(v, form) ? "templates/shaping/lattice.glsl" : "";
+  return shapedForm(v, form) ? fixed(info(v.family).shapedTemplate) : "";
 }
 std::string fractalFile(const Variant& v, ShaderForm form) {
   return shapedForm(v, form) ? "templates/shaping/fractal.glsl" : "";
@@ -47,16 +52,26 @@ std::string fractalFile(const Variant& v, ShaderForm form) {
 std::string patternFile(const Variant& v, ShaderForm form) {
   return shapedForm(v, form) ? "templates/shaping/pattern.glsl" : "";
 }
+// The family's own bake template where it has one (value noise's
+// factorized texture), else the split's.
 std::string bakeTexelFile(const Variant& v, ShaderForm form) {
-  return form == ShaderForm::bake ? fixed(info(v.split).bakeTemplate) : "";
+  if (form != ShaderForm::bake) return "";
+  for (const FamilySplit& split : info(v.family).splits) {
+    if (split.split == v.split && !split.bakeTemplate.empty()) return fixed(split.bakeTemplate);
+  }
+  return fixed(info(v.split).bakeTemplate);
 }
 
 std::string mainFile(const Variant& v, ShaderForm form) {
   const FormInfo& row = info(form);
   if (shapedForm(v, form)) return fixed(row.shapedMainTemplate);
-  // Splits that read filtered textures render one pixel at a time.
+  // Splits that read filtered textures, and families without row
+  // coefficients (simplex), render one pixel at a time.
   if (form == ShaderForm::shader && !info(v.split).renderTemplate.empty()) {
     return fixed(info(v.split).renderTemplate);
+  }
+  if (form == ShaderForm::shader && !info(v.family).renderTemplate.empty()) {
+    return fixed(info(v.family).renderTemplate);
   }
   return fixed(row.mainTemplate);
 }

@@ -1,5 +1,7 @@
 #include "gen/generate.h"
 
+#include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "gen/shaping_glsl.h"
@@ -16,6 +18,47 @@ std::string header(const Variant& variant, const GlslOptions& options) {
 }
 
 bool isLibrary(const GlslOptions& options) { return options.form == ShaderForm::library; }
+
+// Skew F = (sqrt(n + 1) - 1) / n and unskew G = (1 - 1 / sqrt(n + 1)) / n of
+// simplex noise in n dimensions (0 in 1D, whose lattice is the integers).
+long double simplexSkew(int n) {
+  return n == 1 ? 0.0L : (std::sqrt(static_cast<long double>(n + 1)) - 1.0L) / n;
+}
+long double simplexUnskew(int n) {
+  return n == 1 ? 0.0L : (1.0L - 1.0L / std::sqrt(static_cast<long double>(n + 1))) / n;
+}
+
+std::string uintLiteral(std::uint64_t v) { return std::to_string(v) + "u"; }
+
+// What the families other than gradient noise read: the family, the hash's
+// range and, for simplex noise, the skew (also as a 64-bit binary fraction,
+// NG_SIMPLEX_F_HI / 2^32 + NG_SIMPLEX_F_LO / 2^64) and the kernel.
+std::string familyDefines(const Variant& variant) {
+  const FamilyInfo& family = info(variant.family);
+  if (variant.family == Family::gradient) return "";
+  std::string out = "#define NG_FAMILY_" + macroName(family.name) + " 1\n";
+  const HashInfo& hash = info(variant.hash);
+  if (family.hashDigits) {
+    out += hash.range == (std::uint64_t{1} << 32)
+               ? std::string("#define NG_HASH_WORD 1\n")
+               : "#define NG_HASH_MODULUS " + uintLiteral(hash.range) + "\n";
+  }
+  if (variant.family == Family::simplex) {
+    const FamilyGradient& kernel = *familyGradient(variant);
+    const auto index = static_cast<std::size_t>(variant.dim - 1);
+    const long double skew = simplexSkew(variant.dim);
+    const auto fixedPoint = static_cast<std::uint64_t>(std::llroundl(std::ldexp(skew, 64)));
+    out += "#define NG_SIMPLEX_F " + glslFloat(static_cast<double>(skew)) + "\n";
+    out += "#define NG_SIMPLEX_G " +
+           glslFloat(static_cast<double>(simplexUnskew(variant.dim))) + "\n";
+    out += "#define NG_SIMPLEX_F_HI " + uintLiteral(fixedPoint >> 32) + "\n";
+    out += "#define NG_SIMPLEX_F_LO " + uintLiteral(fixedPoint & 0xFFFFFFFFu) + "\n";
+    out += "#define NG_SIMPLEX_R2 " + glslFloat(kernel.radiusSquared[index]) + "\n";
+    out += "#define NG_SIMPLEX_SCALE " + glslFloat(kernel.scale[index]) + "\n";
+    out += "#define NG_SIMPLEX_REVERSED " + std::string(hash.xInnermost ? "1" : "0") + "\n";
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -39,7 +82,9 @@ std::string definePreamble(const Variant& variant, const GlslOptions& options) {
       options.tablesBinding >= 0 ? options.tablesBinding : tablesBinding(options.form);
   std::string out;
   out += "#define NG_DIM " + std::to_string(variant.dim) + "\n";
-  out += "#define NG_GRADIENT_" + macroName(info(variant.gradient).name) + " 1\n";
+  if (!info(variant.family).gradients.empty()) {
+    out += "#define NG_GRADIENT_" + macroName(info(variant.gradient).name) + " 1\n";
+  }
   out += "#define NG_HASH_" + macroName(info(variant.hash).name) + " 1\n";
   out += "#define NG_FADE_" + macroName(info(variant.fade).name) + " 1\n";
   out += "#define NG_SPLIT_" + macroName(info(variant.split).name) + " 1\n";
@@ -48,6 +93,7 @@ std::string definePreamble(const Variant& variant, const GlslOptions& options) {
   out += "#define NG_USES_TABLES " + std::string(usesTables(variant) ? "1" : "0") + "\n";
   out += "#define NG_TABLES_SET " + std::to_string(options.tablesSet) + "\n";
   out += "#define NG_TABLES_BINDING " + std::to_string(binding) + "\n";
+  out += familyDefines(variant);
   out += splitDefines(variant, options);
   out += shapingPreamble(variant, options);
   if (isLibrary(options)) {

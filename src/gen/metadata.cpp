@@ -47,15 +47,21 @@ std::string targetEnvName(TargetEnv target) {
 }
 
 std::string bindingMetadata(const Variant& variant, const GlslOptions& options, TargetEnv target) {
-  const HashInfo& hash = info(variant.hash);
   Json out;
   out["noisegen_version"] = NOISEGEN_VERSION;
   out["variant"] = canonicalName(variant);
   out["dim"] = variant.dim;
-  out["period"] = hash.period > 0 ? Json(hash.period) : Json(nullptr);
-  // |noise| <= dim with corner gradients (docs/variants.md); other sets have
-  // no closed-form bound and are omitted rather than guessed.
-  if (variant.gradient == Gradient::corner) out["abs_bound"] = variant.dim;
+  // The family is named where it is not gradient noise (whose metadata
+  // predates the families and keeps its bytes).
+  if (variant.family != Family::gradient) out["family"] = std::string(info(variant.family).name);
+  const int period = latticePeriod(variant);
+  out["period"] = period > 0 ? Json(period) : Json(nullptr);
+  // |noise| <= dim with corner gradients, <= 1 for value noise
+  // (docs/variants.md); others have no closed-form bound and are omitted
+  // rather than guessed.
+  if (const double bound = info(variant.family).absBound(variant); bound > 0.0) {
+    out["abs_bound"] = static_cast<int>(bound);
+  }
   Json bindings = Json::array();
   if (options.form == ShaderForm::library) {
     out["form"] = "library";

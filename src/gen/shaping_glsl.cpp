@@ -43,7 +43,7 @@ std::string shapingPreamble(const Variant& variant, const GlslOptions& options) 
     std::array<int, 4> modulus{0, 0, 0, 0};
     for (int axis = 0; axis < variant.dim; ++axis) {
       modulus[static_cast<std::size_t>(axis)] =
-          hasPeriod(s) ? s.period[static_cast<std::size_t>(axis)] : info(variant.hash).period;
+          hasPeriod(s) ? s.period[static_cast<std::size_t>(axis)] : latticePeriod(variant);
     }
     define("NG_OCTAVES", std::to_string(s.octaves));
     define("NG_LACUNARITY", glslFloat(s.lacunarity));

@@ -18,6 +18,11 @@ std::uint32_t factorOffset(const Variant& variant, int z, int w) {
 }
 
 glm::dvec3 factorTexel(const Variant& variant, const glm::ivec2& cell, const glm::dvec2& f) {
+  return info(variant.family).factorTexel(variant, cell, f);
+}
+
+glm::dvec3 gradientFactorTexel(const Variant& variant, const glm::ivec2& cell,
+                               const glm::dvec2& f) {
   Variant seed0 = variant;
   seed0.seed = 0;
   std::array<glm::dvec3, 4> corners{};

@@ -18,10 +18,14 @@ namespace noisegen::ref {
 // so that H(X, Y, Z, W) == H2(X, Y + offset) with H2 the seed-0 2D hash.
 std::uint32_t factorOffset(const Variant& variant, int z, int w);
 
-// (zconst, zgrad, wgrad) at 2D lattice position cell + f: the corners'
-// seed-0 2D hashes, gradients of variant.dim dimensions, blended in x and y
-// with the fade weights (templates/split/factorized_bake.glsl).
+// (zconst, zgrad, wgrad) at 2D lattice position cell + f, by the family
+// row's function.
 glm::dvec3 factorTexel(const Variant& variant, const glm::ivec2& cell, const glm::dvec2& f);
+// The gradient family's: the corners' seed-0 2D hashes, gradients of
+// variant.dim dimensions, blended in x and y with the fade weights
+// (templates/split/factorized_bake.glsl).
+glm::dvec3 gradientFactorTexel(const Variant& variant, const glm::ivec2& cell,
+                               const glm::dvec2& f);
 
 // 3D: flerp(z, T(x, y + o(Z)).c + T.g z, T(x, y + o(Z + 1)).c + T.g (z - 1)); 4D
 // from four layers. Equal to noise() up to the rounding of the reordered sums.

@@ -153,6 +153,61 @@ std::uint32_t pcgHash(const Variant& variant, const glm::ivec4& corner) {
   return pcg4d(v).x;
 }
 
+namespace {
+
+// xxHash's 32-bit primes (Collet, xxhash.h).
+constexpr std::uint32_t kPrime1 = 0x9E3779B1u;
+constexpr std::uint32_t kPrime2 = 0x85EBCA77u;
+constexpr std::uint32_t kPrime3 = 0xC2B2AE3Du;
+
+constexpr std::uint32_t rotateLeft(std::uint32_t x, int r) {
+  return (x << r) | (x >> (32 - r));
+}
+
+constexpr std::uint32_t xxRound(std::uint32_t accumulator, std::uint32_t input) {
+  return rotateLeft(accumulator + input * kPrime2, 13) * kPrime1;
+}
+
+// The four coordinates as unsigned words, components >= dim 0.
+glm::uvec4 paddedCorner(const Variant& variant, const glm::ivec4& corner) {
+  glm::uvec4 v{0u};
+  for (int k = 0; k < variant.dim; ++k) v[k] = asUnsigned(corner[k]);
+  return v;
+}
+
+}  // namespace
+
+std::uint32_t xxhash32Hash(const Variant& variant, const glm::ivec4& corner) {
+  // XXH32 of one 16-byte stripe: four lanes, merged, plus the length, then
+  // the avalanche. The words are the little-endian bytes of the coordinates.
+  const glm::uvec4 w = paddedCorner(variant, corner);
+  const std::uint32_t seed = variant.seed;
+  const std::uint32_t v1 = xxRound(seed + kPrime1 + kPrime2, w.x);
+  const std::uint32_t v2 = xxRound(seed + kPrime2, w.y);
+  const std::uint32_t v3 = xxRound(seed, w.z);
+  const std::uint32_t v4 = xxRound(seed - kPrime1, w.w);
+  std::uint32_t h = rotateLeft(v1, 1) + rotateLeft(v2, 7) + rotateLeft(v3, 12) + rotateLeft(v4, 18);
+  h += 16u;
+  h ^= h >> 15;
+  h *= kPrime2;
+  h ^= h >> 13;
+  h *= kPrime3;
+  h ^= h >> 16;
+  return h;
+}
+
+glm::uvec4 pcg4dWords(const Variant& variant, const glm::ivec4& corner) {
+  glm::uvec4 v = paddedCorner(variant, corner);
+  for (int k = 0; k < kMaxDim; ++k) {
+    v[k] += variant.seed * kPcgSeedStep[static_cast<std::size_t>(k)];
+  }
+  return pcg4d(v);
+}
+
+std::uint32_t pcg4dHash(const Variant& variant, const glm::ivec4& corner) {
+  return pcg4dWords(variant, corner).x;
+}
+
 std::uint32_t leadingDigits(Hash hash, std::uint32_t v, int k) {
   return static_cast<std::uint32_t>((std::uint64_t{v} << k) / info(hash).range);
 }

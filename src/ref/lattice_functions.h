@@ -16,6 +16,13 @@ namespace noisegen::ref {
 // treated as 0.
 std::uint32_t permHash(const Variant& variant, const glm::ivec4& corner);
 std::uint32_t pcgHash(const Variant& variant, const glm::ivec4& corner);
+// XXH32 of the four coordinates (missing ones 0) as 16 little-endian bytes,
+// seeded with the variant's seed.
+std::uint32_t xxhash32Hash(const Variant& variant, const glm::ivec4& corner);
+// pcg4d of the four coordinates (missing ones 0) after the seed's offset:
+// all four words, and the first as the hash value.
+glm::uvec4 pcg4dWords(const Variant& variant, const glm::ivec4& corner);
+std::uint32_t pcg4dHash(const Variant& variant, const glm::ivec4& corner);
 // The nested chain of every nested hash: always four levels, highest
 // dimension innermost, each coordinate reduced mod M first, the row's
 // nestStep as h (docs/variants.md "Hashes").

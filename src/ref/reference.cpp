@@ -66,12 +66,16 @@ std::uint32_t hash(const Variant& variant, const glm::ivec4& corner) {
 }
 
 glm::dvec4 gradient(const Variant& variant, std::uint32_t v) {
-  return info(variant.gradient).reference(variant, v);
+  return gradientReference(variant)(variant, v);
 }
 
 double fade(Fade fadeKind, double t) { return info(fadeKind).reference(t); }
 
 double noise(const Variant& variant, const LatticePoint& point) {
+  return info(variant.family).reference(variant, point);
+}
+
+double gradientNoise(const Variant& variant, const LatticePoint& point) {
   std::array<double, 16> terms = cornerTerms(variant, point);
   // Interpolate along x, then y, z, w: each pass halves the list, and after
   // it the lowest remaining index bit is the next axis.

@@ -29,8 +29,11 @@ glm::dvec4 gradient(const Variant& variant, std::uint32_t v);
 
 double fade(Fade fade, double t);
 
-// The noise value. Only variant.dim components of the point are read.
+// The noise value, by the variant's family (its row's reference). Only
+// variant.dim components of the point are read.
 double noise(const Variant& variant, const LatticePoint& point);
+// The gradient family's lattice noise (docs/variants.md "Notation").
+double gradientNoise(const Variant& variant, const LatticePoint& point);
 double noise(const Variant& variant, const glm::dvec4& p);
 
 }  // namespace noisegen::ref

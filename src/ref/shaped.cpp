@@ -36,7 +36,7 @@ glm::ivec4 periodic(const Variant& variant, glm::ivec4 q) {
 // hash's own period, else 0 (32-bit wrap-around, pcg).
 int cellModulus(const Variant& variant, int axis) {
   if (hasPeriod(variant.shaping)) return variant.shaping.period[axis];
-  return info(variant.hash).period;
+  return latticePeriod(variant);
 }
 
 // One interpolation step along `axis` of (value, gradient) pairs.
@@ -62,6 +62,10 @@ double sumOfGains(const Shaping& s) {
 double fadeDerivative(Fade fadeKind, double t) { return info(fadeKind).derivative(t); }
 
 ValueGradient latticeNoise(const Variant& variant, const LatticePoint& point) {
+  return info(variant.family).valueGradient(variant, point);
+}
+
+ValueGradient gradientLatticeNoise(const Variant& variant, const LatticePoint& point) {
   std::array<ValueGradient, 16> terms{};
   const int corners = 1 << variant.dim;
   for (int index = 0; index < corners; ++index) {

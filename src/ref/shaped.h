@@ -20,10 +20,12 @@ struct ValueGradient {
   glm::dvec4 gradient{0.0};
 };
 
-// The lattice noise of docs/variants.md, with every corner coordinate reduced
-// mod the --period (when the variant has one) before hashing, and its
-// analytic gradient.
+// The noise of docs/variants.md, with every corner coordinate reduced mod the
+// --period (when the variant has one) before hashing, and its analytic
+// gradient: the family row's function.
 ValueGradient latticeNoise(const Variant& variant, const LatticePoint& point);
+// That of the gradient family.
+ValueGradient gradientLatticeNoise(const Variant& variant, const LatticePoint& point);
 
 // The fade's derivative: 6t - 6t^2 (cubic) or 30t^2 (t - 1)^2 (quintic).
 double fadeDerivative(Fade fade, double t);

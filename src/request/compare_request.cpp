@@ -4,6 +4,7 @@
 #include "io/output_paths.h"
 #include "request/numbers.h"
 #include "run/limits.h"
+#include "variant/registry.h"
 
 namespace noisegen {
 
@@ -27,6 +28,13 @@ Result<CompareRequest> compareRequestFromFields(const Fields& fields) {
   }
   request.figure.scale = *scale;
   request.shapingFigure = fields.given("shaping");
+  if (fields.given("families")) {
+    if (request.shapingFigure) {
+      return usageError(field("families") + ": renders a figure of its own; leave out " +
+                        field("shaping"));
+    }
+    request.figure.panels = familyPanels();
+  }
   request.device = fields.text("device");
   return request;
 }

@@ -10,8 +10,9 @@
 namespace noisegen {
 namespace {
 
-constexpr std::array<std::string_view, 16> kVariantFields{"preset",
+constexpr std::array<std::string_view, 17> kVariantFields{"preset",
                                                           "dim",
+                                                          "family",
                                                           "gradient",
                                                           "hash",
                                                           "fade",
@@ -146,6 +147,7 @@ Result<Variant> applyFields(const Fields& fields, Variant variant) {
   if (fields.given("preset")) {
     auto preset = named(fields, presets(), "preset", "preset");
     if (!preset) return preset.error();
+    variant.family = (*preset)->family;
     variant.gradient = (*preset)->gradient;
     variant.hash = (*preset)->hash;
     variant.fade = (*preset)->fade;
@@ -155,9 +157,31 @@ Result<Variant> applyFields(const Fields& fields, Variant variant) {
     if (!dim) return dim.error();
     variant.dim = static_cast<int>(*dim);
   }
+  NG_TRY(applyAxis(fields, families(), "family", variant.family));
   NG_TRY(applyAxis(fields, gradients(), "gradient", variant.gradient));
   NG_TRY(applyAxis(fields, hashes(), "hash", variant.hash));
   NG_TRY(applyAxis(fields, fades(), "fade", variant.fade));
+  // A family without gradients or fades keeps the preset's gradient and fade
+  // out of the variant; asking for one explicitly would do nothing, so it is
+  // refused.
+  const FamilyInfo& family = info(variant.family);
+  if (family.gradients.empty()) {
+    if (fields.given("gradient")) {
+      return usageError(field("gradient") + " " + quoteToken(fields.text("gradient")) + ": " +
+                        std::string(family.name) +
+                        " noise has no gradients (its lattice points carry values)");
+    }
+    variant.gradient = kUnusedGradient;
+  }
+  if (!family.fades) {
+    if (fields.given("fade")) {
+      return usageError(field("fade") + " " + quoteToken(fields.text("fade")) + ": " +
+                        std::string(family.name) +
+                        " noise has no fade (each corner is weighted by the radial kernel "
+                        "(r^2 - d^2)^4)");
+    }
+    variant.fade = kUnusedFade;
+  }
   NG_TRY(applyAxis(fields, splits(), "split", variant.split));
   if (fields.given("seed")) {
     auto seed = parseInteger(fields.text("seed"), "seed", 0, 4294967295);

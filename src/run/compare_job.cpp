@@ -1,6 +1,7 @@
 #include "run/compare_job.h"
 
 #include "io/image_writer.h"
+#include "run/comparison.h"
 #include "run/shaping_figure.h"
 #include "variant/registry.h"
 #include "vk/context.h"
@@ -39,7 +40,10 @@ Result<CompareReport> writeCompareFigure(const CompareRequest& request) {
   NG_TRY(writeImage(request.output, figure->width, figure->height, {"Y"}, figure->pixels));
   report.width = figure->width;
   report.height = figure->height;
-  report.panels = joinedNames(presets());
+  for (const ComparisonPanel& panel :
+       request.figure.panels.empty() ? paperPanels() : request.figure.panels) {
+    report.panels += (report.panels.empty() ? "" : ", ") + panel.label;
+  }
   return report;
 }
 

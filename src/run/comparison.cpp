@@ -15,11 +15,35 @@ constexpr int kLabelHeight = io::kGlyphHeight * kTextScale + 2 * kMargin;
 constexpr float kBackground = -1.0f;  // black in PNG
 constexpr float kInk = 1.0f;          // white
 
+Variant presetVariant(std::string_view name) {
+  return variantFromPreset(**findNamed(presets(), name, "preset", "preset"), 3);
+}
+
 }  // namespace
 
+std::vector<ComparisonPanel> paperPanels() {
+  std::vector<ComparisonPanel> out;
+  for (const Preset* preset : paperPresets()) {
+    out.push_back({std::string(preset->name), variantFromPreset(*preset, 3)});
+  }
+  return out;
+}
+
+std::vector<ComparisonPanel> familyPanels() {
+  Variant value = presetVariant("modified");
+  value.family = Family::value;
+  value.gradient = kUnusedGradient;
+  value.hash = Hash::mod289;
+  return {{"gradient", presetVariant("modified")},
+          {"value", value},
+          {"simplex", presetVariant("simplex")},
+          {"ashima", presetVariant("ashima")}};
+}
+
 Result<Figure> renderComparison(const vk::Context& context, const ComparisonOptions& options) {
-  const auto presetList = presets();
-  const int count = static_cast<int>(presetList.size());
+  const std::vector<ComparisonPanel> panels =
+      options.panels.empty() ? paperPanels() : options.panels;
+  const int count = static_cast<int>(panels.size());
   Figure figure;
   figure.width = kMargin + count * (options.panel + kMargin);
   figure.height = kLabelHeight + options.panel + kMargin;
@@ -31,8 +55,8 @@ Result<Figure> renderComparison(const vk::Context& context, const ComparisonOpti
   plane.origin = options.origin;
   plane.scale = options.scale;
   for (int index = 0; index < count; ++index) {
-    const Preset& preset = presetList[static_cast<std::size_t>(index)];
-    auto renderer = Renderer::create(context, variantFromPreset(preset, 3));
+    const ComparisonPanel& panel = panels[static_cast<std::size_t>(index)];
+    auto renderer = Renderer::create(context, panel.variant);
     if (!renderer) return renderer.error();
     const int left = kMargin + index * (options.panel + kMargin);
     NG_TRY(renderer->render(plane, [&](int y, int rows, std::span<const float> values) -> Status {
@@ -45,7 +69,7 @@ Result<Figure> renderComparison(const vk::Context& context, const ComparisonOpti
       return okStatus();
     }));
     io::drawText(figure.pixels, figure.width, figure.height, left, kMargin,
-                 std::string(preset.name), kTextScale, kInk);
+                 panel.label, kTextScale, kInk);
   }
   return figure;
 }

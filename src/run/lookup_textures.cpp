@@ -30,9 +30,10 @@ struct BakeParams {
 constexpr std::uint64_t kMaxBakeBandBytes = std::uint64_t{64} << 20;
 
 // 1D shares the 2D texture when noise1(x) == noise2(x, 0) (design.md
-// section 3: corner gradients with a nested hash).
+// section 3: corner gradients, or value noise, with a nested hash).
 bool sharesTwoDimensionalTexture(const Variant& variant) {
-  return variant.gradient == Gradient::corner && info(variant.hash).nested;
+  const bool slices = variant.family == Family::value || variant.gradient == Gradient::corner;
+  return slices && info(variant.hash).nested;
 }
 
 LookupDesc textureLookup(const Variant& variant, const SplitOptions& options) {
@@ -71,7 +72,15 @@ LookupDesc factorLookup(const Variant& variant, const SplitOptions& options) {
                      (variant.gradient == Gradient::corner ? " (the 2D noise itself)" : "")},
       {"zgrad", "the z gradient component g.z" + corners},
   };
-  if (variant.dim == 4) desc.named.push_back({"wgrad", "the w gradient component g.w" + corners});
+  if (variant.family == Family::value) {
+    desc.named = {{"zconst", "the seed-0 2D value noise at lattice point (i / k, j / k)"},
+                  {"zgrad", "0 (value noise has no gradient terms)"}};
+  }
+  if (variant.dim == 4) {
+    desc.named.push_back({"wgrad", variant.family == Family::value
+                                       ? std::string("0 (value noise has no gradient terms)")
+                                       : "the w gradient component g.w" + corners});
+  }
   return desc;
 }
 

@@ -4,7 +4,12 @@
 #include <array>
 #include <string>
 
+#include "ref/factorized.h"
 #include "ref/lattice_functions.h"
+#include "ref/reference.h"
+#include "ref/shaped.h"
+#include "ref/simplex.h"
+#include "ref/value.h"
 
 namespace noisegen {
 namespace {
@@ -49,6 +54,16 @@ constexpr std::array kGradients{
         .readsTables = false,
         .slices = true,
     },
+    GradientInfo{
+        .value = Gradient::ashima,
+        .name = "ashima",
+        .description = "webgl-noise's simplex gradients: mod289 values folded onto a diamond "
+                       "(2D), an octahedron (3D), a cross polytope (4D), normalized",
+        .templateFile = "templates/simplex/ashima_gradient.glsl",
+        .reference = ref::ashimaGradient,
+        .readsTables = false,
+        .slices = false,
+    },
 };
 
 constexpr std::array kHashes{
@@ -66,6 +81,9 @@ constexpr std::array kHashes{
         .sliceMaxDim = 0,
         .lowBitIndex = true,
         .readsPermutation = true,
+        .xInnermost = true,
+        .wordCount = 1,
+        .words = nullptr,
     },
     HashInfo{
         .value = Hash::mod61,
@@ -81,6 +99,9 @@ constexpr std::array kHashes{
         .sliceMaxDim = 4,
         .lowBitIndex = false,
         .readsPermutation = false,
+        .xInnermost = false,
+        .wordCount = 1,
+        .words = nullptr,
     },
     HashInfo{
         .value = Hash::mod289,
@@ -96,6 +117,9 @@ constexpr std::array kHashes{
         .sliceMaxDim = 4,
         .lowBitIndex = false,
         .readsPermutation = false,
+        .xInnermost = false,
+        .wordCount = 1,
+        .words = nullptr,
     },
     HashInfo{
         .value = Hash::pcg,
@@ -111,6 +135,47 @@ constexpr std::array kHashes{
         .sliceMaxDim = 3,
         .lowBitIndex = false,
         .readsPermutation = false,
+        .xInnermost = false,
+        .wordCount = 1,
+        .words = nullptr,
+    },
+    HashInfo{
+        .value = Hash::xxhash32,
+        .name = "xxhash32",
+        .description = "XXH32 (Collet) of the four coordinates as 16 bytes, seeded (Jarzynski & "
+                       "Olano 2020)",
+        .templateFile = "templates/hash/xxhash32.glsl",
+        .skeletonFile = "templates/hash/word.glsl",
+        .reference = ref::xxhash32Hash,
+        .nestStep = nullptr,
+        .range = std::uint64_t{1} << 32,
+        .period = 0,
+        .nested = false,
+        .sliceMaxDim = 4,
+        .lowBitIndex = false,
+        .readsPermutation = false,
+        .xInnermost = false,
+        .wordCount = 1,
+        .words = nullptr,
+    },
+    HashInfo{
+        .value = Hash::pcg4d,
+        .name = "pcg4d",
+        .description = "pcg4d on the four coordinates, four words per cell (Jarzynski & Olano "
+                       "2020)",
+        .templateFile = "templates/hash/pcg4d.glsl",
+        .skeletonFile = "templates/hash/word.glsl",
+        .reference = ref::pcg4dHash,
+        .nestStep = nullptr,
+        .range = std::uint64_t{1} << 32,
+        .period = 0,
+        .nested = false,
+        .sliceMaxDim = 4,
+        .lowBitIndex = false,
+        .readsPermutation = false,
+        .xInnermost = false,
+        .wordCount = 4,
+        .words = ref::pcg4dWords,
     },
 };
 
@@ -202,6 +267,144 @@ constexpr std::array kPresets{
     Preset{"corner", Gradient::corner, Hash::perm, Fade::quintic,
            "corner gradients with Perlin's permutation"},
     Preset{"modified", Gradient::corner, Hash::mod61, Fade::quintic, "Olano 2005 (the default)"},
+    Preset{"simplex", Gradient::edge, Hash::perm, kUnusedFade,
+           "Gustavson 2012: simplex noise, Perlin's permutation, cube-edge gradients",
+           Family::simplex},
+    Preset{"ashima", Gradient::ashima, Hash::mod289, kUnusedFade,
+           "webgl-noise's snoise (McEwan, Ashima Arts, and Gustavson)", Family::simplex},
+};
+
+// Every gradient set of the lattice family, as its gradient row has it.
+constexpr std::array kLatticeGradients{
+    FamilyGradient{Gradient::sphere, kMinDim, kMaxDim, std::nullopt, "", nullptr, {}, {}, ""},
+    FamilyGradient{Gradient::edge, kMinDim, kMaxDim, std::nullopt, "", nullptr, {}, {}, ""},
+    FamilyGradient{Gradient::corner, kMinDim, kMaxDim, std::nullopt, "", nullptr, {}, {}, ""},
+};
+
+// The corner set's simplex scales, 1D to 4D (measured; docs/variants.md).
+constexpr std::array<double, 4> kSimplexCornerScale{3.0, 30.0, 30.0, 20.0};
+
+// Simplex kernels (docs/variants.md "simplex"): r^2 and the scale of the sum
+// per dimension. Gustavson's and webgl-noise's are theirs; the corner set's
+// r^2 keeps every kernel inside the simplices around its corner (0.5 in 2D
+// and 3D, as webgl-noise chose for 3D) and its scales bring the measured
+// range over 10^7 points to about +-1 (the measurement is in the docs).
+constexpr std::array kSimplexGradients{
+    FamilyGradient{Gradient::edge, 2, kMaxDim, std::nullopt, "templates/simplex/edge_gradient.glsl",
+                   ref::simplexEdgeGradient, {0.0, 0.5, 0.6, 0.6}, {0.0, 70.0, 32.0, 27.0},
+                   "Gustavson 2012: the 12 cube edges (2D: their x, y) by v mod 12, the 32 of 4D "
+                   "by v mod 32"},
+    FamilyGradient{Gradient::corner, kMinDim, kMaxDim, std::nullopt, "", nullptr,
+                   {1.0, 0.5, 0.5, 0.6}, {kSimplexCornerScale[0], kSimplexCornerScale[1],
+                   kSimplexCornerScale[2], kSimplexCornerScale[3]},
+                   "every component +-1, one hash digit per axis"},
+    FamilyGradient{Gradient::ashima, 2, kMaxDim, Hash::mod289, "", nullptr, {0.0, 0.5, 0.5, 0.6},
+                   {0.0, 130.0, 105.0, 49.0}, "webgl-noise's: 41, 49 and 289 points, normalized"},
+};
+
+constexpr std::array kLatticeSplits{
+    FamilySplit{Split::compute, ""},
+    FamilySplit{Split::table, ""},
+    FamilySplit{Split::texture, ""},
+    FamilySplit{Split::factorized, ""},
+};
+
+// Value noise's factorized texture holds its 2D value noise (zgrad = 0).
+constexpr std::array kValueSplits{
+    FamilySplit{Split::compute, ""},
+    FamilySplit{Split::texture, ""},
+    FamilySplit{Split::factorized, "templates/value/factorized_bake.glsl"},
+};
+
+constexpr std::array kSimplexSplits{FamilySplit{Split::compute, ""}};
+
+double cornerBound(const Variant& variant) {
+  return variant.gradient == Gradient::corner ? variant.dim : 0.0;
+}
+double unitBound(const Variant&) { return 1.0; }
+double noBound(const Variant&) { return 0.0; }
+
+constexpr std::array kFamilies{
+    FamilyInfo{
+        .value = Family::gradient,
+        .name = "gradient",
+        .description = "lattice gradient noise (Perlin 1985, 2002; Olano 2005): the seed's matrix",
+        .minDim = kMinDim,
+        .maxDim = kMaxDim,
+        .gradients = kLatticeGradients,
+        .fades = true,
+        .splits = kLatticeSplits,
+        .splitReason = "",
+        .periodReason = "",
+        .latticeTemplate = "templates/lattice.glsl",
+        .noiseTemplate = "templates/noise/noise{dim}.glsl",
+        .renderTemplate = "",
+        .shapedTemplate = "templates/shaping/lattice.glsl",
+        .hashDigits = false,
+        .reference = ref::gradientNoise,
+        .valueGradient = ref::gradientLatticeNoise,
+        .factorTexel = ref::gradientFactorTexel,
+        .zeroAtLattice = true,
+        .slices = true,
+        .periodic = true,
+        .absBound = cornerBound,
+    },
+    FamilyInfo{
+        .value = Family::value,
+        .name = "value",
+        .description = "value noise: a hashed value in [-1, 1] at each lattice point, faded "
+                       "(Perlin 1985's first noise; Hart 2001)",
+        .minDim = kMinDim,
+        .maxDim = kMaxDim,
+        .gradients = {},
+        .fades = true,
+        .splits = kValueSplits,
+        .splitReason = "split table reads gradient tables from textures, and value noise has no "
+                       "gradients",
+        .periodReason = "",
+        .latticeTemplate = "templates/value/lattice.glsl",
+        .noiseTemplate = "templates/value/noise.glsl",
+        .renderTemplate = "",
+        .shapedTemplate = "templates/value/shaped.glsl",
+        .hashDigits = true,
+        .reference = ref::valueNoise,
+        .valueGradient = ref::valueLatticeNoise,
+        .factorTexel = ref::valueFactorTexel,
+        .zeroAtLattice = false,
+        .slices = true,
+        .periodic = true,
+        .absBound = unitBound,
+    },
+    FamilyInfo{
+        .value = Family::simplex,
+        .name = "simplex",
+        .description = "simplex noise on Perlin's skewed simplex grid, radial kernels "
+                       "(Perlin 2001; Gustavson 2005)",
+        .minDim = kMinDim,
+        .maxDim = kMaxDim,
+        .gradients = kSimplexGradients,
+        .fades = false,
+        .splits = kSimplexSplits,
+        .splitReason = "its corners lie on a skewed lattice, while the texture splits sample an "
+                       "axis-aligned grid, factorization needs axis-aligned layers and split "
+                       "table's textures hold the cube's corners",
+        .periodReason = "the skewed lattice has no axis-aligned period in 2D and 4D (the skew "
+                        "factors (sqrt(3)-1)/2 and (sqrt(5)-1)/4 are irrational) and in 3D only "
+                        "multiples of 3 through a non-diagonal reduction; psrdnoise tiles with a "
+                        "rotated grid of its own, which is another noise",
+        .latticeTemplate = "templates/lattice.glsl",
+        .noiseTemplate = "templates/simplex/noise.glsl",
+        .renderTemplate = "templates/split/render.comp",
+        .shapedTemplate = "templates/simplex/shaped.glsl",
+        .hashDigits = true,
+        .reference = ref::simplexNoise,
+        .valueGradient = ref::simplexLatticeNoise,
+        .factorTexel = nullptr,
+        .zeroAtLattice = false,
+        .slices = false,
+        .periodic = false,
+        .absBound = noBound,
+    },
 };
 
 template <typename Table, typename Value>
@@ -212,12 +415,14 @@ const auto& lookup(const Table& table, Value value) {
 
 }  // namespace
 
+std::span<const FamilyInfo> families() { return kFamilies; }
 std::span<const GradientInfo> gradients() { return kGradients; }
 std::span<const HashInfo> hashes() { return kHashes; }
 std::span<const FadeInfo> fades() { return kFades; }
 std::span<const SplitInfo> splits() { return kSplits; }
 std::span<const Preset> presets() { return kPresets; }
 
+const FamilyInfo& info(Family family) { return lookup(kFamilies, family); }
 const GradientInfo& info(Gradient gradient) { return lookup(kGradients, gradient); }
 const HashInfo& info(Hash hash) { return lookup(kHashes, hash); }
 const FadeInfo& info(Fade fade) { return lookup(kFades, fade); }
@@ -250,8 +455,46 @@ std::string hashesThatMeet(SplitNeed need) {
   return out;
 }
 
+const FamilyGradient* familyGradient(const Variant& variant) {
+  for (const FamilyGradient& row : info(variant.family).gradients) {
+    if (row.gradient == variant.gradient) return &row;
+  }
+  return nullptr;
+}
+
+std::string_view gradientTemplate(const Variant& variant) {
+  const FamilyGradient* row = familyGradient(variant);
+  if (row == nullptr) return "";
+  return row->templateFile.empty() ? info(variant.gradient).templateFile : row->templateFile;
+}
+
+GradientFunction gradientReference(const Variant& variant) {
+  const FamilyGradient* row = familyGradient(variant);
+  if (row == nullptr) return nullptr;
+  return row->reference != nullptr ? row->reference : info(variant.gradient).reference;
+}
+
+int latticePeriod(const Variant& variant) {
+  return info(variant.family).periodic ? info(variant.hash).period : 0;
+}
+
+bool slicesIntoNextDim(const Variant& variant) {
+  const FamilyInfo& family = info(variant.family);
+  if (!family.slices || variant.dim + 1 > info(variant.hash).sliceMaxDim) return false;
+  return family.gradients.empty() || info(variant.gradient).slices;
+}
+
+std::vector<const Preset*> paperPresets() {
+  std::vector<const Preset*> out;
+  for (const Preset& preset : kPresets) {
+    if (preset.family == Family::gradient) out.push_back(&preset);
+  }
+  return out;
+}
+
 Variant variantFromPreset(const Preset& preset, int dim) {
   Variant variant;
+  variant.family = preset.family;
   variant.dim = dim;
   variant.gradient = preset.gradient;
   variant.hash = preset.hash;
@@ -261,13 +504,18 @@ Variant variantFromPreset(const Preset& preset, int dim) {
 
 std::vector<Variant> allVariants() {
   std::vector<Variant> out;
-  for (int dim = kMinDim; dim <= kMaxDim; ++dim) {
-    for (const auto& gradient : kGradients) {
-      for (const auto& hash : kHashes) {
-        for (const auto& fade : kFades) {
-          for (const auto& split : kSplits) {
-            Variant variant{dim, gradient.value, hash.value, fade.value, split.value, 0};
-            if (validate(variant)) out.push_back(variant);
+  for (const FamilyInfo& family : kFamilies) {
+    for (int dim = kMinDim; dim <= kMaxDim; ++dim) {
+      for (const auto& gradient : kGradients) {
+        if (family.gradients.empty() && gradient.value != kUnusedGradient) continue;
+        for (const auto& hash : kHashes) {
+          for (const auto& fade : kFades) {
+            if (!family.fades && fade.value != kUnusedFade) continue;
+            for (const auto& split : kSplits) {
+              Variant variant{dim, gradient.value, hash.value, fade.value, split.value, 0};
+              variant.family = family.value;
+              if (validate(variant)) out.push_back(variant);
+            }
           }
         }
       }

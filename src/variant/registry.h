@@ -9,12 +9,16 @@
 // function.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include "util/error_text.h"
@@ -22,6 +26,11 @@
 #include "variant/variant.h"
 
 namespace noisegen {
+
+namespace ref {
+struct LatticePoint;
+struct ValueGradient;
+}  // namespace ref
 
 // CPU reference functions a row carries (src/ref/).
 // The lattice hash H of a corner, in [0, range).
@@ -32,6 +41,17 @@ using NestStepFunction = std::uint32_t (*)(std::uint32_t x);
 using GradientFunction = glm::dvec4 (*)(const Variant& variant, std::uint32_t v);
 // A fade curve or its derivative on [0, 1].
 using FadeFunction = double (*)(double t);
+// Every output word of a multi-output hash at a corner (pcg4d: four).
+using HashWordsFunction = glm::uvec4 (*)(const Variant& variant, const glm::ivec4& corner);
+// A family's noise at a point, and its value with the analytic gradient
+// (with the variant's --period where the family has one).
+using NoiseFunction = double (*)(const Variant& variant, const ref::LatticePoint& point);
+using ValueGradientFunction = ref::ValueGradient (*)(const Variant& variant,
+                                                     const ref::LatticePoint& point);
+// Split factorized's lookup texel (zconst, zgrad, wgrad) at 2D lattice
+// position cell + f (docs/variants.md "Splits").
+using FactorTexelFunction = glm::dvec3 (*)(const Variant& variant, const glm::ivec2& cell,
+                                           const glm::dvec2& f);
 
 struct GradientInfo {
   Gradient value;
@@ -74,6 +94,13 @@ struct HashInfo {
   bool lowBitIndex;
   // Reads Perlin's permutation (templates/tables.glsl; split table's textures).
   bool readsPermutation;
+  // The chain runs with x innermost (Perlin's order); families that want the
+  // highest dimension innermost (simplex, as Gustavson and webgl-noise
+  // chain) hash the reversed coordinates.
+  bool xInnermost;
+  // Words per cell (1; 4 for pcg4d) and, for more than one, all of them.
+  int wordCount;
+  HashWordsFunction words;
 };
 
 struct FadeInfo {
@@ -127,20 +154,89 @@ struct SplitInfo {
   int (*textureReads)(int dim, TableLayout layout);
 };
 
+// A gradient set as a family uses it. For simplex noise each set carries
+// its radial kernel (r^2 - |d|^2)^4 and the scale of the sum.
+struct FamilyGradient {
+  Gradient gradient;
+  int minDim;
+  int maxDim;
+  // The one hash the set is built for (webgl-noise's folds the 289 values
+  // of mod289); nullopt for any hash.
+  std::optional<Hash> onlyHash;
+  // Defines ng_grad_vector(uint v); "" and nullptr keep the gradient row's.
+  std::string_view templateFile;
+  GradientFunction reference;
+  // Simplex kernels, index dim - 1 (0 where the set does not apply).
+  std::array<double, 4> radiusSquared;
+  std::array<double, 4> scale;
+  std::string_view description;
+};
+
+// A split as a family uses it: "" keeps the split row's bake template.
+struct FamilySplit {
+  Split split;
+  std::string_view bakeTemplate;
+};
+
+struct FamilyInfo {
+  Family value;
+  std::string_view name;
+  std::string_view description;
+  int minDim;
+  int maxDim;
+  // The gradient sets it takes; empty when it has none (value noise), and
+  // then the canonical name has no gradient word (likewise the fade word
+  // without fades).
+  std::span<const FamilyGradient> gradients;
+  bool fades;
+  std::span<const FamilySplit> splits;
+  // Why the other splits, and --period where the family has no period, are
+  // refused ("" when every split / a period applies).
+  std::string_view splitReason;
+  std::string_view periodReason;
+  // Template slots (templates/README.md): the lattice helpers, the noise of a
+  // cell ("{dim}" stands for the dimension), the shader form's main ("" for
+  // templates/main/render.comp) and the shaped lattice (ng_lattice_vg).
+  std::string_view latticeTemplate;
+  std::string_view noiseTemplate;
+  std::string_view renderTemplate;
+  std::string_view shapedTemplate;
+  // Its templates read the hash's range from the preamble: NG_HASH_WORD (a
+  // full-word hash) or NG_HASH_MODULUS (M); the gradient family's templates
+  // predate it and read their hash's own constants.
+  bool hashDigits;
+  NoiseFunction reference;
+  ValueGradientFunction valueGradient;
+  FactorTexelFunction factorTexel;  // nullptr without split factorized
+  // Value 0 at every integer lattice point (the lattice's gradient terms).
+  bool zeroAtLattice;
+  // noise_n(p) == noise_{n+1}(p, 0) can hold (then the hash and gradient set
+  // decide, GradientInfo::slices and HashInfo::sliceMaxDim).
+  bool slices;
+  // The hash's period is the noise's along each axis, and --period tiles.
+  bool periodic;
+  // A proven bound on |noise| for the variant (0 when there is no closed
+  // form): the dimension for corner gradients, 1 for value noise.
+  double (*absBound)(const Variant& variant);
+};
+
 struct Preset {
   std::string_view name;
   Gradient gradient;
   Hash hash;
   Fade fade;
   std::string_view description;
+  Family family = Family::gradient;
 };
 
+std::span<const FamilyInfo> families();
 std::span<const GradientInfo> gradients();
 std::span<const HashInfo> hashes();
 std::span<const FadeInfo> fades();
 std::span<const SplitInfo> splits();
 std::span<const Preset> presets();
 
+const FamilyInfo& info(Family family);
 const GradientInfo& info(Gradient gradient);
 const HashInfo& info(Hash hash);
 const FadeInfo& info(Fade fade);
@@ -176,10 +272,38 @@ std::string hashesThatMeet(SplitNeed need);
 // Whether `hash` meets `need`.
 bool meets(const HashInfo& hash, SplitNeed need);
 
+// The family's row for the variant's gradient set; nullptr when the family
+// does not take it (or has no gradients).
+const FamilyGradient* familyGradient(const Variant& variant);
+
+// The gradient template and reference the variant reads ("" / nullptr for a
+// family without gradients).
+std::string_view gradientTemplate(const Variant& variant);
+GradientFunction gradientReference(const Variant& variant);
+
+// The gradient and fade a family without that axis keeps in a Variant, so
+// that one variant has one value (and one canonical name).
+inline constexpr Gradient kUnusedGradient = Gradient::corner;
+inline constexpr Fade kUnusedFade = Fade::quintic;
+
+// Along each axis the noise repeats with this period: the hash's, for the
+// families whose lattice is the integer grid; 0 when it does not repeat
+// (pcg, or simplex's skewed lattice).
+int latticePeriod(const Variant& variant);
+
+// noise_n(p) == noise_{n+1}(p, 0) for this variant (at dim n) and the same
+// variant at dim n + 1.
+bool slicesIntoNextDim(const Variant& variant);
+
+// The presets of the seed's comparison figure (the gradient family's).
+std::vector<const Preset*> paperPresets();
+
 // A variant from a preset with the given dimension (split compute, seed 0).
 Variant variantFromPreset(const Preset& preset, int dim);
 
-// Every supported variant at seed 0, in a fixed order (dim, gradient, hash, fade, split).
+// Every supported variant at seed 0, in a fixed order (family, dim,
+// gradient, hash, fade, split); the gradient family's first, in the order
+// they had before there were families.
 std::vector<Variant> allVariants();
 
 }  // namespace noisegen

@@ -1,5 +1,7 @@
 #include "variant/registry_tables.h"
 
+#include <cstdio>
+
 #include "variant/registry.h"
 #include "variant/shaping.h"
 
@@ -45,10 +47,61 @@ std::string readsText(const SplitInfo& split) {
 
 std::string code(std::string_view name) { return "`" + std::string(name) + "`"; }
 
+std::string familyGradientsText(const FamilyInfo& family) {
+  if (family.gradients.empty()) return "none (values)";
+  std::string out;
+  for (const FamilyGradient& g : family.gradients) {
+    out += (out.empty() ? "" : ", ") + std::string(info(g.gradient).name);
+    if (g.minDim != family.minDim || g.maxDim != family.maxDim) {
+      out += " (" + std::to_string(g.minDim) + "D-" + std::to_string(g.maxDim) + "D)";
+    }
+  }
+  return out;
+}
+
+std::string familySplitsText(const FamilyInfo& family) {
+  std::string out;
+  for (const FamilySplit& s : family.splits) {
+    out += (out.empty() ? "" : ", ") + std::string(info(s.split).name);
+  }
+  return out;
+}
+
+// r^2 and scale per dimension of a simplex gradient set, "-" where it does
+// not apply.
+std::string kernelText(const FamilyGradient& g) {
+  std::string out;
+  for (int dim = g.minDim; dim <= g.maxDim; ++dim) {
+    const auto index = static_cast<std::size_t>(dim - 1);
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%s%dD: %g, %g", out.empty() ? "" : "; ", dim,
+                  g.radiusSquared[index], g.scale[index]);
+    out += buffer;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string registryMarkdown() {
-  std::string out = "| gradient | what | reads the sphere table | slices |\n|---|---|---|---|\n";
+  std::string out =
+      "| family | what | dims | gradients | fades | splits | slices | tiles (--period) |\n"
+      "|---|---|---|---|---|---|---|---|\n";
+  for (const FamilyInfo& f : families()) {
+    out += "| " + code(f.name) + " | " + std::string(f.description) + " | " +
+           std::to_string(f.minDim) + "-" + std::to_string(f.maxDim) + " | " +
+           familyGradientsText(f) + " | " + yesNo(f.fades) + " | " + familySplitsText(f) + " | " +
+           yesNo(f.slices) + " | " + yesNo(f.periodic) + " |\n";
+  }
+  for (const FamilyInfo& f : families()) {
+    if (f.value != Family::simplex) continue;
+    out += "\n| simplex gradient set | what | r^2, scale |\n|---|---|---|\n";
+    for (const FamilyGradient& g : f.gradients) {
+      out += "| " + code(info(g.gradient).name) + " | " + std::string(g.description) + " | " +
+             kernelText(g) + " |\n";
+    }
+  }
+  out += "\n| gradient | what | reads the sphere table | slices |\n|---|---|---|---|\n";
   for (const GradientInfo& g : gradients()) {
     out += "| " + code(g.name) + " | " + std::string(g.description) + " | " + yesNo(g.readsTables) +
            " | " + yesNo(g.slices) + " |\n";
@@ -73,10 +126,13 @@ std::string registryMarkdown() {
            std::to_string(s.minDim) + "-" + std::to_string(s.maxDim) + " | " + needText(s.need) +
            " | " + yesNo(s.exact) + " | " + readsText(s) + " |\n";
   }
-  out += "\n| preset | gradient | hash | fade | what |\n|---|---|---|---|---|\n";
+  out += "\n| preset | family | gradient | hash | fade | what |\n|---|---|---|---|---|---|\n";
   for (const Preset& p : presets()) {
-    out += "| " + code(p.name) + " | " + std::string(info(p.gradient).name) + " | " +
-           std::string(info(p.hash).name) + " | " + std::string(info(p.fade).name) + " | " +
+    const FamilyInfo& family = info(p.family);
+    out += "| " + code(p.name) + " | " + std::string(family.name) + " | " +
+           (family.gradients.empty() ? "-" : std::string(info(p.gradient).name)) + " | " +
+           std::string(info(p.hash).name) + " | " +
+           (family.fades ? std::string(info(p.fade).name) : "-") + " | " +
            std::string(p.description) + " |\n";
   }
   out += "\n| shaping option | allowed |\n|---|---|\n";

@@ -104,6 +104,11 @@ std::string messageNumber(double value) {
 }
 
 Status checkPeriodValue(const Variant& variant, long long period) {
+  const FamilyInfo& family = info(variant.family);
+  if (!family.periodic) {
+    return usageError(field("period") + ": " + std::string(family.name) +
+                      " noise does not tile: " + std::string(family.periodReason));
+  }
   const int limit = maxPeriod(variant);
   if (period >= 1 && period <= limit) return okStatus();
   return usageError(field("period") + " " + std::to_string(period) + ": must be 1 to " +

@@ -23,14 +23,84 @@ std::vector<std::string_view> splitOn(std::string_view text, char separator) {
   return parts;
 }
 
+// The words a family's canonical name has after the dimension, in order.
+std::vector<std::string_view> nameFields(const FamilyInfo& family) {
+  std::vector<std::string_view> out;
+  if (family.value != Family::gradient) out.push_back("family");
+  if (!family.gradients.empty()) out.push_back("gradient");
+  out.push_back("hash");
+  if (family.fades) out.push_back("fade");
+  out.push_back("split");
+  return out;
+}
+
 // A canonical name that stops early says in words which fields it lacks.
-std::string missingFields(const std::vector<std::string_view>& parts) {
-  static constexpr std::string_view kFields[] = {"dimension", "gradient", "hash", "fade", "split"};
+std::string missingFields(const std::vector<std::string_view>& fields, std::size_t given) {
   std::string missing;
-  for (std::size_t i = parts.size(); i < std::size(kFields); ++i) {
-    missing += (missing.empty() ? "" : ", ") + std::string(kFields[i]);
+  for (std::size_t i = given; i < fields.size(); ++i) {
+    missing += (missing.empty() ? "" : ", ") + std::string(fields[i]);
   }
   return missing.empty() ? "" : " (missing: " + missing + ")";
+}
+
+std::string listOf(const std::vector<std::string_view>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += i + 1 == names.size() ? " or " : ", ";
+    out += names[i];
+  }
+  return out;
+}
+
+// Why the family does not take the variant's gradient set, fade or split,
+// naming the field; "" when it takes them.
+std::string familyRefusal(const Variant& variant) {
+  const FamilyInfo& family = info(variant.family);
+  const std::string which = field("family") + " " + std::string(family.name) + ": ";
+  if (variant.dim < family.minDim || variant.dim > family.maxDim) {
+    return which + "applies to dim " + std::to_string(family.minDim) + " to " +
+           std::to_string(family.maxDim) + " (got " + std::to_string(variant.dim) + ")";
+  }
+  if (family.gradients.empty()) {
+    if (variant.gradient != kUnusedGradient) {
+      return field("gradient") + " " + std::string(info(variant.gradient).name) + ": " +
+             std::string(family.name) + " noise has no gradients (its lattice points carry values)";
+    }
+  } else {
+    const FamilyGradient* row = familyGradient(variant);
+    const std::string name = field("gradient") + " " + std::string(info(variant.gradient).name) + ": ";
+    if (row == nullptr) {
+      std::vector<std::string_view> names;
+      for (const FamilyGradient& g : family.gradients) names.push_back(info(g.gradient).name);
+      return name + std::string(family.name) + " noise takes the gradients " + listOf(names);
+    }
+    if (variant.dim < row->minDim || variant.dim > row->maxDim) {
+      return name + "with " + std::string(family.name) + " noise, applies to dim " +
+             std::to_string(row->minDim) + " to " + std::to_string(row->maxDim) + " (got " +
+             std::to_string(variant.dim) + ")" +
+             (variant.gradient == Gradient::edge && variant.dim == 1
+                  ? ": the cube edges' x components are 0 for a third of them"
+                  : "");
+    }
+    if (row->onlyHash && *row->onlyHash != variant.hash) {
+      return name + "is built on the 289 values of hash " +
+             std::string(info(*row->onlyHash).name) + " (got " +
+             std::string(info(variant.hash).name) + ")";
+    }
+  }
+  if (!family.fades && variant.fade != kUnusedFade) {
+    return field("fade") + " " + std::string(info(variant.fade).name) + ": " +
+           std::string(family.name) +
+           " noise has no fade (each corner is weighted by the radial kernel (r^2 - d^2)^4)";
+  }
+  for (const FamilySplit& split : family.splits) {
+    if (split.split == variant.split) return "";
+  }
+  std::vector<std::string_view> names;
+  for (const FamilySplit& split : family.splits) names.push_back(info(split.split).name);
+  return field("split") + " " + std::string(info(variant.split).name) + ": " +
+         std::string(family.name) + " noise takes split " + listOf(names) + " (" +
+         std::string(family.splitReason) + ")";
 }
 
 // Why the variant's split does not apply to the rest of it, naming the split
@@ -64,15 +134,13 @@ std::string splitRefusal(const Variant& variant) {
 }  // namespace
 
 std::string canonicalName(const Variant& variant) {
+  const FamilyInfo& family = info(variant.family);
   std::string name = "d" + std::to_string(variant.dim);
-  name += '-';
-  name += info(variant.gradient).name;
-  name += '-';
-  name += info(variant.hash).name;
-  name += '-';
-  name += info(variant.fade).name;
-  name += '-';
-  name += info(variant.split).name;
+  if (variant.family != Family::gradient) name += "-" + std::string(family.name);
+  if (!family.gradients.empty()) name += "-" + std::string(info(variant.gradient).name);
+  name += "-" + std::string(info(variant.hash).name);
+  if (family.fades) name += "-" + std::string(info(variant.fade).name);
+  name += "-" + std::string(info(variant.split).name);
   if (variant.seed != 0) name += "-s" + std::to_string(variant.seed);
   name += shapingSuffix(variant.shaping, variant.dim);
   return name;
@@ -81,19 +149,38 @@ std::string canonicalName(const Variant& variant) {
 Result<Variant> parseVariant(std::string_view name) {
   const std::string shown = field("spec") + " " + quoteToken(name);
   const auto parts = splitOn(name, '-');
-  if (parts.size() < 5) {
-    return usageError(shown +
-                      ": expected d<dim>-<gradient>-<hash>-<fade>-<split>[-s<seed>][shaping], "
-                      "e.g. d3-corner-mod61-quintic-compute" +
-                      missingFields(parts));
-  }
   Variant variant;
+  // The word after the dimension names the family, unless it is a gradient
+  // set: the gradient family, whose names predate the families, has none.
+  const FamilyInfo* family = &info(Family::gradient);
+  if (parts.size() > 1) {
+    for (const FamilyInfo& row : families()) {
+      if (row.value != Family::gradient && row.name == parts[1]) family = &row;
+    }
+  }
+  variant.family = family->value;
+  const std::vector<std::string_view> fields = nameFields(*family);
+  // parts[0] is the dimension; fields[k] is parts[k + 1].
+  if (parts.size() < fields.size() + 1) {
+    if (family->value == Family::gradient) {
+      return usageError(shown +
+                        ": expected d<dim>-<gradient>-<hash>-<fade>-<split>[-s<seed>][shaping], "
+                        "e.g. d3-corner-mod61-quintic-compute, or a family after the dimension "
+                        "(d3-value-mod61-quintic-compute, d3-simplex-edge-perm-compute)" +
+                        missingFields(fields, parts.size() - 1));
+    }
+    std::string pattern = "d<dim>";
+    for (std::string_view f : fields) {
+      pattern += "-" + (f == "family" ? std::string(family->name) : "<" + std::string(f) + ">");
+    }
+    return usageError(shown + ": expected " + pattern + "[-s<seed>][shaping]" +
+                      missingFields(fields, parts.size() - 1));
+  }
   if (parts[0].size() < 2 || parts[0][0] != 'd' ||
       !parseCanonicalWhole(parts[0].substr(1), variant.dim) || variant.dim < kMinDim ||
       variant.dim > kMaxDim) {
     return usageError(shown + ": dimension must be d1 to d4");
   }
-  // The axis words in order; each error names the word and what is allowed.
   // The axis words in order; each error names the word and what is allowed.
   const auto axis = [&](auto rows, std::string_view word, std::string_view what) {
     auto row = findNamed(rows, word, "spec", what);
@@ -103,19 +190,37 @@ Result<Variant> parseVariant(std::string_view name) {
     }
     return row;
   };
-  const auto gradient = axis(gradients(), parts[1], "gradient");
-  if (!gradient) return gradient.error();
-  const auto hash = axis(hashes(), parts[2], "hash");
+  std::size_t next = 1;
+  if (family->value != Family::gradient) ++next;
+  if (!family->gradients.empty()) {
+    if (family->value == Family::gradient && parts[next] == "gradient") {
+      return usageError(shown +
+                        ": the gradient family is written without its name "
+                        "(d3-corner-mod61-quintic-compute)");
+    }
+    const auto gradient = axis(gradients(), parts[next++], "gradient");
+    if (!gradient) {
+      if (family->value != Family::gradient) return gradient.error();
+      return usageError(gradient.error().message +
+                        "; or a family after the dimension: value, simplex");
+    }
+    variant.gradient = (*gradient)->value;
+  } else {
+    variant.gradient = kUnusedGradient;
+  }
+  const auto hash = axis(hashes(), parts[next++], "hash");
   if (!hash) return hash.error();
-  const auto fade = axis(fades(), parts[3], "fade");
-  if (!fade) return fade.error();
-  const auto split = axis(splits(), parts[4], "split");
-  if (!split) return split.error();
-  variant.gradient = (*gradient)->value;
   variant.hash = (*hash)->value;
-  variant.fade = (*fade)->value;
+  if (family->fades) {
+    const auto fade = axis(fades(), parts[next++], "fade");
+    if (!fade) return fade.error();
+    variant.fade = (*fade)->value;
+  } else {
+    variant.fade = kUnusedFade;
+  }
+  const auto split = axis(splits(), parts[next++], "split");
+  if (!split) return split.error();
   variant.split = (*split)->value;
-  std::size_t next = 5;
   if (parts.size() > next && !parts[next].empty() && parts[next][0] == 's') {
     const auto seedText = parts[next++];
     if (seedText.size() < 2 || !parseCanonicalWhole(seedText.substr(1), variant.seed) ||
@@ -137,6 +242,9 @@ Status validate(const Variant& variant) {
   if (variant.dim < kMinDim || variant.dim > kMaxDim) {
     return usageError(field("dim") + " " + std::to_string(variant.dim) +
                       ": dimension must be 1 to 4");
+  }
+  if (std::string refusal = familyRefusal(variant); !refusal.empty()) {
+    return usageError(std::move(refusal));
   }
   NG_TRY(validateShaping(variant));
   if (std::string refusal = splitRefusal(variant); !refusal.empty()) {

@@ -1,0 +1,3 @@
+# The noise families: value and simplex references, the presets against
+# transcriptions of the code they name (tests/unit/families_test.cpp).
+noisegen_add_test(families_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/families_test.cpp LABELS unit)
