@@ -281,21 +281,24 @@ constexpr std::array kLatticeGradients{
     FamilyGradient{Gradient::corner, kMinDim, kMaxDim, std::nullopt, "", nullptr, {}, {}, ""},
 };
 
-// The corner set's simplex scales, 1D to 4D (measured; docs/variants.md).
-constexpr std::array<double, 4> kSimplexCornerScale{3.0, 30.0, 30.0, 20.0};
+// The corner set's simplex scales, 1D to 4D: 1D's makes its proven maximum
+// (81/256 at x = 1/2 between gradients +1 and -1) exactly 1; 2D-4D's bring
+// the maximum measured over 10^6 points to just under 1 (docs/variants.md).
+constexpr std::array<double, 4> kSimplexCornerScale{256.0 / 81.0, 70.0, 62.0, 54.0};
 
 // Simplex kernels (docs/variants.md "simplex"): r^2 and the scale of the sum
 // per dimension. Gustavson's and webgl-noise's are theirs; the corner set's
-// r^2 keeps every kernel inside the simplices around its corner (0.5 in 2D
-// and 3D, as webgl-noise chose for 3D) and its scales bring the measured
-// range over 10^7 points to about +-1 (the measurement is in the docs).
+// r^2 = 0.5 in 2D-4D is the distance^2 from a corner to the opposite face of
+// its simplices, so each kernel ends where its simplices do and the noise is
+// continuous (Gustavson's 0.6 leaves small jumps in 3D and 4D); 1D's r^2 = 1
+// reaches the next lattice point.
 constexpr std::array kSimplexGradients{
     FamilyGradient{Gradient::edge, 2, kMaxDim, std::nullopt, "templates/simplex/edge_gradient.glsl",
                    ref::simplexEdgeGradient, {0.0, 0.5, 0.6, 0.6}, {0.0, 70.0, 32.0, 27.0},
                    "Gustavson 2012: the 12 cube edges (2D: their x, y) by v mod 12, the 32 of 4D "
                    "by v mod 32"},
     FamilyGradient{Gradient::corner, kMinDim, kMaxDim, std::nullopt, "", nullptr,
-                   {1.0, 0.5, 0.5, 0.6}, {kSimplexCornerScale[0], kSimplexCornerScale[1],
+                   {1.0, 0.5, 0.5, 0.5}, {kSimplexCornerScale[0], kSimplexCornerScale[1],
                    kSimplexCornerScale[2], kSimplexCornerScale[3]},
                    "every component +-1, one hash digit per axis"},
     FamilyGradient{Gradient::ashima, 2, kMaxDim, Hash::mod289, "", nullptr, {0.0, 0.5, 0.5, 0.6},

@@ -147,8 +147,9 @@ TEST(Gpu, ZeroAtEveryLatticePoint) {
   for (int i = -20; i <= 20; ++i)
     lattice.push_back({glm::ivec4(i, 3 - i, i * 7, -i), glm::dvec4(0.0)});
   for (Variant variant : allVariants()) {
-    // Filtered textures land within about 1e-6 of 0 (tests/gpu/splits_test.cpp).
-    if (!info(variant.split).exact) continue;
+    // Filtered textures land within about 1e-6 of 0 (tests/gpu/splits_test.cpp);
+    // value and simplex noise are not 0 there (tests/unit/families_test.cpp).
+    if (!info(variant.split).exact || !info(variant.family).zeroAtLattice) continue;
     auto evaluator = Evaluator::create(vulkan(), variant);
     ASSERT_TRUE(evaluator.ok());
     auto values = evaluator->evaluate(lattice);

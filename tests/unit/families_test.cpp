@@ -49,16 +49,17 @@ struct Grad {
 };
 
 // The 12 cube edges in his order, and the 32 4D vectors with one zero.
-constexpr Grad kGrad3[12] = {{1, 1, 0, 0},  {-1, 1, 0, 0},  {1, -1, 0, 0}, {-1, -1, 0, 0},
-                             {1, 0, 1, 0},  {-1, 0, 1, 0},  {1, 0, -1, 0}, {-1, 0, -1, 0},
-                             {0, 1, 1, 0},  {0, -1, 1, 0},  {0, 1, -1, 0}, {0, -1, -1, 0}};
-constexpr Grad kGrad4[32] = {
-    {0, 1, 1, 1},  {0, 1, 1, -1},  {0, 1, -1, 1},  {0, 1, -1, -1},  {0, -1, 1, 1},  {0, -1, 1, -1},
-    {0, -1, -1, 1}, {0, -1, -1, -1}, {1, 0, 1, 1},  {1, 0, 1, -1},  {1, 0, -1, 1},  {1, 0, -1, -1},
-    {-1, 0, 1, 1}, {-1, 0, 1, -1}, {-1, 0, -1, 1}, {-1, 0, -1, -1}, {1, 1, 0, 1},  {1, 1, 0, -1},
-    {1, -1, 0, 1}, {1, -1, 0, -1}, {-1, 1, 0, 1}, {-1, 1, 0, -1}, {-1, -1, 0, 1}, {-1, -1, 0, -1},
-    {1, 1, 1, 0},  {1, 1, -1, 0},  {1, -1, 1, 0}, {1, -1, -1, 0}, {-1, 1, 1, 0}, {-1, 1, -1, 0},
-    {-1, -1, 1, 0}, {-1, -1, -1, 0}};
+constexpr Grad kGrad3[12] = {{1, 1, 0, 0}, {-1, 1, 0, 0}, {1, -1, 0, 0}, {-1, -1, 0, 0},
+                             {1, 0, 1, 0}, {-1, 0, 1, 0}, {1, 0, -1, 0}, {-1, 0, -1, 0},
+                             {0, 1, 1, 0}, {0, -1, 1, 0}, {0, 1, -1, 0}, {0, -1, -1, 0}};
+constexpr Grad kGrad4[32] = {{0, 1, 1, 1},  {0, 1, 1, -1},  {0, 1, -1, 1},  {0, 1, -1, -1},
+                             {0, -1, 1, 1}, {0, -1, 1, -1}, {0, -1, -1, 1}, {0, -1, -1, -1},
+                             {1, 0, 1, 1},  {1, 0, 1, -1},  {1, 0, -1, 1},  {1, 0, -1, -1},
+                             {-1, 0, 1, 1}, {-1, 0, 1, -1}, {-1, 0, -1, 1}, {-1, 0, -1, -1},
+                             {1, 1, 0, 1},  {1, 1, 0, -1},  {1, -1, 0, 1},  {1, -1, 0, -1},
+                             {-1, 1, 0, 1}, {-1, 1, 0, -1}, {-1, -1, 0, 1}, {-1, -1, 0, -1},
+                             {1, 1, 1, 0},  {1, 1, -1, 0},  {1, -1, 1, 0},  {1, -1, -1, 0},
+                             {-1, 1, 1, 0}, {-1, 1, -1, 0}, {-1, -1, 1, 0}, {-1, -1, -1, 0}};
 
 int fastFloor(double x) { return static_cast<int>(std::floor(x)); }
 
@@ -154,9 +155,9 @@ double gustavson4(double x, double y, double z, double w) {
       e[a] = m == 0 ? 0 : (m == 4 ? 1 : (rank[a] >= 4 - m ? 1 : 0));
       c[a] = d[a] - e[a] + m * G4;
     }
-    const int gi = perm(cell[0] + e[0] +
-                        perm(cell[1] + e[1] + perm(cell[2] + e[2] + perm(cell[3] + e[3])))) %
-                   32;
+    const int gi =
+        perm(cell[0] + e[0] + perm(cell[1] + e[1] + perm(cell[2] + e[2] + perm(cell[3] + e[3])))) %
+        32;
     sum += kernel(0.6, kGrad4[gi], c[0], c[1], c[2], c[3]);
   }
   return 27.0 * sum;
@@ -196,12 +197,18 @@ TEST(Families, SimplexPresetEqualsGustavsonWithin1e12) {
   }
 }
 
-// Published values of the transcription (from a run of this test), so that
-// a change of both the reference and the transcription is caught.
+// Values of the transcription (printed by this test's first run), so that a
+// change of both the reference and the transcription is caught.
 TEST(Families, SimplexPresetAtKnownPoints) {
+  EXPECT_NEAR(ref::noise(preset("simplex", 2), glm::dvec4{0.3, 0.7, 0.0, 0.0}),
+              0.25522063342013479, 1e-12);
   EXPECT_NEAR(ref::noise(preset("simplex", 3), glm::dvec4{3.14, 42.0, 7.0, 0.0}),
-              gustavson3(3.14, 42.0, 7.0), 1e-15);
-  EXPECT_NE(gustavson3(3.14, 42.0, 7.0), 0.0);
+              0.0021676720133461877, 1e-12);
+  EXPECT_NEAR(ref::noise(preset("simplex", 4), glm::dvec4{0.3, 0.7, 0.25, 1.5}),
+              -0.12340638382416237, 1e-12);
+  std::printf("gustavson2(0.3, 0.7) = %.17g, gustavson3(3.14, 42, 7) = %.17g, "
+              "gustavson4(0.3, 0.7, 0.25, 1.5) = %.17g\n",
+              gustavson2(0.3, 0.7), gustavson3(3.14, 42.0, 7.0), gustavson4(0.3, 0.7, 0.25, 1.5));
 }
 
 Variant valueVariant(int dim, Hash hash, Fade fade = Fade::quintic) {
@@ -307,9 +314,11 @@ TEST(Families, AnalyticGradientsMatchFiniteDifferences) {
         worst = std::max(worst, std::abs(numeric - vg.gradient[axis]));
       }
     }
-    // Simplex kernels with r^2 = 0.6 are cut off with a small jump, so a
-    // difference straddling the cut is off; allow that rare case its size.
-    EXPECT_LE(worst, v.family == Family::simplex ? 5e-2 : 1e-5) << canonicalName(v);
+    // (Gustavson's r^2 = 0.6 cuts 3D and 4D kernels off with a small jump; a
+    // difference straddling one would be off, and none of these points does.)
+    EXPECT_LE(worst, 1e-6) << canonicalName(v);
+    std::printf("%s: max |analytic - central difference| = %.3g\n", canonicalName(v).c_str(),
+                worst);
   }
 }
 
@@ -321,8 +330,8 @@ std::uint32_t rotl(std::uint32_t x, int r) { return (x << r) | (x >> (32 - r)); 
 // (xxhash_spec.md: stripes of 16 bytes in four lanes, then 4-byte words,
 // then single bytes, then the avalanche).
 std::uint32_t xxh32(const std::vector<std::uint8_t>& bytes, std::uint32_t seed) {
-  constexpr std::uint32_t P1 = 2654435761u, P2 = 2246822519u, P3 = 3266489917u,
-                          P4 = 668265263u, P5 = 374761393u;
+  constexpr std::uint32_t P1 = 2654435761u, P2 = 2246822519u, P3 = 3266489917u, P4 = 668265263u,
+                          P5 = 374761393u;
   const auto read32 = [&](std::size_t at) {
     return std::uint32_t(bytes[at]) | std::uint32_t(bytes[at + 1]) << 8 |
            std::uint32_t(bytes[at + 2]) << 16 | std::uint32_t(bytes[at + 3]) << 24;
@@ -357,8 +366,9 @@ TEST(Families, Xxhash32IsXxh32OfTheCoordinates) {
     Variant v;
     v.dim = 1 + trial % 4;
     v.hash = Hash::xxhash32;
-    v.seed = trial % 3 == 0 ? 0u : rng();
-    glm::ivec4 corner{int(rng()), int(rng()), int(rng()), int(rng())};
+    v.seed = trial % 3 == 0 ? 0u : static_cast<std::uint32_t>(rng());
+    glm::ivec4 corner{static_cast<int>(rng()), static_cast<int>(rng()), static_cast<int>(rng()),
+                      static_cast<int>(rng())};
     for (int k = v.dim; k < 4; ++k) corner[k] = 0;
     std::vector<std::uint8_t> bytes;
     for (int k = 0; k < 4; ++k) {

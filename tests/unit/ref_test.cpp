@@ -185,6 +185,8 @@ TEST(EveryVariant, IsZeroAtLatticePoints) {
   ASSERT_FALSE(variants.empty());
   Sampler sampler(1);
   for (Variant variant : variants) {
+    // Value and simplex noise are not (tests/unit/families_test.cpp).
+    if (!info(variant.family).zeroAtLattice) continue;
     for (std::uint32_t seed : {0u, 1u, 7u, 123456u, 4294967295u}) {
       variant.seed = seed;
       for (int trial = 0; trial < 40; ++trial) {

@@ -94,7 +94,7 @@ TEST(VariantFields, ErrorsNameTheField) {
   };
   EXPECT_EQ(message({{"dim", "5"}}), "{dim} 5: must be 1 to 4");
   EXPECT_EQ(message({{"hash", "nope"}}),
-            "{hash} 'nope': unknown hash (allowed: perm, mod61, mod289, pcg)");
+            "{hash} 'nope': unknown hash (allowed: perm, mod61, mod289, pcg, xxhash32, pcg4d)");
   EXPECT_EQ(message({{"octaves", "3"}}), "{octaves}: needs {fractal} fbm, turbulence or ridged");
   EXPECT_EQ(message({{"period", "0"}}), "{period} 0: must be 1 to 61 for hash 'mod61'");
   EXPECT_EQ(message({{"split", "texture"}}), "{split} texture: applies to dim 1 to 2 (got 3)");

@@ -31,8 +31,9 @@ glm::ivec4 randomCell(std::mt19937_64& rng, int range) {
 }
 
 TEST(Factorized, EveryNestedVariantOfDim3And4Factorizes) {
-  // 2 nested hashes x 3 gradients x 2 fades x dims 3, 4.
-  EXPECT_EQ(factorizedVariants().size(), 24u);
+  // Gradient noise: 2 nested hashes x 3 gradients x 2 fades x dims 3, 4;
+  // value noise: 2 nested hashes x 2 fades x dims 3, 4.
+  EXPECT_EQ(factorizedVariants().size(), 24u + 8u);
   for (const Variant& variant : factorizedVariants()) EXPECT_TRUE(info(variant.hash).nested);
 }
 
@@ -84,7 +85,7 @@ TEST(Factorized, ByArithmeticEqualsDirectExactlyWhereDoubleIsExact) {
       }
     }
   }
-  EXPECT_EQ(compared, 16 * 2 * 3000);
+  EXPECT_EQ(compared, (16 + 8) * 2 * 3000);
 }
 
 // At arbitrary points the reordered sums round differently: the difference

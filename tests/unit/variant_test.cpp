@@ -66,13 +66,30 @@ TEST(Variant, UnsupportedSplitsSayWhy) {
 }
 
 TEST(Registry, EnumeratesEveryComputeCombination) {
-  std::size_t compute = 0;
-  for (const Variant& variant : allVariants()) compute += variant.split == Split::compute;
-  EXPECT_EQ(compute, 4u * gradients().size() * hashes().size() * fades().size());
+  std::size_t compute[3] = {0, 0, 0};
+  for (const Variant& variant : allVariants()) {
+    compute[static_cast<int>(variant.family)] += variant.split == Split::compute;
+  }
+  // Gradient noise: every dim, gradient set of the seed's matrix, hash, fade.
+  EXPECT_EQ(compute[0], 4u * info(Family::gradient).gradients.size() * hashes().size() *
+                            fades().size());
+  // Value noise: every dim, hash and fade; no gradients.
+  EXPECT_EQ(compute[1], 4u * hashes().size() * fades().size());
+  // Simplex noise: each gradient set over its dims, with every hash or its
+  // one hash; no fades.
+  std::size_t simplex = 0;
+  for (const FamilyGradient& g : info(Family::simplex).gradients) {
+    simplex += std::size_t(g.maxDim - g.minDim + 1) * (g.onlyHash ? 1u : hashes().size());
+  }
+  EXPECT_EQ(compute[2], simplex);
 }
 
 TEST(Registry, PresetsMatchThePaperFigure) {
-  ASSERT_EQ(presets().size(), 4u);
+  ASSERT_EQ(presets().size(), 6u);
+  ASSERT_EQ(paperPresets().size(), 4u);
+  for (const Preset* preset : paperPresets()) EXPECT_EQ(preset->family, Family::gradient);
+  EXPECT_EQ((*findNamed(presets(), "simplex", "preset", "preset"))->family, Family::simplex);
+  EXPECT_EQ((*findNamed(presets(), "ashima", "preset", "preset"))->hash, Hash::mod289);
   EXPECT_EQ((*findNamed(presets(), "original", "preset", "preset"))->gradient, Gradient::sphere);
   EXPECT_EQ((*findNamed(presets(), "original", "preset", "preset"))->fade, Fade::cubic);
   EXPECT_EQ((*findNamed(presets(), "improved", "preset", "preset"))->gradient, Gradient::edge);
