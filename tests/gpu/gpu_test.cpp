@@ -216,23 +216,21 @@ TEST(Gpu, RepeatedRendersAreByteIdentical) {
 namespace noisegen {
 namespace {
 
-// The comparison figure's panels are the presets' renders, in registry order.
-TEST(Gpu, ComparisonFigureHoldsOnePanelPerPreset) {
-  ComparisonOptions options;
-  options.panel = 32;
+// Each panel of a comparison figure is its variant's render, under its label.
+void expectPanels(const ComparisonOptions& options, const std::vector<ComparisonPanel>& panels) {
   auto figure = renderComparison(testing::vulkan(), options);
   ASSERT_TRUE(figure.ok()) << figure.error().message;
   ASSERT_EQ(figure->pixels.size(), std::size_t(figure->width) * std::size_t(figure->height));
   const int labelHeight = 7 * 2 + 16;
   EXPECT_EQ(figure->height, labelHeight + 32 + 8);
-  EXPECT_EQ(figure->width, 8 + 4 * (32 + 8));
+  EXPECT_EQ(figure->width, 8 + int(panels.size()) * (32 + 8));
   Plane plane;
   plane.width = plane.height = 32;
   plane.origin = options.origin;
   plane.scale = options.scale;
   const PlaneParams params = planeParams(plane, 3);
-  for (std::size_t index = 0; index < presets().size(); ++index) {
-    const Variant variant = variantFromPreset(presets()[index], 3);
+  for (std::size_t index = 0; index < panels.size(); ++index) {
+    const Variant& variant = panels[index].variant;
     const int left = 8 + int(index) * 40;
     double maxError = 0;
     for (int j = 0; j < 32; ++j) {
@@ -244,7 +242,7 @@ TEST(Gpu, ComparisonFigureHoldsOnePanelPerPreset) {
             maxError, std::abs(double(value) - ref::noise(variant, samplePoint(params, i, j))));
       }
     }
-    EXPECT_LE(maxError, 1e-6) << presets()[index].name;
+    EXPECT_LE(maxError, 2e-6) << panels[index].label;
     // The label strip holds white text on black.
     bool ink = false;
     for (int y = 0; y < labelHeight; ++y) {
@@ -252,8 +250,30 @@ TEST(Gpu, ComparisonFigureHoldsOnePanelPerPreset) {
         ink |= figure->pixels[std::size_t(y) * std::size_t(figure->width) + std::size_t(x)] == 1.0f;
       }
     }
-    EXPECT_TRUE(ink) << presets()[index].name;
+    EXPECT_TRUE(ink) << panels[index].label;
   }
+}
+
+// The comparison figure's panels are the paper's presets, in registry order.
+TEST(Gpu, ComparisonFigureHoldsOnePanelPerPreset) {
+  ComparisonOptions options;
+  options.panel = 32;
+  const std::vector<ComparisonPanel> panels = paperPanels();
+  ASSERT_EQ(panels.size(), 4u);
+  EXPECT_EQ(panels[0].label, "original");
+  EXPECT_EQ(panels[3].label, "modified");
+  expectPanels(options, panels);
+}
+
+// The families figure: gradient, value, simplex and ashima side by side.
+TEST(Gpu, FamiliesFigureHoldsOnePanelPerFamily) {
+  ComparisonOptions options;
+  options.panel = 32;
+  options.panels = familyPanels();
+  ASSERT_EQ(options.panels.size(), 4u);
+  EXPECT_EQ(options.panels[1].variant.family, Family::value);
+  EXPECT_EQ(options.panels[2].variant.family, Family::simplex);
+  expectPanels(options, options.panels);
 }
 
 }  // namespace

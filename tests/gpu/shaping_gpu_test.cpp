@@ -90,6 +90,33 @@ std::vector<Variant> shapedMatrix() {
     sphere.gradient = Gradient::sphere;
     variants.push_back(sphere);
   }
+  // The families: value noise (tiles, derivatives), simplex noise (each
+  // gradient set; derivatives; no period).
+  for (int dim = 1; dim <= 4; ++dim) {
+    Variant value = withPeriod(withDerivatives(shaped(dim, Hash::mod289, Fractal::fbm, 3)), 8);
+    value.family = Family::value;
+    value.gradient = kUnusedGradient;
+    variants.push_back(value);
+    Variant valueWord = withDerivatives(shaped(dim, Hash::xxhash32, Fractal::ridged, 4, 2.0));
+    valueWord.family = Family::value;
+    valueWord.gradient = kUnusedGradient;
+    valueWord.fade = Fade::cubic;
+    variants.push_back(valueWord);
+    Variant simplex = withDerivatives(shaped(dim, Hash::pcg, Fractal::fbm, 3));
+    simplex.family = Family::simplex;
+    simplex.fade = kUnusedFade;
+    variants.push_back(simplex);
+    if (dim >= 2) {
+      simplex.gradient = Gradient::edge;
+      simplex.hash = Hash::perm;
+      variants.push_back(simplex);
+      Variant ashima = withDerivatives(shaped(dim, Hash::mod289, Fractal::none));
+      ashima.family = Family::simplex;
+      ashima.gradient = Gradient::ashima;
+      ashima.fade = kUnusedFade;
+      variants.push_back(ashima);
+    }
+  }
   variants.push_back(withPattern(shaped(3, Hash::mod61, Fractal::fbm), Pattern::wood));
   variants.push_back(withPattern(shaped(3, Hash::mod61, Fractal::turbulence, 6), Pattern::marble));
   variants.push_back(withPattern(shaped(2, Hash::pcg, Fractal::none), Pattern::wood));
@@ -142,16 +169,20 @@ TEST(GpuUsing, EvaluatorMatchesTheReference) {
   }
 }
 
-// Every compute variant, shaped (fBm with derivatives and a period), compiles
-// as a shader and as a library, and validates.
+// Every compute variant, shaped (fBm with derivatives and, where the family
+// tiles, a period), compiles as a shader and as a library, and validates.
 TEST(GpuUsing, EveryVariantCompilesShaped) {
   int compiled = 0;
+  int computeVariants = 0;
   for (Variant variant : allVariants()) {
     if (variant.split != Split::compute) continue;
+    ++computeVariants;
     variant.shaping.fractal = Fractal::fbm;
     variant.shaping.octaves = 3;
     variant.shaping.derivatives = true;
-    for (int axis = 0; axis < variant.dim; ++axis) variant.shaping.period[std::size_t(axis)] = 2;
+    if (info(variant.family).periodic) {
+      for (int axis = 0; axis < variant.dim; ++axis) variant.shaping.period[std::size_t(axis)] = 2;
+    }
     ASSERT_TRUE(validate(variant).ok()) << canonicalName(variant);
     auto shader = generateGlsl(variant, ShaderForm::shader);
     ASSERT_TRUE(shader.ok()) << shader.error().message;
@@ -172,7 +203,10 @@ TEST(GpuUsing, EveryVariantCompilesShaped) {
                            << (user.ok() ? "" : user.error().message);
     ++compiled;
   }
-  EXPECT_EQ(compiled, 96);
+  // 96 of gradient noise, 48 of value noise, 45 of simplex noise with the
+  // six hashes (tests/unit/variant_test.cpp counts them by the registry).
+  EXPECT_EQ(compiled, computeVariants);
+  EXPECT_GE(compiled, 96 + 48 + 45);
 }
 
 // The library form's entry points compile and run in a user's shader.

@@ -184,8 +184,13 @@ TEST(SplitsGpu, NearZeroAtLatticePoints) {
     lattice.push_back({glm::ivec4(i, 5 - i, i * 7, -i), glm::dvec4(0.0)});
   for (const Variant& variant : allVariants()) {
     if (info(variant.split).exact) continue;
-    for (float value : evaluate(variant, {}, lattice))
-      ASSERT_LE(std::abs(value), 1e-4f) << canonicalName(variant);
+    // Value noise's lattice points carry their hashed value instead.
+    const std::vector<float> values = evaluate(variant, {}, lattice);
+    for (std::size_t i = 0; i < lattice.size(); ++i) {
+      const double expected =
+          info(variant.family).zeroAtLattice ? 0.0 : ref::noise(variant, lattice[i]);
+      ASSERT_LE(std::abs(values[i] - expected), 1e-4) << canonicalName(variant);
+    }
   }
 }
 

@@ -200,15 +200,16 @@ TEST(Families, SimplexPresetEqualsGustavsonWithin1e12) {
 // Values of the transcription (printed by this test's first run), so that a
 // change of both the reference and the transcription is caught.
 TEST(Families, SimplexPresetAtKnownPoints) {
-  EXPECT_NEAR(ref::noise(preset("simplex", 2), glm::dvec4{0.3, 0.7, 0.0, 0.0}),
-              0.25522063342013479, 1e-12);
+  EXPECT_NEAR(ref::noise(preset("simplex", 2), glm::dvec4{0.3, 0.7, 0.0, 0.0}), 0.25522063342013479,
+              1e-12);
   EXPECT_NEAR(ref::noise(preset("simplex", 3), glm::dvec4{3.14, 42.0, 7.0, 0.0}),
               0.0021676720133461877, 1e-12);
   EXPECT_NEAR(ref::noise(preset("simplex", 4), glm::dvec4{0.3, 0.7, 0.25, 1.5}),
               -0.12340638382416237, 1e-12);
-  std::printf("gustavson2(0.3, 0.7) = %.17g, gustavson3(3.14, 42, 7) = %.17g, "
-              "gustavson4(0.3, 0.7, 0.25, 1.5) = %.17g\n",
-              gustavson2(0.3, 0.7), gustavson3(3.14, 42.0, 7.0), gustavson4(0.3, 0.7, 0.25, 1.5));
+  std::printf(
+      "gustavson2(0.3, 0.7) = %.17g, gustavson3(3.14, 42, 7) = %.17g, "
+      "gustavson4(0.3, 0.7, 0.25, 1.5) = %.17g\n",
+      gustavson2(0.3, 0.7), gustavson3(3.14, 42.0, 7.0), gustavson4(0.3, 0.7, 0.25, 1.5));
 }
 
 Variant valueVariant(int dim, Hash hash, Fade fade = Fade::quintic) {

@@ -71,8 +71,8 @@ TEST(Registry, EnumeratesEveryComputeCombination) {
     compute[static_cast<int>(variant.family)] += variant.split == Split::compute;
   }
   // Gradient noise: every dim, gradient set of the seed's matrix, hash, fade.
-  EXPECT_EQ(compute[0], 4u * info(Family::gradient).gradients.size() * hashes().size() *
-                            fades().size());
+  EXPECT_EQ(compute[0],
+            4u * info(Family::gradient).gradients.size() * hashes().size() * fades().size());
   // Value noise: every dim, hash and fade; no gradients.
   EXPECT_EQ(compute[1], 4u * hashes().size() * fades().size());
   // Simplex noise: each gradient set over its dims, with every hash or its
