@@ -86,7 +86,9 @@ std::string definePreamble(const Variant& variant, const GlslOptions& options) {
     out += "#define NG_GRADIENT_" + macroName(info(variant.gradient).name) + " 1\n";
   }
   out += "#define NG_HASH_" + macroName(info(variant.hash).name) + " 1\n";
-  out += "#define NG_FADE_" + macroName(info(variant.fade).name) + " 1\n";
+  if (info(variant.family).fades) {
+    out += "#define NG_FADE_" + macroName(info(variant.fade).name) + " 1\n";
+  }
   out += "#define NG_SPLIT_" + macroName(info(variant.split).name) + " 1\n";
   out += "#define NG_SEED " + std::to_string(variant.seed) + "u\n";
   out += "#define NG_SEEDED " + std::string(variant.seed != 0 ? "1" : "0") + "\n";

@@ -397,7 +397,7 @@ constexpr std::array kFamilies{
                         "rotated grid of its own, which is another noise",
         .latticeTemplate = "templates/lattice.glsl",
         .noiseTemplate = "templates/simplex/noise.glsl",
-        .renderTemplate = "templates/split/render.comp",
+        .renderTemplate = "templates/simplex/render.comp",
         .shapedTemplate = "templates/simplex/shaped.glsl",
         .hashDigits = true,
         .reference = ref::simplexNoise,

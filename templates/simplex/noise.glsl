@@ -8,7 +8,10 @@
 // whole part and fraction with a 64-bit fixed-point F (umulExtended), so
 // the simplex is found exactly at any cell; the rest is small floats.
 // ng_simplex() also carries the analytic gradient (templates/simplex/
-// shaped.glsl reads it; ng_noise_lattice's caller drops it).
+// shaped.glsl reads it; ng_noise_lattice's caller drops it). It is split
+// into locating the point, hashing the corners and summing the kernels, so
+// templates/simplex/render.comp hashes the corners once for the pixels of a
+// run that share a simplex.
 // Needs: NG_DIM, NG_SIMPLEX_F, NG_SIMPLEX_G, NG_SIMPLEX_F_HI, NG_SIMPLEX_F_LO,
 // NG_SIMPLEX_R2, NG_SIMPLEX_SCALE, NG_SIMPLEX_REVERSED, ng_in_dimensions,
 // ng_hash, ng_grad_vector, ng_dot.
@@ -55,29 +58,39 @@ struct NgSimplex {
   vec4 g;  // the gradient; components >= NG_DIM are 0
 };
 
-// One corner's kernel: t = max(r^2 - |d|^2, 0) adds t^4 (g . d) to the value
-// and t^4 g - 8 t^3 (g . d) d to the gradient.
-void ng_simplex_corner(inout NgSimplex sum, ivec4 lattice, vec4 d) {
-  vec4 g = ng_grad_vector(ng_simplex_hash(lattice));
-  float t = max(NG_SIMPLEX_R2 - ng_dot(d, d), 0.0);
-  float gd = ng_dot(g, d);
-  float t2 = t * t;
-  sum.v += t2 * t2 * gd;
-  sum.g += t2 * t2 * g - (8.0 * t2 * t * gd) * d;
+// Where a point lies: its simplex's first corner, the ranks of the axes
+// (which order the path to the other corners) and the offset from the first
+// corner. Two points with the same base and ranks share their corners.
+struct NgSimplexPoint {
+  ivec4 base;
+  ivec4 rank;
+  vec4 d0;
+};
+
+// The gradients of the simplex's NG_DIM + 1 corners, and the offsets
+// o_m = m G - e_m from the first corner's offset d0 to corner m's.
+struct NgSimplexCorners {
+  vec4 g0, g1, g2, g3, g4;
+  vec4 o1, o2, o3, o4;
+};
+
+int ng_cell_sum(ivec4 cell) {
+  cell = ng_in_dimensions(cell);
+  return cell.x + cell.y + cell.z + cell.w;
 }
 
-NgSimplex ng_simplex(ivec4 cell, vec4 f) {
+// The point cell + f, given F sum(cell) = whole + a.
+NgSimplexPoint ng_simplex_locate_skewed(ivec4 cell, vec4 f, int whole, float a) {
   cell = ng_in_dimensions(cell);
   f = ng_in_dimensions(f);
-  int whole;
-  float a;
-  ng_skew_cell(cell.x + cell.y + cell.z + cell.w, whole, a);
   float t = a + NG_SIMPLEX_F * (((f.x + f.y) + f.z) + f.w);
   ivec4 k = ng_in_dimensions(ivec4(floor(f + t)));
   int kSum = k.x + k.y + k.z + k.w;
-  vec4 d0 = ng_in_dimensions(f - vec4(k) + NG_SIMPLEX_G * float(kSum) +
-                             a * (1.0 - float(NG_DIM) * NG_SIMPLEX_G));
-  ivec4 base = ng_in_dimensions(cell + k + ivec4(whole));
+  NgSimplexPoint s;
+  s.d0 = ng_in_dimensions(f - vec4(k) + NG_SIMPLEX_G * float(kSum) +
+                          a * (1.0 - float(NG_DIM) * NG_SIMPLEX_G));
+  s.base = ng_in_dimensions(cell + k + ivec4(whole));
+  vec4 d0 = s.d0;
   // Rank of each axis by its offset (ties to the lower axis); corner m of
   // the path steps along the axes of rank >= NG_DIM - m.
   ivec4 rank = ivec4(0);
@@ -102,17 +115,87 @@ NgSimplex ng_simplex(ivec4 cell, vec4 f) {
   rank.z += zw;
   rank.w += 3 - xw - yw - zw;
 #endif
+  s.rank = rank;
+  return s;
+}
+
+NgSimplexPoint ng_simplex_locate(ivec4 cell, vec4 f) {
+  int whole;
+  float a;
+  ng_skew_cell(ng_cell_sum(cell), whole, a);
+  return ng_simplex_locate_skewed(cell, f, whole, a);
+}
+
+// Corner m's step from the first corner.
+ivec4 ng_simplex_step(NgSimplexPoint s, int m) {
+  return ng_in_dimensions(ivec4(greaterThanEqual(s.rank, ivec4(NG_DIM - m))));
+}
+
+vec4 ng_simplex_gradient(NgSimplexPoint s, int m) {
+  return ng_grad_vector(ng_simplex_hash(s.base + ng_simplex_step(s, m)));
+}
+
+vec4 ng_simplex_offset(NgSimplexPoint s, int m) {
+  return ng_in_dimensions(float(m) * NG_SIMPLEX_G - vec4(ng_simplex_step(s, m)));
+}
+
+NgSimplexCorners ng_simplex_corners(NgSimplexPoint s) {
+  NgSimplexCorners c;
+  c.g0 = ng_grad_vector(ng_simplex_hash(s.base));
+  c.g1 = ng_simplex_gradient(s, 1);
+  c.o1 = ng_simplex_offset(s, 1);
+  c.g2 = c.g3 = c.g4 = vec4(0.0);
+  c.o2 = c.o3 = c.o4 = vec4(0.0);
+#if NG_DIM >= 2
+  c.g2 = ng_simplex_gradient(s, 2);
+  c.o2 = ng_simplex_offset(s, 2);
+#endif
+#if NG_DIM >= 3
+  c.g3 = ng_simplex_gradient(s, 3);
+  c.o3 = ng_simplex_offset(s, 3);
+#endif
+#if NG_DIM >= 4
+  c.g4 = ng_simplex_gradient(s, 4);
+  c.o4 = ng_simplex_offset(s, 4);
+#endif
+  return c;
+}
+
+// One corner's kernel: t = max(r^2 - |d|^2, 0) adds t^4 (g . d) to the value
+// and t^4 g - 8 t^3 (g . d) d to the gradient.
+void ng_simplex_kernel(inout NgSimplex sum, vec4 g, vec4 d) {
+  float t = max(NG_SIMPLEX_R2 - ng_dot(d, d), 0.0);
+  float gd = ng_dot(g, d);
+  float t2 = t * t;
+  sum.v += t2 * t2 * gd;
+  sum.g += t2 * t2 * g - (8.0 * t2 * t * gd) * d;
+}
+
+
+NgSimplex ng_simplex_sum(NgSimplexPoint s, NgSimplexCorners c) {
   NgSimplex sum;
   sum.v = 0.0;
   sum.g = vec4(0.0);
-  ng_simplex_corner(sum, base, d0);
-  for (int m = 1; m <= NG_DIM; ++m) {
-    ivec4 e = ng_in_dimensions(ivec4(greaterThanEqual(rank, ivec4(NG_DIM - m))));
-    ng_simplex_corner(sum, base + e, ng_in_dimensions(d0 - vec4(e) + float(m) * NG_SIMPLEX_G));
-  }
+  // Corner m's kernel at offset d0 + o_m = d0 - e_m + m G.
+  ng_simplex_kernel(sum, c.g0, s.d0);
+  ng_simplex_kernel(sum, c.g1, s.d0 + c.o1);
+#if NG_DIM >= 2
+  ng_simplex_kernel(sum, c.g2, s.d0 + c.o2);
+#endif
+#if NG_DIM >= 3
+  ng_simplex_kernel(sum, c.g3, s.d0 + c.o3);
+#endif
+#if NG_DIM >= 4
+  ng_simplex_kernel(sum, c.g4, s.d0 + c.o4);
+#endif
   sum.v *= NG_SIMPLEX_SCALE;
   sum.g *= NG_SIMPLEX_SCALE;
   return sum;
+}
+
+NgSimplex ng_simplex(ivec4 cell, vec4 f) {
+  NgSimplexPoint s = ng_simplex_locate(cell, f);
+  return ng_simplex_sum(s, ng_simplex_corners(s));
 }
 
 float ng_noise_lattice(ivec4 cell, vec4 f) { return ng_simplex(cell, f).v; }
