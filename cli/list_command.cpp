@@ -20,7 +20,8 @@ void printPresets() {
   std::printf("presets:\n");
   for (const Preset& preset : presets()) {
     const FamilyInfo& family = info(preset.family);
-    const std::string gradient = family.gradients.empty() ? "-" : std::string(info(preset.gradient).name);
+    const std::string gradient =
+        family.gradients.empty() ? "-" : std::string(info(preset.gradient).name);
     const std::string fade = family.fades ? std::string(info(preset.fade).name) : "-";
     std::printf("  %-10s family=%-8s gradient=%-7s hash=%-7s fade=%-8s %s\n",
                 std::string(preset.name).c_str(), std::string(family.name).c_str(),

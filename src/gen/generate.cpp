@@ -49,8 +49,8 @@ std::string familyDefines(const Variant& variant) {
     const long double skew = simplexSkew(variant.dim);
     const auto fixedPoint = static_cast<std::uint64_t>(std::llroundl(std::ldexp(skew, 64)));
     out += "#define NG_SIMPLEX_F " + glslFloat(static_cast<double>(skew)) + "\n";
-    out += "#define NG_SIMPLEX_G " +
-           glslFloat(static_cast<double>(simplexUnskew(variant.dim))) + "\n";
+    out +=
+        "#define NG_SIMPLEX_G " + glslFloat(static_cast<double>(simplexUnskew(variant.dim))) + "\n";
     out += "#define NG_SIMPLEX_F_HI " + uintLiteral(fixedPoint >> 32) + "\n";
     out += "#define NG_SIMPLEX_F_LO " + uintLiteral(fixedPoint & 0xFFFFFFFFu) + "\n";
     out += "#define NG_SIMPLEX_R2 " + glslFloat(kernel.radiusSquared[index]) + "\n";

@@ -24,8 +24,7 @@ glm::dvec3 factorTexel(const Variant& variant, const glm::ivec2& cell, const glm
 // The gradient family's: the corners' seed-0 2D hashes, gradients of
 // variant.dim dimensions, blended in x and y with the fade weights
 // (templates/split/factorized_bake.glsl).
-glm::dvec3 gradientFactorTexel(const Variant& variant, const glm::ivec2& cell,
-                               const glm::dvec2& f);
+glm::dvec3 gradientFactorTexel(const Variant& variant, const glm::ivec2& cell, const glm::dvec2& f);
 
 // 3D: flerp(z, T(x, y + o(Z)).c + T.g z, T(x, y + o(Z + 1)).c + T.g (z - 1)); 4D
 // from four layers. Equal to noise() up to the rounding of the reordered sums.

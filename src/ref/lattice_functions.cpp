@@ -160,9 +160,7 @@ constexpr std::uint32_t kPrime1 = 0x9E3779B1u;
 constexpr std::uint32_t kPrime2 = 0x85EBCA77u;
 constexpr std::uint32_t kPrime3 = 0xC2B2AE3Du;
 
-constexpr std::uint32_t rotateLeft(std::uint32_t x, int r) {
-  return (x << r) | (x >> (32 - r));
-}
+constexpr std::uint32_t rotateLeft(std::uint32_t x, int r) { return (x << r) | (x >> (32 - r)); }
 
 constexpr std::uint32_t xxRound(std::uint32_t accumulator, std::uint32_t input) {
   return rotateLeft(accumulator + input * kPrime2, 13) * kPrime1;

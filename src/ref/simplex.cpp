@@ -95,8 +95,8 @@ std::uint32_t cornerHash(const Variant& variant, const glm::ivec4& lattice) {
 
 // Gustavson's grad3, the 12 cube-edge midpoints in his order.
 constexpr std::array<glm::dvec4, 12> kGrad3{
-    glm::dvec4{1, 1, 0, 0},  glm::dvec4{-1, 1, 0, 0},  glm::dvec4{1, -1, 0, 0},
-    glm::dvec4{-1, -1, 0, 0}, glm::dvec4{1, 0, 1, 0},  glm::dvec4{-1, 0, 1, 0},
+    glm::dvec4{1, 1, 0, 0},   glm::dvec4{-1, 1, 0, 0},  glm::dvec4{1, -1, 0, 0},
+    glm::dvec4{-1, -1, 0, 0}, glm::dvec4{1, 0, 1, 0},   glm::dvec4{-1, 0, 1, 0},
     glm::dvec4{1, 0, -1, 0},  glm::dvec4{-1, 0, -1, 0}, glm::dvec4{0, 1, 1, 0},
     glm::dvec4{0, -1, 1, 0},  glm::dvec4{0, 1, -1, 0},  glm::dvec4{0, -1, -1, 0}};
 

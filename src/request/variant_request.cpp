@@ -10,23 +10,11 @@
 namespace noisegen {
 namespace {
 
-constexpr std::array<std::string_view, 17> kVariantFields{"preset",
-                                                          "dim",
-                                                          "family",
-                                                          "gradient",
-                                                          "hash",
-                                                          "fade",
-                                                          "split",
-                                                          "seed",
-                                                          "fractal",
-                                                          "octaves",
-                                                          "lacunarity",
-                                                          "gain",
-                                                          "pattern",
-                                                          "pattern-frequency",
-                                                          "pattern-strength",
-                                                          "period",
-                                                          "derivatives"};
+constexpr std::array<std::string_view, 17> kVariantFields{
+    "preset",     "dim",        "family",  "gradient",          "hash",
+    "fade",       "split",      "seed",    "fractal",           "octaves",
+    "lacunarity", "gain",       "pattern", "pattern-frequency", "pattern-strength",
+    "period",     "derivatives"};
 
 template <typename Row>
 Result<const Row*> named(const Fields& fields, std::span<const Row> rows, std::string_view name,

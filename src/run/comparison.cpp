@@ -68,8 +68,8 @@ Result<Figure> renderComparison(const vk::Context& context, const ComparisonOpti
       }
       return okStatus();
     }));
-    io::drawText(figure.pixels, figure.width, figure.height, left, kMargin,
-                 panel.label, kTextScale, kInk);
+    io::drawText(figure.pixels, figure.width, figure.height, left, kMargin, panel.label, kTextScale,
+                 kInk);
   }
   return figure;
 }

@@ -293,16 +293,35 @@ constexpr std::array<double, 4> kSimplexCornerScale{256.0 / 81.0, 70.0, 62.0, 54
 // continuous (Gustavson's 0.6 leaves small jumps in 3D and 4D); 1D's r^2 = 1
 // reaches the next lattice point.
 constexpr std::array kSimplexGradients{
-    FamilyGradient{Gradient::edge, 2, kMaxDim, std::nullopt, "templates/simplex/edge_gradient.glsl",
-                   ref::simplexEdgeGradient, {0.0, 0.5, 0.6, 0.6}, {0.0, 70.0, 32.0, 27.0},
+    FamilyGradient{Gradient::edge,
+                   2,
+                   kMaxDim,
+                   std::nullopt,
+                   "templates/simplex/edge_gradient.glsl",
+                   ref::simplexEdgeGradient,
+                   {0.0, 0.5, 0.6, 0.6},
+                   {0.0, 70.0, 32.0, 27.0},
                    "Gustavson 2012: the 12 cube edges (2D: their x, y) by v mod 12, the 32 of 4D "
                    "by v mod 32"},
-    FamilyGradient{Gradient::corner, kMinDim, kMaxDim, std::nullopt, "", nullptr,
-                   {1.0, 0.5, 0.5, 0.5}, {kSimplexCornerScale[0], kSimplexCornerScale[1],
-                   kSimplexCornerScale[2], kSimplexCornerScale[3]},
+    FamilyGradient{Gradient::corner,
+                   kMinDim,
+                   kMaxDim,
+                   std::nullopt,
+                   "",
+                   nullptr,
+                   {1.0, 0.5, 0.5, 0.5},
+                   {kSimplexCornerScale[0], kSimplexCornerScale[1], kSimplexCornerScale[2],
+                    kSimplexCornerScale[3]},
                    "every component +-1, one hash digit per axis"},
-    FamilyGradient{Gradient::ashima, 2, kMaxDim, Hash::mod289, "", nullptr, {0.0, 0.5, 0.5, 0.6},
-                   {0.0, 130.0, 105.0, 49.0}, "webgl-noise's: 41, 49 and 289 points, normalized"},
+    FamilyGradient{Gradient::ashima,
+                   2,
+                   kMaxDim,
+                   Hash::mod289,
+                   "",
+                   nullptr,
+                   {0.0, 0.5, 0.5, 0.6},
+                   {0.0, 130.0, 105.0, 49.0},
+                   "webgl-noise's: 41, 49 and 289 points, normalized"},
 };
 
 constexpr std::array kLatticeSplits{

@@ -68,7 +68,8 @@ std::string familyRefusal(const Variant& variant) {
     }
   } else {
     const FamilyGradient* row = familyGradient(variant);
-    const std::string name = field("gradient") + " " + std::string(info(variant.gradient).name) + ": ";
+    const std::string name =
+        field("gradient") + " " + std::string(info(variant.gradient).name) + ": ";
     if (row == nullptr) {
       std::vector<std::string_view> names;
       for (const FamilyGradient& g : family.gradients) names.push_back(info(g.gradient).name);
@@ -83,9 +84,8 @@ std::string familyRefusal(const Variant& variant) {
                   : "");
     }
     if (row->onlyHash && *row->onlyHash != variant.hash) {
-      return name + "is built on the 289 values of hash " +
-             std::string(info(*row->onlyHash).name) + " (got " +
-             std::string(info(variant.hash).name) + ")";
+      return name + "is built on the 289 values of hash " + std::string(info(*row->onlyHash).name) +
+             " (got " + std::string(info(variant.hash).name) + ")";
     }
   }
   if (!family.fades && variant.fade != kUnusedFade) {
