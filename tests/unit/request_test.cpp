@@ -14,6 +14,7 @@
 #include "request/render_request.h"
 #include "request/variant_request.h"
 #include "util/error_text.h"
+#include "variant/registry.h"
 
 namespace noisegen {
 namespace {
@@ -157,6 +158,40 @@ TEST(Manifest, KeysAreTheEmitFields) {
   auto dashed =
       parseManifest(R"({"outputs": [{"output": "x.glsl", "target-env": "x"}]})", "m.json");
   EXPECT_EQ(dashed.error().message, "m.json: outputs[0]: unknown key \"target-env\"");
+}
+
+// The families: names round trip, and what a family lacks is refused with
+// the reason, naming the field.
+TEST(VariantFields, FamiliesAndTheirRefusals) {
+  const auto message = [](std::initializer_list<std::pair<const char*, const char*>> given) {
+    auto variant = variantFromFields(renderFields(given));
+    return variant.ok() ? "ok: " + canonicalName(*variant) : variant.error().message;
+  };
+  EXPECT_EQ(message({{"family", "value"}}), "ok: d3-value-mod61-quintic-compute");
+  EXPECT_EQ(message({{"family", "simplex"}}), "ok: d3-simplex-corner-mod61-compute");
+  EXPECT_EQ(message({{"preset", "simplex"}, {"dim", "2"}}), "ok: d2-simplex-edge-perm-compute");
+  EXPECT_EQ(message({{"preset", "ashima"}, {"seed", "3"}}),
+            "ok: d3-simplex-ashima-mod289-compute-s3");
+  EXPECT_EQ(message({{"family", "value"}, {"gradient", "edge"}}),
+            "{gradient} 'edge': value noise has no gradients (its lattice points carry values)");
+  EXPECT_NE(message({{"family", "simplex"}, {"fade", "cubic"}}).find("simplex noise has no fade"),
+            std::string::npos);
+  EXPECT_NE(message({{"family", "simplex"}, {"period", "8"}}).find("does not tile"),
+            std::string::npos);
+  EXPECT_NE(message({{"family", "value"}, {"split", "table"}}).find("value noise takes split"),
+            std::string::npos);
+  EXPECT_NE(message({{"family", "simplex"}, {"split", "texture"}, {"dim", "2"}}).find("skewed"),
+            std::string::npos);
+  EXPECT_NE(message({{"preset", "ashima"}, {"hash", "pcg"}}).find("mod289"), std::string::npos);
+  EXPECT_NE(message({{"preset", "simplex"}, {"dim", "1"}}).find("applies to dim 2 to 4"),
+            std::string::npos);
+  EXPECT_EQ(message({{"family", "value"}, {"split", "factorized"}, {"hash", "pcg"}}).find("ok"),
+            std::string::npos);
+  for (const Variant& variant : allVariants()) {
+    auto parsed = parseVariant(canonicalName(variant));
+    ASSERT_TRUE(parsed.ok()) << canonicalName(variant);
+    EXPECT_EQ(*parsed, variant) << canonicalName(variant);
+  }
 }
 
 }  // namespace
