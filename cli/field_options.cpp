@@ -1,7 +1,9 @@
 #include "cli/field_options.h"
 
 #include <cstdio>
+#include <cstdlib>
 
+#include "io/temporaries.h"
 #include "util/error_text.h"
 
 namespace noisegen::cli {

@@ -4,7 +4,6 @@
 #include "io/output_paths.h"
 #include "request/numbers.h"
 #include "run/limits.h"
-#include "variant/registry.h"
 
 namespace noisegen {
 
@@ -33,7 +32,7 @@ Result<CompareRequest> compareRequestFromFields(const Fields& fields) {
       return usageError(field("families") + ": renders a figure of its own; leave out " +
                         field("shaping"));
     }
-    request.figure.panels = familyPanels();
+    request.familiesFigure = true;
   }
   request.device = fields.text("device");
   return request;

@@ -10,7 +10,10 @@
 namespace noisegen {
 
 // Usage errors are the caller's bad input (CLI exit 2); runtime errors are
-// failures of Vulkan, files or the compiler (CLI exit 1).
+// failures of Vulkan, files or the compiler (CLI exit 1). A hung device is a
+// runtime error after which the Vulkan objects still in use cannot be
+// destroyed: a front end should end the process (the CLI removes its
+// temporaries and exits 1 at once).
 enum class ErrorKind { usage, runtime };
 
 // `message` names the request fields it is about as "{octaves}" (see

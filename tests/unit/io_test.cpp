@@ -379,7 +379,7 @@ TEST_F(IoTest, BandsOutOfOrderOrPastTheEndFail) {
   }
 }
 
-TEST_F(IoTest, MissingFolderOrDirectoryDestinationIsARuntimeErrorNamingThePath) {
+TEST_F(IoTest, MissingFolderIsARuntimeErrorAndAFolderDestinationAUsageError) {
   for (const FormatCase& f : kFormats) {
     const fs::path missing = dir_ / "no-such-folder" / (std::string("x.") + f.name);
     auto writer = openImageWriter(missing, {2, 2, f.channels});
@@ -392,7 +392,8 @@ TEST_F(IoTest, MissingFolderOrDirectoryDestinationIsARuntimeErrorNamingThePath) 
     fs::create_directory(folder);
     auto onFolder = openImageWriter(folder, {2, 2, f.channels});
     ASSERT_FALSE(onFolder.ok()) << f.name;
-    EXPECT_EQ(onFolder.error().kind, ErrorKind::runtime);
+    // A folder can never be an output: that is the caller's mistake (exit 2).
+    EXPECT_EQ(onFolder.error().kind, ErrorKind::usage);
     EXPECT_EQ(onFolder.error().message,
               "cannot write '" + folder.string() + "': it is a directory");
     EXPECT_TRUE(fs::is_empty(folder));
@@ -567,14 +568,14 @@ TEST(ParsePoints, AcceptsMixedSeparatorsCommentsAndBlankLines) {
       "-0.5\t1e-3 ,4   # trailing comment\n"
       "+7,-8,,9.25\r\n"
       "   # indented comment\n"
-      "1e308 -1e308 0",  // no final newline
+      "1e9 -1e9 0",  // the coordinate limit itself; no final newline
       3);
   ASSERT_TRUE(points.ok()) << points.error().message;
   ASSERT_EQ(points->size(), 4u);
   EXPECT_EQ((*points)[0], glm::dvec4(1, 2, 3, 0));
   EXPECT_EQ((*points)[1], glm::dvec4(-0.5, 1e-3, 4, 0));
   EXPECT_EQ((*points)[2], glm::dvec4(7, -8, 9.25, 0));
-  EXPECT_EQ((*points)[3], glm::dvec4(1e308, -1e308, 0, 0));
+  EXPECT_EQ((*points)[3], glm::dvec4(1e9, -1e9, 0, 0));
 }
 
 TEST(ParsePoints, EachDimensionFillsOnlyItsComponents) {
@@ -615,6 +616,11 @@ TEST(ParsePoints, RejectsABadLineWithItsNumberAndReason) {
       {"1 2 -inf\n", 3, "points.txt line 1: '-inf' is not finite"},
       {"1 2 infinity\n", 3, "points.txt line 1: 'infinity' is not finite"},
       {"1 2 1e400\n", 3, "points.txt line 1: '1e400' is out of range for a double"},
+      // Beyond the documented range every backend would give one value.
+      {"1 2 1000000000.5\n", 3, "points.txt line 1: '1000000000.5' is outside +-1e9 lattice units"},
+      {"-3e9\n", 1, "points.txt line 1: '-3e9' is outside +-1e9 lattice units"},
+      // Odd bytes are shown escaped, never sent to the terminal.
+      {"1 \x1b[31m 3\n", 3, "points.txt line 1: '\\x1b[31m' is not a number"},
   };
   for (const Case& c : cases) {
     const auto points = parse(c.text, c.dim);
@@ -622,6 +628,23 @@ TEST(ParsePoints, RejectsABadLineWithItsNumberAndReason) {
     EXPECT_EQ(points.error().kind, ErrorKind::usage) << c.text;
     EXPECT_EQ(points.error().message, c.message);
   }
+}
+
+// A NUL inside a line is a byte of a token, not the line's end.
+TEST(ParsePoints, ANulByteIsShownEscaped) {
+  const auto points = parse(std::string("1 2\0x 3\n", 9), 3);
+  ASSERT_FALSE(points.ok());
+  EXPECT_EQ(points.error().message, "points.txt line 1: '2\\x00x' is not a number");
+}
+
+// A long line or token costs bounded memory and a short message.
+TEST(ParsePoints, LongLinesAndTokensAreRefusedShortly) {
+  const auto line = parse(std::string(5000, '1') + "\n", 1);
+  ASSERT_FALSE(line.ok());
+  EXPECT_EQ(line.error().message, "points.txt line 1: longer than 4096 characters");
+  const auto token = parse(std::string(4000, 'x') + "\n", 1);
+  ASSERT_FALSE(token.ok());
+  EXPECT_LT(token.error().message.size(), 100u) << token.error().message;
 }
 
 TEST(ParsePoints, RejectsADimensionOutsideOneToFour) {
