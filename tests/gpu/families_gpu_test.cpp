@@ -43,7 +43,7 @@ std::vector<float> renderAll(Renderer& renderer, const Plane& plane) {
 // A webgl-noise user who swaps its snoise for noisegen's `ashima` preset
 // gets the same picture: within 2e-6 on the same device.
 TEST(FamiliesGpu, AshimaPresetMatchesWebglNoiseOnTheSameDevice) {
-  for (int dim : {2, 3}) {
+  for (int dim : {2, 3, 4}) {
     bench::CustomFunction function;
     function.sourceName = std::string(NOISEGEN_SOURCE_DIR) + "/bench/custom/webgl_snoise" +
                           std::to_string(dim) + ".glsl";
