@@ -27,6 +27,13 @@ Result<CompareRequest> compareRequestFromFields(const Fields& fields) {
   }
   request.figure.scale = *scale;
   request.shapingFigure = fields.given("shaping");
+  if (fields.given("families")) {
+    if (request.shapingFigure) {
+      return usageError(field("families") + ": renders a figure of its own; leave out " +
+                        field("shaping"));
+    }
+    request.familiesFigure = true;
+  }
   request.device = fields.text("device");
   return request;
 }

@@ -11,9 +11,10 @@
 namespace noisegen {
 
 struct CompareRequest {
-  std::string output;          // .png, .exr or .npy
-  ComparisonOptions figure;    // panel size, origin (x, y, z), scale
-  bool shapingFigure = false;  // the shaping figure instead of the presets' comparison
+  std::string output;           // .png, .exr or .npy
+  ComparisonOptions figure;     // panel size, origin (x, y, z), scale
+  bool shapingFigure = false;   // the shaping figure instead of the presets' comparison
+  bool familiesFigure = false;  // the families side by side instead
   std::string device;
 };
 

@@ -11,8 +11,9 @@ namespace noisegen {
 Result<CompareReport> writeCompareFigure(const CompareRequest& request) {
   auto context = vk::Context::create({request.device, false});
   if (!context) return context.error();
-  const std::vector<StripPanel> panels =
-      request.shapingFigure ? shapingPanels() : comparisonPanels();
+  const std::vector<StripPanel> panels = request.shapingFigure    ? shapingPanels()
+                                         : request.familiesFigure ? familyPanels()
+                                                                  : comparisonPanels();
   const int channels = request.shapingFigure ? 3 : 1;
   const StripSize size = stripSize(int(panels.size()), request.figure.panel);
   std::vector<std::string> names =

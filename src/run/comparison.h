@@ -16,8 +16,12 @@ struct ComparisonOptions {
   double scale = 1.0 / 32.0;              // lattice units per pixel
 };
 
-// Every preset at dim 3, under its name, in registry order (rendered by
+// The paper's presets (original, improved, corner, modified: the gradient
+// family's) at dim 3, under their names, in registry order (rendered by
 // run/panel_strip.h with one channel: the noise values themselves).
 std::vector<StripPanel> comparisonPanels();
+// The families side by side at dim 3: gradient (modified), value (mod289,
+// quintic), simplex (Gustavson's preset) and ashima (webgl-noise's).
+std::vector<StripPanel> familyPanels();
 
 }  // namespace noisegen

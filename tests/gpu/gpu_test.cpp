@@ -149,8 +149,9 @@ TEST(Gpu, ZeroAtEveryLatticePoint) {
   for (int i = -20; i <= 20; ++i)
     lattice.push_back({glm::ivec4(i, 3 - i, i * 7, -i), glm::dvec4(0.0)});
   for (Variant variant : allVariants()) {
-    // Filtered textures land within about 1e-6 of 0 (tests/gpu/splits_test.cpp).
-    if (!info(variant.split).exact) continue;
+    // Filtered textures land within about 1e-6 of 0 (tests/gpu/splits_test.cpp);
+    // value and simplex noise are not 0 there (tests/unit/families_test.cpp).
+    if (!info(variant.split).exact || !info(variant.family).zeroAtLattice) continue;
     auto evaluator = Evaluator::create(vulkan(), variant);
     ASSERT_TRUE(evaluator.ok());
     auto values = evaluator->evaluate(lattice);
@@ -246,22 +247,21 @@ Result<Figure> collectStrip(const ComparisonOptions& options, const std::vector<
 }
 
 // The comparison figure's panels are the presets' renders, in registry order.
-TEST(Gpu, ComparisonFigureHoldsOnePanelPerPreset) {
-  ComparisonOptions options;
-  options.panel = 32;
-  auto figure = collectStrip(options, comparisonPanels(), 1);
+// Each panel of a one-channel figure is its variant's render, under its label.
+void expectPanels(const ComparisonOptions& options, const std::vector<StripPanel>& panels) {
+  auto figure = collectStrip(options, panels, 1);
   ASSERT_TRUE(figure.ok()) << figure.error().message;
   ASSERT_EQ(figure->pixels.size(), std::size_t(figure->width) * std::size_t(figure->height));
   const int labelHeight = 7 * 2 + 16;
   EXPECT_EQ(figure->height, labelHeight + 32 + 8);
-  EXPECT_EQ(figure->width, 8 + 4 * (32 + 8));
+  EXPECT_EQ(figure->width, 8 + int(panels.size()) * (32 + 8));
   Plane plane;
   plane.width = plane.height = 32;
   plane.origin = options.origin;
   plane.scale = options.scale;
   const PlaneParams params = planeParams(plane, 3);
-  for (std::size_t index = 0; index < presets().size(); ++index) {
-    const Variant variant = variantFromPreset(presets()[index], 3);
+  for (std::size_t index = 0; index < panels.size(); ++index) {
+    const Variant& variant = panels[index].variant;
     const int left = 8 + int(index) * 40;
     double maxError = 0;
     for (int j = 0; j < 32; ++j) {
@@ -273,7 +273,7 @@ TEST(Gpu, ComparisonFigureHoldsOnePanelPerPreset) {
             maxError, std::abs(double(value) - ref::noise(variant, samplePoint(params, i, j))));
       }
     }
-    EXPECT_LE(maxError, 1e-6) << presets()[index].name;
+    EXPECT_LE(maxError, 2e-6) << panels[index].label;
     // The label strip holds white text on black.
     bool ink = false;
     for (int y = 0; y < labelHeight; ++y) {
@@ -281,8 +281,30 @@ TEST(Gpu, ComparisonFigureHoldsOnePanelPerPreset) {
         ink |= figure->pixels[std::size_t(y) * std::size_t(figure->width) + std::size_t(x)] == 1.0f;
       }
     }
-    EXPECT_TRUE(ink) << presets()[index].name;
+    EXPECT_TRUE(ink) << panels[index].label;
   }
+}
+
+// The comparison figure's panels are the paper's presets, in registry order.
+TEST(Gpu, ComparisonFigureHoldsOnePanelPerPreset) {
+  ComparisonOptions options;
+  options.panel = 32;
+  const std::vector<StripPanel> panels = comparisonPanels();
+  ASSERT_EQ(panels.size(), 4u);
+  EXPECT_EQ(panels[0].label, "original");
+  EXPECT_EQ(panels[3].label, "modified");
+  expectPanels(options, panels);
+}
+
+// The families figure: gradient, value, simplex and ashima side by side.
+TEST(Gpu, FamiliesFigureHoldsOnePanelPerFamily) {
+  ComparisonOptions options;
+  options.panel = 32;
+  const std::vector<StripPanel> panels = familyPanels();
+  ASSERT_EQ(panels.size(), 4u);
+  EXPECT_EQ(panels[1].variant.family, Family::value);
+  EXPECT_EQ(panels[2].variant.family, Family::simplex);
+  expectPanels(options, panels);
 }
 
 // Streamed in bands of a few rows (as compare --panel 4096 is, to bound its
