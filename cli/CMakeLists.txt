@@ -9,6 +9,7 @@ add_executable(noisegen
   list_command.cpp
   render_command.cpp
   split_options.cpp
+  render_form_option.cpp
   bake_command.cpp
   shaping_options.cpp)
 target_include_directories(noisegen PRIVATE ${PROJECT_SOURCE_DIR})

@@ -17,6 +17,7 @@
 #include "bench/matrix.h"
 #include "bench/report.h"
 #include "cli/progress.h"
+#include "cli/render_form_option.h"
 #include "io/atomic_file.h"
 #include "vk/context.h"
 
@@ -41,6 +42,7 @@ struct BenchCommandOptions {
   std::string json;
   std::string csv;
   std::string device;
+  std::string renderForm = "auto";
   bool optimize = false;
 };
 
@@ -129,6 +131,8 @@ int runBench(const BenchCommandOptions& options) {
   if (!variants) return reportError(variants.error());
   auto custom = resolveCustom(options);
   if (!custom) return reportError(custom.error());
+  auto form = resolveRenderFormOption(options.renderForm);
+  if (!form) return reportError(form.error());
 
   bench::BenchOptions benchOptions;
   benchOptions.width = size->x;
@@ -144,6 +148,7 @@ int runBench(const BenchCommandOptions& options) {
   auto context = vk::Context::create({options.device, false});
   if (!context) return reportError(context.error());
   const vk::DeviceInfo& device = (*context)->info();
+  benchOptions.renderForm = resolveRenderForm(*form, device);
 
   bench::Report report;
   report.noisegenVersion = NOISEGEN_VERSION;
@@ -160,6 +165,7 @@ int runBench(const BenchCommandOptions& options) {
   report.warmup = benchOptions.warmup;
   report.repeat = benchOptions.repeat;
   report.optimize = options.optimize;
+  report.renderForm = renderFormName(benchOptions.renderForm);
 
   const std::vector<int> threadCounts = report.hardwareThreads > 1
                                             ? std::vector<int>{1, report.hardwareThreads}
@@ -245,6 +251,7 @@ void registerBench(CLI::App& app, Action& action) {
   command->add_option("--csv", bench->csv, "Write the results as CSV");
   command->add_option("--device", bench->device,
                       "Vulkan device: index or name substring (default: lavapipe when present)");
+  addRenderFormOption(*command, bench->renderForm);
   command->add_flag("-O,--optimize", bench->optimize, "Run the SPIRV-Tools optimizer");
   command->callback([bench, &action] { action = [bench] { return runBench(*bench); }; });
 }

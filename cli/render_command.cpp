@@ -9,6 +9,7 @@
 #include <glm/common.hpp>
 
 #include "cli/progress.h"
+#include "cli/render_form_option.h"
 #include "cli/split_options.h"
 #include "io/image_writer.h"
 #include "run/bake.h"
@@ -33,6 +34,7 @@ struct RenderOptions {
   std::vector<std::string> outputs;
   std::string device;
   std::string lookup;
+  std::string renderForm = "auto";
   bool optimize = false;
   bool timings = false;
 };
@@ -110,6 +112,9 @@ int runRender(const RenderOptions& options) {
     if (!writable) return reportError(writable.error());
   }
 
+  auto form = resolveRenderFormOption(options.renderForm);
+  if (!form) return reportError(form.error());
+
   auto context = vk::Context::create({options.device, false});
   if (!context) return reportError(context.error());
   std::unique_ptr<LookupTextures> lookups;
@@ -122,7 +127,7 @@ int runRender(const RenderOptions& options) {
     *split = baked->options;  // the shader reads the file's layout
   }
   auto renderer = Renderer::create(**context, *variant, {TargetEnv::vulkan1_0, options.optimize},
-                                   *split, std::move(lookups));
+                                   *split, std::move(lookups), *form);
   if (!renderer) return reportError(renderer.error());
 
   // Every writer holds a temporary file until finish(); any failure before
@@ -173,6 +178,8 @@ int runRender(const RenderOptions& options) {
         t.generateMs, t.compileMs, t.pipelineMs, t.gpuMs, wallMs);
     if (variant->split != Split::compute)
       std::printf("timings: lookup textures baked in %.3f ms\n", t.bakeMs);
+    std::printf("timings: render form %s\n",
+                std::string(renderFormName(renderer->renderForm())).c_str());
   }
   return 0;
 }
@@ -212,6 +219,7 @@ void registerRender(CLI::App& app, Action& action) {
       "--lookup", options->lookup,
       "Texture-based splits: read the lookup textures from this `noisegen bake` EXR "
       "instead of baking them");
+  addRenderFormOption(*command, options->renderForm);
   command->add_flag("-O,--optimize", options->optimize, "Run the SPIRV-Tools optimizer");
   command->add_flag("--timings", options->timings,
                     "Print generate/compile/pipeline times, GPU time (timestamps) and wall time");

@@ -15,6 +15,7 @@ set(NOISEGEN_TEMPLATE_FILES
   noise/noise3.glsl
   noise/noise4.glsl
   main/render.comp
+  main/render_gpu.comp
   main/eval.comp
   main/hash_probe.comp
   main/library.glsl

@@ -143,7 +143,8 @@ Status timeRenderer(Renderer& renderer, const vk::Context& context, const BenchO
 
 Result<Row> benchVariant(const vk::Context& context, const Variant& variant,
                          const BenchOptions& options) {
-  auto renderer = Renderer::create(context, variant, options.compile);
+  auto renderer =
+      Renderer::create(context, variant, options.compile, {}, nullptr, options.renderForm);
   if (!renderer) return renderer.error();
   Row row;
   row.name = canonicalName(variant);

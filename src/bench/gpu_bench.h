@@ -10,6 +10,7 @@
 #include "bench/report.h"
 #include "compile/compile.h"
 #include "run/plane.h"
+#include "run/render_form.h"
 #include "util/result.h"
 #include "variant/variant.h"
 #include "vk/context.h"
@@ -22,6 +23,9 @@ struct BenchOptions {
   int warmup = 1;
   int repeat = 5;
   CompileOptions compile;
+  // Registry variants' render shader (run/render_form.h); custom functions
+  // always run in render.comp's layout of 16 pixels per invocation.
+  RenderForm renderForm = RenderForm::automatic;
 };
 
 // The plane every row samples, GPU and CPU alike: the render defaults (origin

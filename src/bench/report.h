@@ -69,6 +69,8 @@ struct Report {
   int warmup = 0;
   int repeat = 0;
   bool optimize = false;
+  // The registry variants' render shader: "runs" or "gpu" (run/render_form.h).
+  std::string renderForm = "runs";
   std::vector<Row> rows;
 };
 
@@ -79,13 +81,14 @@ std::string formatTable(const Report& report);
 // JSON with keys noisegen_version, device{name, driver_name, driver_info,
 // type, api_version}, host{hardware_threads, lp_num_threads,
 // load_average}, size{width,
-// height}, warmup, repeat, optimize, rows[{name, backend, dim, threads,
+// height}, warmup, repeat, optimize, render_form, rows[{name, backend, dim, threads,
 // timer, generate_compile_ms, pipeline_ms, time_ms{median, min, max, runs},
 // samples_per_second{median, min, max}, checksum}].
 std::string toJson(const Report& report);
 
 // One header line, then one line per row; the machine's fields are repeated
-// on every line so each line stands alone. Fields are quoted per RFC 4180.
+// on every line so each line stands alone (render_form last, after the
+// row's fields). Fields are quoted per RFC 4180.
 std::string toCsv(const Report& report);
 
 }  // namespace noisegen::bench

@@ -29,6 +29,8 @@ std::string mainTemplate(ShaderForm form) {
       return "templates/main/hash_probe.comp";
     case ShaderForm::library:
       return "templates/main/library.glsl";
+    case ShaderForm::gpuShader:
+      return "templates/main/render_gpu.comp";
     case ShaderForm::shader:
       break;
   }
@@ -42,6 +44,7 @@ bool isLibrary(const GlslOptions& options) { return options.form == ShaderForm::
 int tablesBinding(ShaderForm form) {
   switch (form) {
     case ShaderForm::shader:
+    case ShaderForm::gpuShader:
       return 1;
     case ShaderForm::library:
       return 0;
@@ -111,6 +114,7 @@ std::string definePreamble(const Variant& variant, const GlslOptions& options) {
 std::string reproduceCommand(const Variant& variant, const GlslOptions& options) {
   std::string command = "noisegen emit --spec " + canonicalName(variant);
   command += isLibrary(options) ? " --as library" : " --as shader";
+  if (options.form == ShaderForm::gpuShader) command += " --render-form gpu";
   if (isLibrary(options) && options.prefix != "ng_") command += " --prefix " + options.prefix;
   if (options.tablesSet != 0) command += " --tables-set " + std::to_string(options.tablesSet);
   if (options.tablesBinding >= 0)

@@ -27,6 +27,9 @@ enum class ShaderForm {
   evaluator,  // a compute shader that evaluates a buffer of points
   hashProbe,  // a compute shader that writes the lattice hash of each point's cell
   library,    // includable GLSL functions, e.g. float ng_noise3(vec3 p)
+  // The render shader shaped for GPUs (templates/main/render_gpu.comp): one
+  // pixel per invocation, rows unpadded, values equal to `shader`'s.
+  gpuShader,
 };
 
 // Layout of split `table`'s textures (templates/split/table.glsl): GPU Gems 2
@@ -55,7 +58,7 @@ struct GeneratedGlsl {
   std::vector<std::string> templates;  // every template read, in order
 };
 
-// Descriptor bindings of set 0. shader: 0 output buffer, 1 tables.
+// Descriptor bindings of set 0. shader, gpuShader: 0 output buffer, 1 tables.
 // evaluator and hashProbe: 0 points, 1 values, 2 tables. library: 0 tables.
 // The tables are a uniform buffer laid out as GpuTables (run/tables.h).
 int tablesBinding(ShaderForm form);

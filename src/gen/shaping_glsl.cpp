@@ -23,6 +23,7 @@ std::string ivec4Literal(const std::array<int, 4>& v) {
 std::string shapedMain(ShaderForm form) {
   switch (form) {
     case ShaderForm::shader:
+    case ShaderForm::gpuShader:  // already one pixel per invocation
       return "templates/main/render_shaped.comp";
     case ShaderForm::evaluator:
       return "templates/main/eval_shaped.comp";

@@ -37,9 +37,10 @@ int bandRows(int width, int height, int channels) {
 
 Result<Renderer> Renderer::create(const vk::Context& context, const Variant& variant,
                                   const CompileOptions& options, const SplitOptions& split,
-                                  std::unique_ptr<LookupTextures> lookups) {
+                                  std::unique_ptr<LookupTextures> lookups, RenderForm form) {
+  const RenderForm resolved = resolveRenderForm(form, context.info());
   auto start = Clock::now();
-  auto glsl = generateGlsl(variant, glslOptionsFor(ShaderForm::shader, split));
+  auto glsl = generateGlsl(variant, glslOptionsFor(shaderFormOf(resolved), split));
   if (!glsl) return glsl.error();
   const double generateMs = millisecondsSince(start);
 
@@ -58,6 +59,9 @@ Result<Renderer> Renderer::create(const vk::Context& context, const Variant& var
   auto out = createFromSpirv(context, *spirv, variant, std::move(lookups));
   if (!out) return out.error();
   out->timings_.bakeMs = bakeMs;
+  out->form_ = resolved;
+  // render_gpu.comp: one pixel per invocation, rows unpadded.
+  if (resolved == RenderForm::gpu) out->columnsPerInvocation_ = 1;
   out->spec_ = variant;
   out->timings_.generateMs = generateMs;
   out->timings_.compileMs = compileMs;

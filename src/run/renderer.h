@@ -11,6 +11,7 @@
 #include "compile/compile.h"
 #include "run/lookup_textures.h"
 #include "run/plane.h"
+#include "run/render_form.h"
 #include "util/result.h"
 #include "variant/variant.h"
 #include "vk/compute.h"
@@ -39,9 +40,12 @@ class Renderer {
   // Texture-based splits (docs/splits.md) read lookup textures: `lookups`
   // when given (e.g. read back from `noisegen bake`'s EXR), else baked here
   // on Vulkan with `split`.
+  // `form` picks the render shader (run/render_form.h); automatic chooses by
+  // the device's type.
   static Result<Renderer> create(const vk::Context& context, const Variant& variant,
                                  const CompileOptions& options = {}, const SplitOptions& split = {},
-                                 std::unique_ptr<LookupTextures> lookups = nullptr);
+                                 std::unique_ptr<LookupTextures> lookups = nullptr,
+                                 RenderForm form = RenderForm::automatic);
 
   // A compiled compute shader with render.comp's interface (push constants
   // NgRenderParams, output buffer at binding 0, tables at binding 1 if it
@@ -63,6 +67,8 @@ class Renderer {
   const Variant& variant() const { return spec_; }
   // Values per pixel: outputChannels(variant.shaping, variant.dim).
   int channels() const { return channels_; }
+  // The render shader in use: runs or gpu (createFromSpirv: runs).
+  RenderForm renderForm() const { return form_; }
 
  private:
   Renderer() = default;
@@ -72,6 +78,7 @@ class Renderer {
   Variant spec_;
   int channels_ = 1;
   int columnsPerInvocation_ = 1;  // kColumnsPerInvocation for render.comp's runs
+  RenderForm form_ = RenderForm::runs;
   std::unique_ptr<vk::ComputeKernel> kernel_;
   std::unique_ptr<vk::Dispatcher> dispatcher_;
   std::unique_ptr<vk::Buffer> tables_;

@@ -9,7 +9,8 @@ namespace noisegen::vk {
 
 Result<ComputeKernel> ComputeKernel::create(const Context& context, const SpirvModule& module,
                                             std::span<const VkDescriptorType> types,
-                                            std::uint32_t pushConstantBytes) {
+                                            std::uint32_t pushConstantBytes,
+                                            VkPipelineCreateFlags flags) {
   const auto count = static_cast<std::uint32_t>(types.size());
   const VkDevice device = context.device();
   ComputeKernel out;
@@ -52,6 +53,7 @@ Result<ComputeKernel> ComputeKernel::create(const Context& context, const SpirvM
       DeviceHandle<VkPipelineLayout>(device, pipelineLayout, vkDestroyPipelineLayout);
 
   VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  pipelineInfo.flags = flags;
   pipelineInfo.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   pipelineInfo.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   pipelineInfo.stage.module = shader;

@@ -18,9 +18,12 @@ class ComputeKernel {
  public:
   // `bindings[i]` is the descriptor type of binding i of set 0
   // (VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, _UNIFORM_BUFFER or _COMBINED_IMAGE_SAMPLER).
+  // `flags` go to the pipeline, e.g. VK_PIPELINE_CREATE_CAPTURE_STATISTICS_BIT_KHR
+  // (vk/pipeline_stats.h).
   static Result<ComputeKernel> create(const Context& context, const SpirvModule& module,
                                       std::span<const VkDescriptorType> bindings,
-                                      std::uint32_t pushConstantBytes);
+                                      std::uint32_t pushConstantBytes,
+                                      VkPipelineCreateFlags flags = 0);
 
   // Points binding `binding` of set 0 at the whole buffer.
   void bindBuffer(std::uint32_t binding, const Buffer& buffer);

@@ -148,6 +148,32 @@ Result<std::uint32_t> computeQueueFamily(VkPhysicalDevice device, bool& hasTimes
   return runtimeError("the Vulkan device has no compute queue");
 }
 
+bool deviceHasExtension(VkPhysicalDevice device, const char* name) {
+  std::uint32_t count = 0;
+  if (vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr) != VK_SUCCESS)
+    return false;
+  std::vector<VkExtensionProperties> extensions(count);
+  if (vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data()) !=
+      VK_SUCCESS)
+    return false;
+  return std::any_of(extensions.begin(), extensions.end(), [&](const VkExtensionProperties& e) {
+    return std::strcmp(e.extensionName, name) == 0;
+  });
+}
+
+// Whether the device reports compiler statistics of its pipelines: the
+// extension and its one feature, pipelineExecutableInfo.
+bool reportsPipelineStatistics(VkPhysicalDevice device) {
+  if (!deviceHasExtension(device, VK_KHR_PIPELINE_EXECUTABLE_PROPERTIES_EXTENSION_NAME))
+    return false;
+  VkPhysicalDevicePipelineExecutablePropertiesFeaturesKHR executable{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PIPELINE_EXECUTABLE_PROPERTIES_FEATURES_KHR};
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  features.pNext = &executable;
+  vkGetPhysicalDeviceFeatures2(device, &features);
+  return executable.pipelineExecutableInfo == VK_TRUE;
+}
+
 }  // namespace
 
 // Counts (and prints) what the validation layer reports.
@@ -236,6 +262,20 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
   VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   deviceInfo.queueCreateInfoCount = 1;
   deviceInfo.pQueueCreateInfos = &queueInfo;
+  VkPhysicalDevicePipelineExecutablePropertiesFeaturesKHR executable{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PIPELINE_EXECUTABLE_PROPERTIES_FEATURES_KHR};
+  const char* statisticsExtension = VK_KHR_PIPELINE_EXECUTABLE_PROPERTIES_EXTENSION_NAME;
+  if (options.pipelineStatistics) {
+    if (!reportsPipelineStatistics(context->physical_)) {
+      return runtimeError("device '" + context->info_.name +
+                          "' does not report pipeline statistics (" + statisticsExtension + ")");
+    }
+    executable.pipelineExecutableInfo = VK_TRUE;
+    deviceInfo.pNext = &executable;
+    deviceInfo.enabledExtensionCount = 1;
+    deviceInfo.ppEnabledExtensionNames = &statisticsExtension;
+    context->pipelineStatistics_ = true;
+  }
   VkDevice device = VK_NULL_HANDLE;
   NG_VK_CHECK(vkCreateDevice(context->physical_, &deviceInfo, nullptr, &device),
               "device '" + context->info_.name + "'");

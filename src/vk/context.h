@@ -31,6 +31,10 @@ struct ContextOptions {
   // Enables VK_LAYER_KHRONOS_validation and counts its messages
   // (also enabled by the environment variable NOISEGEN_VALIDATION=1).
   bool validation = false;
+  // Enables VK_KHR_pipeline_executable_properties (compiler statistics and
+  // disassembly of pipelines, vk/pipeline_stats.h); a device without it is a
+  // runtime error naming the device.
+  bool pipelineStatistics = false;
 };
 
 class Context {
@@ -57,6 +61,8 @@ class Context {
   // Validation messages reported so far (0 without validation).
   int validationMessages() const;
   bool validationEnabled() const { return validation_ != nullptr; }
+  // Whether VK_KHR_pipeline_executable_properties is enabled (ContextOptions).
+  bool pipelineStatisticsEnabled() const { return pipelineStatistics_; }
 
  private:
   Context() = default;
@@ -71,6 +77,7 @@ class Context {
   DeviceInfo info_;
   double timestampPeriodNs_ = 0;
   VkPhysicalDeviceLimits limits_{};
+  bool pipelineStatistics_ = false;
 };
 
 // Every device the loader reports, for `noisegen list`.

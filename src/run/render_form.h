@@ -1,0 +1,37 @@
+// Which render shader a Renderer compiles. render.comp's runs of 16 pixels
+// per invocation were tuned for lavapipe, which runs both sides of every
+// branch and pays per invocation; a GPU wants occupancy, and gets
+// render_gpu.comp's one pixel per invocation. Both give the same values
+// (tests/gpu/render_form_test.cpp); docs/gpu-cost.md has the compiler
+// statistics behind the choice.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "gen/generate.h"
+#include "vk/context.h"
+
+namespace noisegen {
+
+enum class RenderForm {
+  automatic,  // runs on a CPU device, gpu on every other
+  runs,       // templates/main/render.comp: 16 neighbouring pixels per invocation
+  gpu,        // templates/main/render_gpu.comp: one pixel per invocation
+};
+
+// "auto", "runs", "gpu".
+std::string_view renderFormName(RenderForm form);
+std::optional<RenderForm> findRenderForm(std::string_view name);
+std::string joinedRenderFormNames();
+
+// `requested` unless it is automatic; then runs for a device of type "cpu"
+// (lavapipe) and gpu for any other (discrete, integrated, virtual GPUs).
+RenderForm resolveRenderForm(RenderForm requested, const vk::DeviceInfo& device);
+
+// The generated shader of a resolved form: ShaderForm::shader for runs,
+// ShaderForm::gpuShader for gpu.
+ShaderForm shaderFormOf(RenderForm resolved);
+
+}  // namespace noisegen
