@@ -10,6 +10,8 @@ add_executable(noisegen
   render_command.cpp
   split_options.cpp
   render_form_option.cpp
+  matrix_options.cpp
+  stats_command.cpp
   bake_command.cpp
   shaping_options.cpp)
 target_include_directories(noisegen PRIVATE ${PROJECT_SOURCE_DIR})

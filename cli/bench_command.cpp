@@ -6,16 +6,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <utility>
 
 #include "bench/cpu_peers.h"
 #include "bench/gpu_bench.h"
-#include "bench/matrix.h"
 #include "bench/report.h"
+#include "cli/matrix_options.h"
 #include "cli/progress.h"
 #include "cli/render_form_option.h"
 #include "io/atomic_file.h"
@@ -28,13 +26,7 @@ namespace {
 constexpr int kMaxSide = 16384;
 
 struct BenchCommandOptions {
-  std::vector<std::string> variants;
-  std::string matrix;
-  std::string custom;
-  std::string entry;
-  int customDim = 3;
-  CLI::Option* entryOption = nullptr;
-  CLI::Option* dimOption = nullptr;
+  MatrixCliOptions matrix;  // --spec, --matrix, --custom, --entry, --dim
   bool cpuPeers = false;
   std::string size = "2048x2048";
   int repeat = 5;
@@ -55,45 +47,6 @@ Status checkOutputPath(const std::string& path, const std::string& option) {
     return usageError(option + " " + path + ": folder '" + parent.string() + "' does not exist");
   }
   return okStatus();
-}
-
-Result<std::vector<Variant>> resolveMatrix(const BenchCommandOptions& options) {
-  std::vector<Variant> out;
-  for (const std::string& name : options.variants) {
-    auto variant = parseVariant(name);
-    if (!variant) return variant.error();
-    const Status valid = validate(*variant);
-    if (!valid) return usageError("--spec '" + name + "': " + valid.error().message);
-    out.push_back(*variant);
-  }
-  if (!options.matrix.empty()) {
-    auto variants = bench::readMatrixFile(options.matrix);
-    if (!variants) return variants.error();
-    out.insert(out.end(), variants->begin(), variants->end());
-  }
-  if (out.empty()) out = bench::defaultMatrix();
-  return out;
-}
-
-Result<std::optional<bench::CustomFunction>> resolveCustom(const BenchCommandOptions& options) {
-  if (options.custom.empty()) {
-    if (options.entryOption->count() > 0)
-      return usageError("--entry: only meaningful with --custom");
-    if (options.dimOption->count() > 0) return usageError("--dim: only meaningful with --custom");
-    return std::optional<bench::CustomFunction>();
-  }
-  if (options.entry.empty()) {
-    return usageError("--custom " + options.custom + ": --entry NAME names the function to time");
-  }
-  std::ifstream in(options.custom, std::ios::binary);
-  if (!in) return usageError("--custom " + options.custom + ": cannot read the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  bench::CustomFunction function{text.str(), options.custom, options.entry, options.customDim};
-  auto glsl =
-      bench::generateCustomGlsl(function);  // a bad --entry/--dim fails before the device opens
-  if (!glsl) return glsl.error();
-  return std::optional<bench::CustomFunction>(std::move(function));
 }
 
 std::optional<int> lpNumThreads() {
@@ -127,9 +80,9 @@ int runBench(const BenchCommandOptions& options) {
     const Status usable = checkOutputPath(path, option);
     if (!usable) return reportError(usable.error());
   }
-  auto variants = resolveMatrix(options);
+  auto variants = resolveMatrix(options.matrix);
   if (!variants) return reportError(variants.error());
-  auto custom = resolveCustom(options);
+  auto custom = resolveCustom(options.matrix);
   if (!custom) return reportError(custom.error());
   auto form = resolveRenderFormOption(options.renderForm);
   if (!form) return reportError(form.error());
@@ -222,21 +175,7 @@ void registerBench(CLI::App& app, Action& action) {
       "bench",
       "Time variants on the chosen device: generate+compile time, GPU time per render "
       "(timestamp queries) and samples/s, median/min/max over the repeats");
-  command->add_option("--spec", bench->variants,
-                      "Canonical variant name to time; repeatable (default: every preset in "
-                      "dims 1-4 and every valid split)");
-  command->add_option("--matrix", bench->matrix,
-                      "JSON file holding an array of canonical variant names to time");
-  command->add_option("--custom", bench->custom,
-                      "GLSL file defining float NAME(vecN p), timed in the same harness as "
-                      "row custom:NAME");
-  bench->entryOption =
-      command->add_option("--entry", bench->entry, "Function to time in the --custom file");
-  bench->dimOption = command
-                         ->add_option("--dim", bench->customDim,
-                                      "Dimension N of the --custom function's vecN argument, "
-                                      "1 to 4")
-                         ->capture_default_str();
+  addMatrixOptions(*command, bench->matrix, "time");
   command->add_flag("--cpu-peers", bench->cpuPeers,
                     "Also time CPU noise on the same grid (noisegen's reference, glm::perlin, "
                     "glm::simplex, stb_perlin_noise3, libnoise Perlin), on 1 thread and on all "

@@ -15,6 +15,7 @@
 #include "cli/eval_command.h"
 #include "cli/list_command.h"
 #include "cli/render_command.h"
+#include "cli/stats_command.h"
 
 int main(int argc, char** argv) {
   using namespace noisegen::cli;
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   registerEmit(app, action);
   registerBench(app, action);
   registerBake(app, action);
+  registerStats(app, action);
   // CLI11 reports an unknown command word only as "A subcommand is required".
   const CLI::App& commands = app;
   std::string known;

@@ -10,6 +10,7 @@ include(vk/sources.cmake)
 include(run/sources.cmake)
 include(io/sources.cmake)
 include(bench/sources.cmake)
+include(stats/sources.cmake)
 
 target_include_directories(noisegen_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)

@@ -43,6 +43,17 @@ struct CustomFunction {
   int dim = 3;
 };
 
+// A bad entry name or dimension: a usage error naming --entry or --dim.
+Status checkCustomFunction(const CustomFunction& function);
+
+// "float", "vec2", "vec3" or "vec4": the custom function's argument.
+std::string customPositionType(int dim);
+
+// The user's source as the generated shaders include it: after a #line
+// naming the file, with its own #version line commented out (line numbers
+// kept), ending in a newline. (`noisegen stats` wraps it in other mains.)
+std::string customFunctionSource(const CustomFunction& function);
+
 // The compute shader around a custom function: the push-constant block and
 // output binding 0 of templates/main/render.comp, and a main that passes the
 // entry one float position, vec(originCell) + originFrac + stepX * i + stepY * j.

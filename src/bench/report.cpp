@@ -20,6 +20,8 @@ std::string lpThreadsText(const Report& report) {
   return report.lpNumThreads ? std::to_string(*report.lpNumThreads) : std::string("unset");
 }
 
+}  // namespace
+
 // Left-aligns column 0 and right-aligns the rest, two spaces apart.
 std::string alignColumns(const std::vector<std::vector<std::string>>& lines) {
   std::vector<std::size_t> widths;
@@ -63,8 +65,6 @@ std::string exact(double value) {
   }
   return text;
 }
-
-}  // namespace
 
 Stats summarize(std::span<const double> values) {
   if (values.empty()) return {};

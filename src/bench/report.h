@@ -74,6 +74,16 @@ struct Report {
   std::vector<Row> rows;
 };
 
+// Left-aligns column 0 and right-aligns the rest, two spaces apart (also
+// `noisegen stats`'s table).
+std::string alignColumns(const std::vector<std::vector<std::string>>& lines);
+
+// A CSV field, quoted per RFC 4180 when it needs to be.
+std::string csvField(const std::string& text);
+
+// The shortest text that reads back as the same double (JSON and CSV).
+std::string exact(double value);
+
 // The table printed on stdout: a few header lines naming the machine, then one
 // aligned row per measurement, M samples/s as median, min and max.
 std::string formatTable(const Report& report);

@@ -107,6 +107,8 @@ std::string definePreamble(const Variant& variant, const GlslOptions& options) {
     out += "#define NG_LOCAL_SIZE_Y " + std::to_string(kLocalSizeY) + "\n";
     out += "#define NG_EVAL_LOCAL_SIZE " + std::to_string(kEvalLocalSize) + "\n";
     out += "#define NG_COLUMNS_PER_INVOCATION " + std::to_string(kColumnsPerInvocation) + "\n";
+    if (options.form == ShaderForm::gpuShader)
+      out += "#define NG_GPU_COLUMNS " + std::to_string(kGpuColumnsPerInvocation) + "\n";
   }
   return out;
 }

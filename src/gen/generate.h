@@ -21,6 +21,10 @@ inline constexpr int kEvalLocalSize = 64;
 // (templates/main/render.comp, which assumes 16): a workgroup covers
 // kLocalSizeX * kColumnsPerInvocation columns.
 inline constexpr int kColumnsPerInvocation = 16;
+// Neighbouring pixels of one row per invocation of the render shader shaped
+// for GPUs (templates/main/render_gpu.comp, NG_GPU_COLUMNS), chosen from
+// `noisegen stats` (docs/gpu-cost.md).
+inline constexpr int kGpuColumnsPerInvocation = 16;
 
 enum class ShaderForm {
   shader,     // a compute shader that fills a buffer with one value per pixel

@@ -60,8 +60,11 @@ Result<Renderer> Renderer::create(const vk::Context& context, const Variant& var
   if (!out) return out.error();
   out->timings_.bakeMs = bakeMs;
   out->form_ = resolved;
-  // render_gpu.comp: one pixel per invocation, rows unpadded.
-  if (resolved == RenderForm::gpu) out->columnsPerInvocation_ = 1;
+  // render_gpu.comp: kGpuColumnsPerInvocation pixels per invocation, rows unpadded.
+  if (resolved == RenderForm::gpu && !isShaped(variant.shaping)) {
+    out->columnsPerInvocation_ = kGpuColumnsPerInvocation;
+    out->paddedRows_ = false;
+  }
   out->spec_ = variant;
   out->timings_.generateMs = generateMs;
   out->timings_.compileMs = compileMs;
@@ -77,6 +80,7 @@ Result<Renderer> Renderer::createFromSpirv(const vk::Context& context, const Spi
   out.channels_ = outputChannels(variant.shaping, variant.dim);
   // Shaped variants (render_shaped.comp) compute one pixel per invocation.
   out.columnsPerInvocation_ = isShaped(variant.shaping) ? 1 : kColumnsPerInvocation;
+  out.paddedRows_ = !isShaped(variant.shaping);
   const auto start = Clock::now();
   std::vector<VkDescriptorType> bindings{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                                          VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};
@@ -124,7 +128,7 @@ Status Renderer::render(const PlaneParams& plane, int height, const BandSink& si
   const std::size_t rowValues =
       static_cast<std::size_t>(plane.width) * static_cast<std::size_t>(channels_);
   const std::size_t stride =
-      columnsPerInvocation_ > 1 ? static_cast<std::size_t>(rowStride(widthPixels)) : rowValues;
+      paddedRows_ ? static_cast<std::size_t>(rowStride(widthPixels)) : rowValues;
   NG_TRY(ensureBuffer(static_cast<std::size_t>(rowsPerBand) * stride));
   PlaneParams params = plane;
   for (int y = 0; y < height; y += rowsPerBand) {

@@ -78,6 +78,7 @@ class Renderer {
   Variant spec_;
   int channels_ = 1;
   int columnsPerInvocation_ = 1;  // kColumnsPerInvocation for render.comp's runs
+  bool paddedRows_ = false;       // render.comp pads rows to whole runs
   RenderForm form_ = RenderForm::runs;
   std::unique_ptr<vk::ComputeKernel> kernel_;
   std::unique_ptr<vk::Dispatcher> dispatcher_;

@@ -97,6 +97,8 @@ DeviceInfo describe(VkPhysicalDevice device, int index) {
   info.apiVersion = properties.properties.apiVersion;
   info.isLavapipe = driver.driverID == VK_DRIVER_ID_MESA_LLVMPIPE ||
                     lower(info.name).find("llvmpipe") != std::string::npos;
+  info.isNullHardware =
+      driver.driverID == VK_DRIVER_ID_MESA_RADV && info.name.rfind("Null hardware", 0) == 0;
   return info;
 }
 
@@ -200,7 +202,13 @@ struct Context::Validation {
   }
 };
 
-Context::~Context() = default;
+Context::~Context() {
+  // Before the members go: no queue may still use what they own. The result
+  // is not checked: a destructor has no one to tell, and the device goes
+  // anyway. RADV's null hardware runs nothing and its vkDeviceWaitIdle is a
+  // null call (it crashed in Mesa 22.3.6), so it is not waited on.
+  if (device_.get() != VK_NULL_HANDLE && !info_.isNullHardware) vkDeviceWaitIdle(device_.get());
+}
 
 int Context::validationMessages() const { return validation_ ? validation_->messages : 0; }
 

@@ -22,6 +22,9 @@ struct DeviceInfo {
   std::string type;        // "cpu", "discrete-gpu", ...
   std::uint32_t apiVersion = 0;
   bool isLavapipe = false;
+  // RADV's null hardware (vk/null_device.h): it compiles pipelines but runs
+  // nothing, and has no queue to wait on.
+  bool isNullHardware = false;
 };
 
 struct ContextOptions {

@@ -71,11 +71,9 @@ class RootHandle {
 
 inline void destroyInstance(VkInstance instance) { vkDestroyInstance(instance, nullptr); }
 
-// Waits for the device's work first, so no queue still uses what goes away.
-inline void destroyDevice(VkDevice device) {
-  vkDeviceWaitIdle(device);
-  vkDestroyDevice(device, nullptr);
-}
+// The owner waits for the device's work first (Context's destructor does), so
+// no queue still uses what goes away.
+inline void destroyDevice(VkDevice device) { vkDestroyDevice(device, nullptr); }
 
 using InstanceHandle = RootHandle<VkInstance, destroyInstance>;
 using LogicalDeviceHandle = RootHandle<VkDevice, destroyDevice>;
