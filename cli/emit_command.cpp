@@ -32,6 +32,7 @@ struct EmitOptions {
   int tablesSet = 0;
   int tablesBinding = -1;
   std::string tableLayout = "gems";
+  std::string renderForm = "runs";
   bool timings = false;
 };
 
@@ -76,6 +77,15 @@ Result<EmitRequest> requestFromOptions(const EmitOptions& options) {
     return usageError("--as '" + options.as + "': must be shader or library");
   }
   request.glsl.form = options.as == "library" ? ShaderForm::library : ShaderForm::shader;
+  // The render shader for GPUs (run/render_form.h); no device, so no auto.
+  if (options.renderForm == "gpu") {
+    if (options.as == "library")
+      return usageError("--render-form gpu: a render shader's form; not with --as library");
+    request.glsl.form = ShaderForm::gpuShader;
+  } else if (options.renderForm != "runs") {
+    return usageError("--render-form '" + options.renderForm +
+                      "': unknown render form for emit (allowed: runs, gpu)");
+  }
   request.glsl.prefix = options.prefix;
   request.glsl.tablesSet = options.tablesSet;
   request.glsl.tablesBinding = options.tablesBinding;
@@ -245,6 +255,11 @@ void registerEmit(CLI::App& app, Action& action) {
   command->add_option(
       "--tables-binding", options->tablesBinding,
       "Binding of the tables uniform buffer (default: 1 for shader, 0 for library)");
+  command
+      ->add_option("--render-form", options->renderForm,
+                   "--as shader: runs (16 pixels per invocation, rows padded, lavapipe's form) or "
+                   "gpu (templates/main/render_gpu.comp, the form GPUs render with)")
+      ->capture_default_str();
   command->add_flag("--timings", options->timings, "Print the time each output took to emit");
   command->callback([options, &action] { action = [options] { return runEmit(*options); }; });
 }

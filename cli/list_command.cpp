@@ -4,8 +4,10 @@
 #include <memory>
 #include <string>
 
+#include "stats/collect.h"
 #include "variant/registry.h"
 #include "vk/context.h"
+#include "vk/null_device.h"
 
 namespace noisegen::cli {
 namespace {
@@ -82,11 +84,24 @@ int printDevices() {
   return 0;
 }
 
+// The AMD families `noisegen stats --family` compiles for (vk/null_device.h).
+void printFamilies() {
+  std::printf("GPU families for `noisegen stats --family` (RADV's null hardware, Mesa 22.3.6):\n");
+  for (const vk::GpuFamily& family : vk::nullDeviceFamilies()) {
+    bool isDefault = false;
+    for (std::string_view name : stats::kDefaultFamilies) isDefault |= name == family.name;
+    std::printf("  %-11s %-7s %-8s %s%s\n", std::string(family.name).c_str(),
+                std::string(family.architecture).c_str(), std::string(family.gfx).c_str(),
+                std::string(family.example).c_str(), isDefault ? "  [default]" : "");
+  }
+}
+
 int runList(const ListOptions& options) {
   const std::string& what = options.what;
   if (what == "presets" || what == "all") printPresets();
   if (what == "axes" || what == "hashes" || what == "all") printAxes();
   if (what == "variants") printVariants();
+  if (what == "families") printFamilies();
   if (what == "devices" || what == "all") return printDevices();
   return 0;
 }
@@ -96,8 +111,12 @@ int runList(const ListOptions& options) {
 void registerList(CLI::App& app, Action& action) {
   auto options = std::make_shared<ListOptions>();
   CLI::App* command = app.add_subcommand("list", "List presets, axes, variants and Vulkan devices");
-  command->add_option("what", options->what, "all, presets, axes, variants or devices")
-      ->check(CLI::IsMember({"all", "presets", "axes", "hashes", "variants", "devices"}))
+  command
+      ->add_option("what", options->what,
+                   "all, presets, axes, variants, devices or families (the GPU families of "
+                   "`noisegen stats`)")
+      ->check(
+          CLI::IsMember({"all", "presets", "axes", "hashes", "variants", "devices", "families"}))
       ->capture_default_str();
   command->callback([options, &action] { action = [options] { return runList(*options); }; });
 }

@@ -24,6 +24,7 @@ include(unit/shaping.cmake)
 include(gpu/gpu.cmake)
 include(unit/splits.cmake)
 include(gpu/splits.cmake)
+include(unit/stats.cmake)
 include(cli/cli.cmake)
 include(consumer/consumer.cmake)
 

@@ -76,9 +76,10 @@ std::vector<std::string> templatesFor(const Variant& variant, ShaderForm form) {
     out.push_back(prelude);
   out.push_back("templates/lattice.glsl");
   out.push_back(noiseCoreTemplate(variant));
-  out.push_back(form == ShaderForm::shader && splitRendersPerPixel(variant)
-                    ? "templates/split/render.comp"
-                    : mainTemplate(form));
+  // The texture-based splits render with split/render.comp in both forms.
+  const bool renders = form == ShaderForm::shader || form == ShaderForm::gpuShader;
+  out.push_back(renders && splitRendersPerPixel(variant) ? "templates/split/render.comp"
+                                                         : mainTemplate(form));
   return withShapingTemplates(variant, form, std::move(out));
 }
 

@@ -79,7 +79,11 @@ std::string bindingMetadata(const Variant& variant, const GlslOptions& options, 
                                     " floats per pixel (channels), row-major; row j starts at "
                                     "float j * row_stride"));
     out["channels"] = channelNames(variant.shaping, variant.dim);
-    out["row_stride"] = isShaped(variant.shaping)
+    // render_gpu.comp (ShaderForm::gpuShader) does not pad its rows.
+    // (The texture-based splits render with split/render.comp in both forms.)
+    const bool gpuForm = options.form == ShaderForm::gpuShader && !splitRendersPerPixel(variant);
+    if (options.form == ShaderForm::gpuShader) out["render_form"] = "gpu";
+    out["row_stride"] = isShaped(variant.shaping) || gpuForm
                             ? "width * " + std::to_string(channels) + " floats"
                             : "width rounded up to a multiple of " +
                                   std::to_string(kColumnsPerInvocation) + " floats";
@@ -95,7 +99,9 @@ std::string bindingMetadata(const Variant& variant, const GlslOptions& options, 
     });
     out["push_constant_bytes"] = 80;
     // Shaped variants (render_shaped.comp) render one pixel per invocation.
-    const int columns = isShaped(variant.shaping) ? 1 : kColumnsPerInvocation;
+    const int columns = isShaped(variant.shaping) ? 1
+                        : gpuForm                 ? kGpuColumnsPerInvocation
+                                                  : kColumnsPerInvocation;
     out["columns_per_invocation"] = columns;
     out["dispatch"] =
         "ceil(width / " + std::to_string(kLocalSizeX * columns) + ") x ceil(rows / " +

@@ -1,5 +1,7 @@
 #include "run/render_form.h"
 
+#include "gen/split_glsl.h"
+
 namespace noisegen {
 
 std::string_view renderFormName(RenderForm form) {
@@ -30,6 +32,18 @@ RenderForm resolveRenderForm(RenderForm requested, const vk::DeviceInfo& device)
 
 ShaderForm shaderFormOf(RenderForm resolved) {
   return resolved == RenderForm::gpu ? ShaderForm::gpuShader : ShaderForm::shader;
+}
+
+int columnsPerInvocation(const Variant& variant, RenderForm resolved) {
+  if (isShaped(variant.shaping)) return 1;
+  if (resolved == RenderForm::gpu && !splitRendersPerPixel(variant))
+    return kGpuColumnsPerInvocation;
+  return kColumnsPerInvocation;
+}
+
+bool padsRows(const Variant& variant, RenderForm resolved) {
+  if (isShaped(variant.shaping)) return false;
+  return resolved != RenderForm::gpu || splitRendersPerPixel(variant);
 }
 
 }  // namespace noisegen

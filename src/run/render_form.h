@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "gen/generate.h"
+#include "variant/variant.h"
 #include "vk/context.h"
 
 namespace noisegen {
@@ -33,5 +34,16 @@ RenderForm resolveRenderForm(RenderForm requested, const vk::DeviceInfo& device)
 // The generated shader of a resolved form: ShaderForm::shader for runs,
 // ShaderForm::gpuShader for gpu.
 ShaderForm shaderFormOf(RenderForm resolved);
+
+// Pixels of one row an invocation of the resolved form's render shader
+// computes: 1 for shaped variants (render_shaped.comp), kGpuColumnsPerInvocation
+// for the GPU form of lattice noise (render_gpu.comp), kColumnsPerInvocation
+// otherwise (render.comp, and split/render.comp, which the texture-based
+// splits use in both forms).
+int columnsPerInvocation(const Variant& variant, RenderForm resolved);
+
+// Whether the render shader pads each row to whole runs of
+// kColumnsPerInvocation floats (render.comp and split/render.comp do).
+bool padsRows(const Variant& variant, RenderForm resolved);
 
 }  // namespace noisegen

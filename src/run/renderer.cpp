@@ -60,11 +60,8 @@ Result<Renderer> Renderer::create(const vk::Context& context, const Variant& var
   if (!out) return out.error();
   out->timings_.bakeMs = bakeMs;
   out->form_ = resolved;
-  // render_gpu.comp: kGpuColumnsPerInvocation pixels per invocation, rows unpadded.
-  if (resolved == RenderForm::gpu && !isShaped(variant.shaping)) {
-    out->columnsPerInvocation_ = kGpuColumnsPerInvocation;
-    out->paddedRows_ = false;
-  }
+  out->columnsPerInvocation_ = columnsPerInvocation(variant, resolved);
+  out->paddedRows_ = padsRows(variant, resolved);
   out->spec_ = variant;
   out->timings_.generateMs = generateMs;
   out->timings_.compileMs = compileMs;
@@ -79,8 +76,8 @@ Result<Renderer> Renderer::createFromSpirv(const vk::Context& context, const Spi
   out.spec_ = variant;
   out.channels_ = outputChannels(variant.shaping, variant.dim);
   // Shaped variants (render_shaped.comp) compute one pixel per invocation.
-  out.columnsPerInvocation_ = isShaped(variant.shaping) ? 1 : kColumnsPerInvocation;
-  out.paddedRows_ = !isShaped(variant.shaping);
+  out.columnsPerInvocation_ = columnsPerInvocation(variant, RenderForm::runs);
+  out.paddedRows_ = padsRows(variant, RenderForm::runs);
   const auto start = Clock::now();
   std::vector<VkDescriptorType> bindings{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                                          VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER};

@@ -45,9 +45,20 @@ Line parse(std::string_view text) {
   return line;
 }
 
+bool isSlowAlu(std::string_view word) {
+  if (!startsWith(word, "v_")) return false;
+  for (std::string_view prefix :
+       {"v_mul_lo_u32", "v_mul_hi_u32", "v_mul_lo_i32", "v_mul_hi_i32", "v_mad_u64_u32",
+        "v_mad_i64_i32", "v_rcp_", "v_rsq_", "v_sqrt_", "v_exp_", "v_log_", "v_sin_", "v_cos_"}) {
+    if (startsWith(word, prefix)) return true;
+  }
+  return word.find("_f64") != std::string_view::npos;
+}
+
 IsaTally tallyOf(std::string_view word) {
   IsaTally tally;
   tally.instructions = 1;
+  tally.slowAlu = isSlowAlu(word) ? 1 : 0;
   if (startsWith(word, "image_sample") || startsWith(word, "image_gather4")) {
     tally.imageSamples = 1;
     tally.vmemLoads = 1;
@@ -78,6 +89,7 @@ IsaTally& IsaTally::operator+=(const IsaTally& other) {
   scratchLoads += other.scratchLoads;
   vmemStores += other.vmemStores;
   scalarLoads += other.scalarLoads;
+  slowAlu += other.slowAlu;
   return *this;
 }
 
@@ -90,6 +102,7 @@ IsaTally IsaTally::operator*(double passes) const {
   out.scratchLoads *= passes;
   out.vmemStores *= passes;
   out.scalarLoads *= passes;
+  out.slowAlu *= passes;
   return out;
 }
 

@@ -18,6 +18,12 @@ struct IsaTally {
   double scratchLoads = 0;  // scratch_load* (spill reloads on GFX9 and later)
   double vmemStores = 0;    // buffer_store*, global_store*, image_store*, ...
   double scalarLoads = 0;   // s_load*, s_buffer_load*: uniform data (push constants, tables)
+  // Vector ALU instructions that issue at a quarter of the full rate or
+  // slower on GCN and RDNA: 32-bit integer multiplies (v_mul_lo/hi_u32/i32,
+  // v_mad_u64_u32), transcendentals (v_rcp, v_rsq, v_sqrt, v_exp, v_log,
+  // v_sin, v_cos) and double precision (*_f64). Each costs the issue cycles
+  // of four or more full-rate instructions.
+  double slowAlu = 0;
 
   IsaTally& operator+=(const IsaTally& other);
   IsaTally operator*(double passes) const;

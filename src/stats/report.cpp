@@ -56,21 +56,21 @@ nlohmann::ordered_json tallyJson(const IsaTally& tally) {
   return {{"instructions", tally.instructions},  {"vmem_loads", tally.vmemLoads},
           {"image_samples", tally.imageSamples}, {"buffer_loads", tally.bufferLoads},
           {"scratch_loads", tally.scratchLoads}, {"vmem_stores", tally.vmemStores},
-          {"scalar_loads", tally.scalarLoads}};
+          {"scalar_loads", tally.scalarLoads},   {"slow_alu", tally.slowAlu}};
 }
 
 std::string tallyCsv(const IsaTally& tally) {
   return bench::exact(tally.instructions) + "," + bench::exact(tally.vmemLoads) + "," +
          bench::exact(tally.imageSamples) + "," + bench::exact(tally.bufferLoads) + "," +
          bench::exact(tally.scratchLoads) + "," + bench::exact(tally.vmemStores) + "," +
-         bench::exact(tally.scalarLoads);
+         bench::exact(tally.scalarLoads) + "," + bench::exact(tally.slowAlu);
 }
 
 // The CSV columns of an IsaTally, each with `suffix`.
 std::string tallyColumns(const std::string& prefix, const std::string& suffix) {
   std::string out;
   for (const char* name : {"instructions", "vmem_loads", "image_samples", "buffer_loads",
-                           "scratch_loads", "vmem_stores", "scalar_loads"})
+                           "scratch_loads", "vmem_stores", "scalar_loads", "slow_alu"})
     out += "," + prefix + name + suffix;
   return out;
 }
@@ -87,25 +87,28 @@ std::string formatTable(const StatsReport& report) {
       "by the samples one invocation computes\n\n";
   std::vector<std::vector<std::string>> lines;
   lines.push_back({"variant", "family", "form", "samples", "instr", "executed/sample",
-                   "vmem reads/sample", "VGPRs", "SGPRs", "waves/SIMD", "latency/sample",
+                   "slow/sample", "vmem reads/sample", "VGPRs", "waves/SIMD", "latency/sample",
                    "inv throughput/sample", "spills"});
   for (const StatsRow& row : report.rows) {
     const double spills = row.figure(kSpilledVgprs) + row.figure(kSpilledSgprs);
     const IsaTally executed = row.executedPerSample();
     lines.push_back({row.name, row.family, std::string(info(row.form).name),
                      std::to_string(row.samplesPerInvocation), whole(row.figure(kInstructions)),
-                     fixed(executed.instructions, 1), fixed(executed.vmemLoads, 2),
-                     whole(row.figure(kVgprs)), whole(row.figure(kSgprs)),
+                     fixed(executed.instructions, 1), fixed(executed.slowAlu, 1),
+                     fixed(executed.vmemLoads, 2), whole(row.figure(kVgprs)),
                      whole(row.figure(kSubgroupsPerSimd)), fixed(row.perSample(kLatency), 1),
                      fixed(row.perSample(kInverseThroughput), 1), whole(spills)});
   }
   out += bench::alignColumns(lines);
   out +=
-      "\nsamples: samples one invocation computes; instr: ACO's static instruction count of "
-      "the shader; vmem reads: vector memory read instructions in the disassembly (texture "
-      "samples, buffer loads); waves/SIMD: subgroups per SIMD (occupancy);\nlatency, inv "
-      "throughput: ACO's estimates in cycles (issue plus stall; busy cycles per wave64), "
-      "which assume 8 passes of every loop\n";
+      "\nsamples: samples one invocation computes; instr: the driver's instruction count of the "
+      "shader, each instruction once;\nexecuted: instructions one invocation issues, loops "
+      "counted as often as they run on render's default plane (other loops: 8 passes, ACO's "
+      "assumption);\nslow: of those, quarter-rate or slower ALU instructions (32-bit integer "
+      "multiplies, transcendentals, doubles); vmem reads: texture samples and buffer loads;\n"
+      "waves/SIMD: subgroups per SIMD (occupancy); latency, inv throughput: ACO's estimates in "
+      "cycles (issue plus stall; busy cycles per 64 invocations), which assume 8 passes of "
+      "every loop\n";
   return out;
 }
 

@@ -4,6 +4,7 @@
 
 #include "gen/split_glsl.h"
 #include "run/plane.h"
+#include "run/render_form.h"
 
 namespace noisegen::stats {
 namespace {
@@ -158,16 +159,14 @@ Result<StatsShader> variantShader(const Variant& variant, Form form, TableLayout
   out.glsl = std::move(glsl->source);
   out.mainName = glsl->templates.back();
   out.layout = variantLayout(variant, tableLayout, sizeof(PlaneParams));
-  if (isShaped(variant.shaping)) return out;  // render_shaped.comp: one pixel
-  const int columns = form == Form::gpu ? kGpuColumnsPerInvocation : kColumnsPerInvocation;
-  out.samplesPerInvocation = columns;
-  // Lattice noise: the cell loop once, the pixel loop once per pixel. The
-  // texture-based splits loop over pixels only: split/render.comp over four
-  // quads, render_gpu.comp over its pixels (when the compiler keeps the loop).
-  const bool perPixel = variant.split == Split::texture || variant.split == Split::factorized;
-  const double pixelLoop = form == Form::gpu ? double(columns) : 4.0;
-  out.loopPasses = perPixel ? std::array<double, 2>{pixelLoop, 8.0 * pixelLoop}
-                            : std::array<double, 2>{1.0, double(columns)};
+  const RenderForm resolved = form == Form::gpu ? RenderForm::gpu : RenderForm::runs;
+  out.samplesPerInvocation = columnsPerInvocation(variant, resolved);
+  if (isShaped(variant.shaping)) return out;  // render_shaped.comp: no loops of known length
+  // Lattice noise: the cell loop once, the pixel loop once per pixel.
+  // split/render.comp's loop, when the compiler keeps it, runs over 4 quads.
+  out.loopPasses = splitRendersPerPixel(variant)
+                       ? std::array<double, 2>{4.0, 32.0}
+                       : std::array<double, 2>{1.0, double(out.samplesPerInvocation)};
   return out;
 }
 

@@ -13,12 +13,12 @@
 // The plane, the push constants and the arithmetic are render.comp's: the
 // cell's row coefficients (ng_cell_row) evaluated at each pixel's x fraction
 // (ng_row_value), so every value is bit for bit the one render.comp computes
-// (tests/gpu/render_form_test.cpp). The texture-based splits evaluate
-// ng_noise_lattice() per pixel, as split/render.comp does.
+// (tests/gpu/render_form_test.cpp). The texture-based splits render with
+// split/render.comp in both forms: with a pixel loop here their compiled code
+// cost 1.4 to 1.9 times the instructions per pixel of its unrolled quads.
 // Row j of the band starts at float j * width.
 // Needs: NG_LOCAL_SIZE_X, NG_LOCAL_SIZE_Y, NG_GPU_COLUMNS, ng_in_dimensions(),
-// and ng_cell_setup(), ng_cell_row(), ng_row_value() or (texture-based
-// splits) ng_noise_lattice().
+// ng_cell_setup(), ng_cell_row(), ng_row_value().
 
 layout(local_size_x = NG_LOCAL_SIZE_X, local_size_y = NG_LOCAL_SIZE_Y) in;
 
@@ -50,13 +50,6 @@ void main() {
   vec4 rowOffset = ng_params.stepY * float(row + ng_params.firstRow);
   ivec4 originCell = ng_in_dimensions(ng_params.originCell);
   uint column = first;
-#if defined(NG_SPLIT_TEXTURE) || defined(NG_SPLIT_FACTORIZED)
-  for (; column < end; ++column) {
-    vec4 p = ng_position(column, rowOffset);
-    vec4 whole = floor(p);
-    ng_values[rowStart + column] = ng_noise_lattice(originCell + ivec4(whole), p - whole);
-  }
-#else
   bool alongX = all(equal(ng_in_dimensions(ng_params.stepX).yzw, vec3(0.0)));
   while (column < end) {
     vec4 p = ng_position(column, rowOffset);
@@ -72,5 +65,4 @@ void main() {
       wholeX = floor(x);
     } while (alongX && column < end && originCell.x + int(wholeX) == cell.x);
   }
-#endif
 }

@@ -23,3 +23,9 @@ add_dependencies(bake_test noisegen)
 noisegen_add_test(shaping_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/shaping_cli_test.cpp LABELS cli)
 target_compile_definitions(shaping_cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
 add_dependencies(shaping_cli_test noisegen)
+
+# noisegen stats (RADV's null hardware) and --render-form.
+noisegen_add_test(stats_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/stats_cli_test.cpp LABELS cli)
+target_compile_definitions(stats_cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
+target_link_libraries(stats_cli_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(stats_cli_test noisegen)

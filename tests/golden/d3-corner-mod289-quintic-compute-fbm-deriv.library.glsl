@@ -118,7 +118,12 @@ uint ng_hash_index(uint v, uint k) { return ng_hash_top(v, k); }
 // The gradient of hash value v; components past NG_DIM are 0. One division
 // gives all the digits: floor(v 2^k / M) = floor(v 2^NG_DIM / M) >> (NG_DIM - k),
 // so axis i reads bit NG_DIM - 1 - i of t = ng_hash_top(v, NG_DIM).
-float ng_sign_of_bit(uint t, uint bit) { return ((t >> bit) & 1u) != 0u ? -1.0 : 1.0; }
+// The bit tested in place rather than shifted down first: one integer
+// operation fewer per component on AMD GPUs (docs/gpu-cost.md). It stays a
+// select of -1.0 and 1.0: written as a factor built from the bit's pattern,
+// lavapipe's compiler blends the corners differently and the noise changes
+// in the last bit (docs/splits.md, split table).
+float ng_sign_of_bit(uint t, uint bit) { return (t & (1u << bit)) != 0u ? -1.0 : 1.0; }
 
 vec4 ng_grad_vector(uint v) {
   uint t = ng_hash_top(v, uint(NG_DIM));

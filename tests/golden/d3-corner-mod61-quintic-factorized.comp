@@ -64,7 +64,7 @@ vec4 ng_table_sphere(uint i) { return ng_tables.sphere[i & 255u]; }
 // dimension innermost, always over four levels so that missing dimensions
 // count as 0 and noise_n(p) == noise_{n+1}(p, 0) for every seed:
 //   H = h(X + h(Y + h(Z + h(W + seed))))   (each coordinate reduced mod 61)
-// Exact in 32-bit integers: every operand stays below 122^2.
+// Exact: every operand is a whole number below 122^2 (see the float chain).
 // Needs: NG_SEED (a uint literal).
 
 const uint NG_HASH_RANGE = 61u;
@@ -76,23 +76,40 @@ uint ng_reduce(int x) {
   return uint(r < 0 ? r + 61 : r);
 }
 
-uint ng_square_mod(uint x) { return (x * x) % NG_HASH_RANGE; }
+// The chain runs in float: every operand is a whole number below 2^24, so
+// additions, squares and the final subtraction are exact, and the quotient
+// is exact with 1/61 rounded up to the next float (0x3C864B8B):
+// floor(t * NG_INV61) == floor(t / 61) for every whole t below 300000, where
+// 1/61 rounded to nearest already fails at t = 61
+// (tests/unit/hash_arithmetic_test.cpp checks every t the chain can give).
+// On AMD GPUs this is four full-rate float instructions per level where
+// `% 61` costs two quarter-rate integer multiplies and more (docs/gpu-cost.md).
+const float NG_INV61 = 0.0163934436;
+
+// x^2 mod 61 for a whole x below 122 (a reduced coordinate plus an inner hash).
+float ng_square_mod_exact(float x) {
+  float t = x * x;
+  return t - 61.0 * floor(t * NG_INV61);
+}
+
+uint ng_square_mod(uint x) { return uint(ng_square_mod_exact(float(x))); }
 
 uint ng_hash(ivec4 q) {
-  uint v = NG_SEED % NG_HASH_RANGE;
-  v = ng_square_mod(ng_reduce(q.w) + v);
-  v = ng_square_mod(ng_reduce(q.z) + v);
-  v = ng_square_mod(ng_reduce(q.y) + v);
-  v = ng_square_mod(ng_reduce(q.x) + v);
-  return v;
+  float v = float(NG_SEED % NG_HASH_RANGE);
+  v = ng_square_mod_exact(float(ng_reduce(q.w)) + v);
+  v = ng_square_mod_exact(float(ng_reduce(q.z)) + v);
+  v = ng_square_mod_exact(float(ng_reduce(q.y)) + v);
+  v = ng_square_mod_exact(float(ng_reduce(q.x)) + v);
+  return uint(v);
 }
 
 // One level of the chain, h(mod(q) + inner) with inner in [0, M): the
 // factorized split computes the y offset h(Z + h(W + seed)) with it.
 uint ng_hash_nest(int q, uint inner) { return ng_square_mod(ng_reduce(q) + inner); }
 
-// floor(v * 2^k / 61): the first k binary digits of v / 61.
-uint ng_hash_top(uint v, uint k) { return (v << k) / NG_HASH_RANGE; }
+// floor(v * 2^k / 61): the first k binary digits of v / 61, exact for every
+// v < 61 and k <= 8 with the rounded-up 1/61 scaled by 2^k (exactly).
+uint ng_hash_top(uint v, uint k) { return uint(floor(float(v) * (NG_INV61 * float(1u << k)))); }
 
 // Leading digits, not low bits (design.md section 3).
 uint ng_hash_index(uint v, uint k) { return ng_hash_top(v, k); }
@@ -106,7 +123,12 @@ uint ng_hash_index(uint v, uint k) { return ng_hash_top(v, k); }
 // The gradient of hash value v; components past NG_DIM are 0. One division
 // gives all the digits: floor(v 2^k / M) = floor(v 2^NG_DIM / M) >> (NG_DIM - k),
 // so axis i reads bit NG_DIM - 1 - i of t = ng_hash_top(v, NG_DIM).
-float ng_sign_of_bit(uint t, uint bit) { return ((t >> bit) & 1u) != 0u ? -1.0 : 1.0; }
+// The bit tested in place rather than shifted down first: one integer
+// operation fewer per component on AMD GPUs (docs/gpu-cost.md). It stays a
+// select of -1.0 and 1.0: written as a factor built from the bit's pattern,
+// lavapipe's compiler blends the corners differently and the noise changes
+// in the last bit (docs/splits.md, split table).
+float ng_sign_of_bit(uint t, uint bit) { return (t & (1u << bit)) != 0u ? -1.0 : 1.0; }
 
 vec4 ng_grad_vector(uint v) {
   uint t = ng_hash_top(v, uint(NG_DIM));

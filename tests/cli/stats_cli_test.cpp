@@ -1,0 +1,135 @@
+// CLI tests of `noisegen stats` (docs/gpu-cost.md) and --render-form: the
+// table, --json, --csv, --disasm, --custom, the families and forms chosen,
+// RADV_FORCE_FAMILY set by noisegen itself, and bad usage (one line, exit 2,
+// nothing written).
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_fixture.h"
+
+namespace noisegen::test {
+namespace {
+
+constexpr const char* kModified = "d3-corner-mod61-quintic-compute";
+
+// The table's data lines: those that start with a variant or custom name.
+std::vector<std::string> tableRows(const ProcessResult& r) {
+  std::vector<std::string> rows;
+  for (const std::string& line : splitLines(r.out)) {
+    if (line.rfind("d", 0) == 0 || line.rfind("custom:", 0) == 0) rows.push_back(line);
+  }
+  return rows;
+}
+
+TEST_F(CliTest, StatsPrintsOneRowPerFamilyAndForm) {
+  const ProcessResult r = run({"stats", "--spec", kModified, "--form", "library"});
+  ASSERT_EQ(r.exitStatus, 0) << describe(r);
+  EXPECT_TRUE(contains(r.out, "not timings")) << describe(r);
+  const std::vector<std::string> rows = tableRows(r);
+  ASSERT_EQ(rows.size(), 3u) << describe(r);  // the default families
+  for (const char* family : {"vega10", "navi21", "gfx1100"}) {
+    EXPECT_TRUE(std::any_of(rows.begin(), rows.end(),
+                            [&](const std::string& row) { return contains(row, family); }))
+        << family << "\n"
+        << describe(r);
+  }
+  EXPECT_EQ(r.err, "") << describe(r);
+  EXPECT_TRUE(workEntries().empty());
+}
+
+TEST_F(CliTest, StatsWritesJsonCsvAndDisassembly) {
+  const ProcessResult r = run({"stats", "--spec", kModified, "--family", "navi21", "--json",
+                               "s.json", "--csv", "s.csv", "--disasm", "isa"});
+  ASSERT_EQ(r.exitStatus, 0) << describe(r);
+  const auto json = nlohmann::json::parse(read("s.json"));
+  ASSERT_EQ(json["rows"].size(), 3u);  // render, gpu, library
+  for (const auto& row : json["rows"]) {
+    EXPECT_EQ(row["family"], "navi21");
+    EXPECT_GT(row["statistics"]["Instructions"].get<double>(), 0);
+    EXPECT_GT(row["per_sample"]["instructions"].get<double>(), 0);
+  }
+  EXPECT_EQ(splitLines(read("s.csv")).size(), 4u);
+  for (const char* form : {"render", "gpu", "library"}) {
+    const std::string isa = read("isa/" + std::string(kModified) + "." + form + ".navi21.s");
+    EXPECT_TRUE(contains(isa, "s_endpgm")) << form;
+    EXPECT_TRUE(contains(isa, "buffer_store")) << form;
+  }
+}
+
+TEST_F(CliTest, StatsSetsTheFamilyItselfOverTheEnvironment) {
+  const ProcessResult forced =
+      run({"stats", "--spec", kModified, "--family", "navi21", "--form", "gpu", "--json", "a.json"},
+          {}, {"RADV_FORCE_FAMILY=vega10"});
+  ASSERT_EQ(forced.exitStatus, 0) << describe(forced);
+  const ProcessResult plain = run(
+      {"stats", "--spec", kModified, "--family", "navi21", "--form", "gpu", "--json", "b.json"});
+  ASSERT_EQ(plain.exitStatus, 0) << describe(plain);
+  const auto a = nlohmann::json::parse(read("a.json"))["rows"][0];
+  const auto b = nlohmann::json::parse(read("b.json"))["rows"][0];
+  EXPECT_EQ(a["family"], "navi21");
+  EXPECT_EQ(a["statistics"], b["statistics"]);
+}
+
+TEST_F(CliTest, StatsMeasuresACustomFunction) {
+  write("f.glsl", "#version 450\nfloat wave(vec2 p) { return sin(p.x) * cos(p.y); }\n");
+  const ProcessResult r =
+      run({"stats", "--custom", "f.glsl", "--entry", "wave", "--dim", "2", "--spec",
+           "d2-corner-mod61-quintic-compute", "--family", "gfx1100", "--form", "library"});
+  ASSERT_EQ(r.exitStatus, 0) << describe(r);
+  const std::vector<std::string> rows = tableRows(r);
+  ASSERT_EQ(rows.size(), 2u) << describe(r);
+  EXPECT_EQ(rows[1].rfind("custom:wave", 0), 0u) << describe(r);
+}
+
+TEST_F(CliTest, StatsCustomCompileErrorNamesTheFile) {
+  write("bad.glsl", "float wave(vec2 p) { return nope; }\n");
+  const ProcessResult r =
+      run({"stats", "--custom", "bad.glsl", "--entry", "wave", "--dim", "2", "--family", "navi21"});
+  EXPECT_EQ(r.exitStatus, 1) << describe(r);
+  EXPECT_TRUE(contains(r.err, "bad.glsl")) << describe(r);
+  EXPECT_TRUE(r.out.empty()) << describe(r);
+}
+
+TEST_F(CliTest, StatsBadUsageIsOneLineAndWritesNothing) {
+  const std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> cases = {
+      {{"--family", "navi31"}, {"--family 'navi31'", "gfx1100"}},
+      {{"--form", "pixel"}, {"--form 'pixel'", "render, gpu, library"}},
+      {{"--entry", "f"}, {"--entry", "--custom"}},
+      {{"--spec", "d5-corner-mod61-quintic-compute"}, {"d5"}},
+      {{"--json", "missing/s.json"}, {"--json", "missing"}},
+      {{"--disasm", "missing/isa"}, {"--disasm", "missing"}},
+  };
+  for (const auto& [extra, parts] : cases) {
+    std::vector<std::string> args{"stats", "--csv", "s.csv"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const ProcessResult r = run(args);
+    EXPECT_EQ(r.exitStatus, 2) << describe(r);
+    expectOneErrorLine(r, parts);
+    EXPECT_TRUE(r.out.empty()) << describe(r);
+    EXPECT_TRUE(workEntries().empty()) << describe(r);
+  }
+}
+
+TEST_F(CliTest, RenderFormOptionPicksTheShaderAndRefusesOthers) {
+  const ProcessResult runs = run({"render", "-o", "a.npy", "--size", "40x8", "--timings"});
+  ASSERT_EQ(runs.exitStatus, 0) << describe(runs);
+  EXPECT_TRUE(contains(runs.out, "render form runs")) << describe(runs);  // lavapipe: a CPU
+  const ProcessResult gpu =
+      run({"render", "-o", "b.npy", "--size", "40x8", "--render-form", "gpu", "--timings"});
+  ASSERT_EQ(gpu.exitStatus, 0) << describe(gpu);
+  EXPECT_TRUE(contains(gpu.out, "render form gpu")) << describe(gpu);
+  Npy a, b;
+  ASSERT_TRUE(parseNpy(read("a.npy"), a));
+  ASSERT_TRUE(parseNpy(read("b.npy"), b));
+  EXPECT_EQ(a.values, b.values);
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"render", "-o", "c.npy", "--render-form", "pixels"},
+        std::vector<std::string>{"bench", "--size", "16x16", "--render-form", "pixels"}}) {
+    const ProcessResult bad = run(args);
+    EXPECT_EQ(bad.exitStatus, 2) << describe(bad);
+    expectOneErrorLine(bad, {"--render-form 'pixels'", "auto, runs, gpu"});
+    EXPECT_TRUE(bad.out.empty()) << describe(bad);
+  }
+}
+
+}  // namespace
+}  // namespace noisegen::test
