@@ -15,7 +15,7 @@
 // (ng_row_value), so every value is bit for bit the one render.comp computes
 // (tests/gpu/render_form_test.cpp). The texture-based splits render with
 // split/render.comp in both forms: with a pixel loop here their compiled code
-// cost 1.4 to 1.9 times the instructions per pixel of its unrolled quads.
+// cost 1.2 to 1.9 times the instructions per pixel of split/render.comp.
 // Row j of the band starts at float j * width.
 // Needs: NG_LOCAL_SIZE_X, NG_LOCAL_SIZE_Y, NG_GPU_COLUMNS, ng_in_dimensions(),
 // ng_cell_setup(), ng_cell_row(), ng_row_value().

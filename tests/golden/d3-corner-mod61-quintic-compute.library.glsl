@@ -64,22 +64,28 @@ vec4 ng_table_sphere(uint i) { return ng_tables.sphere[i & 255u]; }
 
 const uint NG_HASH_RANGE = 61u;
 
-// Non-negative remainder. GLSL leaves % undefined for negative operands, so
-// use truncating division (well defined in SPIR-V's OpSDiv) and fix the sign.
-uint ng_reduce(int x) {
-  int r = x - (x / 61) * 61;
-  return uint(r < 0 ? r + 61 : r);
-}
-
 // The chain runs in float: every operand is a whole number below 2^24, so
 // additions, squares and the final subtraction are exact, and the quotient
 // is exact with 1/61 rounded up to the next float (0x3C864B8B):
-// floor(t * NG_INV61) == floor(t / 61) for every whole t below 300000, where
+// floor(t * NG_INV61) == floor(t / 61) for every whole t below 2^21, where
 // 1/61 rounded to nearest already fails at t = 61
-// (tests/unit/hash_arithmetic_test.cpp checks every t the chain can give).
-// On AMD GPUs this is four full-rate float instructions per level where
-// `% 61` costs two quarter-rate integer multiplies and more (docs/gpu-cost.md).
+// (tests/unit/hash_arithmetic_test.cpp checks every such t). On AMD GPUs this
+// is four full-rate float instructions per level where `% 61` costs two
+// quarter-rate integer multiplies and more (docs/gpu-cost.md).
 const float NG_INV61 = 0.0163934436;
+
+// x mod 61, non-negative, for every 32-bit x, as a whole float. With
+// x = 65536 hi + lo (hi the upper half, signed; lo the lower, unsigned) and
+// 65536 = 22 (mod 61), x = 22 hi + lo (mod 61); adding 61 * 11819 makes that
+// a whole number from 63 to 1507368, exact in float, whose remainder is the
+// float chain's (exact below 2^21). No integer division: a 32-bit division
+// by 61 costs AMD GPUs two quarter-rate multiplies (docs/gpu-cost.md).
+float ng_reduce_exact(int x) {
+  float y = float(x >> 16) * 22.0 + float(x & 0xFFFF) + 720959.0;
+  return y - 61.0 * floor(y * NG_INV61);
+}
+
+uint ng_reduce(int x) { return uint(ng_reduce_exact(x)); }
 
 // x^2 mod 61 for a whole x below 122 (a reduced coordinate plus an inner hash).
 float ng_square_mod_exact(float x) {
@@ -91,10 +97,10 @@ uint ng_square_mod(uint x) { return uint(ng_square_mod_exact(float(x))); }
 
 uint ng_hash(ivec4 q) {
   float v = float(NG_SEED % NG_HASH_RANGE);
-  v = ng_square_mod_exact(float(ng_reduce(q.w)) + v);
-  v = ng_square_mod_exact(float(ng_reduce(q.z)) + v);
-  v = ng_square_mod_exact(float(ng_reduce(q.y)) + v);
-  v = ng_square_mod_exact(float(ng_reduce(q.x)) + v);
+  v = ng_square_mod_exact(ng_reduce_exact(q.w) + v);
+  v = ng_square_mod_exact(ng_reduce_exact(q.z) + v);
+  v = ng_square_mod_exact(ng_reduce_exact(q.y) + v);
+  v = ng_square_mod_exact(ng_reduce_exact(q.x) + v);
   return uint(v);
 }
 

@@ -44,11 +44,43 @@ TEST(HashArithmetic, TheLiteralIsOneOver61RoundedUp) {
   EXPECT_EQ(std::nextafter(nearest, 1.0f), kInv61);
 }
 
-TEST(HashArithmetic, FloatQuotientIsExactBelow300000) {
-  for (std::uint32_t t = 0; t < 300000u; ++t)
+// ng_reduce_exact(x) of mod61.glsl.
+float reduceExact(std::int32_t x) {
+  volatile float high = float(x >> 16) * 22.0f;
+  volatile float sum = high + float(x & 0xFFFF);
+  volatile float y = sum + 720959.0f;
+  volatile float q = quotient(y, kInv61);
+  volatile float multiple = 61.0f * q;
+  return y - multiple;
+}
+
+std::int32_t floorMod61(std::int64_t x) { return std::int32_t(((x % 61) + 61) % 61); }
+
+TEST(HashArithmetic, FloatQuotientIsExactBelow2To21) {
+  // Every whole t the chain divides: squares below 122^2, reductions' sums
+  // from 63 to 1507368.
+  for (std::uint32_t t = 0; t < (1u << 21); ++t)
     ASSERT_EQ(quotient(float(t), kInv61), float(t / 61u)) << t;
   // Rounded to nearest, 1/61 already fails at the first multiple.
   EXPECT_NE(quotient(61.0f, 1.0f / 61.0f), 1.0f);
+}
+
+TEST(HashArithmetic, ReductionEqualsTheIntegerRemainderAcrossThe32BitRange) {
+  // The decomposition's sums stay within [63, 1507368] for every x: their
+  // extremes are hi = -32768, lo = 0 and hi = 32767, lo = 65535.
+  EXPECT_EQ(-32768 * 22 + 0 + 720959, 63);
+  EXPECT_EQ(32767 * 22 + 65535 + 720959, 1507368);
+  EXPECT_EQ(720959 % 61, 0);
+  EXPECT_EQ(65536 % 61, 22);
+  // Every x near zero and near both ends of the range, and a stride through
+  // all of it (the quotient test covers every sum in between).
+  const auto check = [](std::int64_t x) {
+    ASSERT_EQ(reduceExact(std::int32_t(x)), float(floorMod61(x))) << x;
+  };
+  for (std::int64_t x = -(1 << 20); x <= (1 << 20); ++x) check(x);
+  for (std::int64_t x = INT32_MIN; x < std::int64_t{INT32_MIN} + 70000; ++x) check(x);
+  for (std::int64_t x = std::int64_t{INT32_MAX} - 70000; x <= INT32_MAX; ++x) check(x);
+  for (std::int64_t x = INT32_MIN; x <= INT32_MAX; x += 4099) check(x);
 }
 
 TEST(HashArithmetic, SquareModEqualsTheIntegerFormulaForEverySumBelow122) {
