@@ -2,14 +2,17 @@ add_library(noisegen_core STATIC)
 add_library(noisegen::core ALIAS noisegen_core)
 
 # Each module lists its own sources, so modules can grow independently.
+include(util/sources.cmake)
 include(variant/sources.cmake)
 include(gen/sources.cmake)
 include(ref/sources.cmake)
 include(compile/sources.cmake)
 include(vk/sources.cmake)
 include(run/sources.cmake)
+include(request/sources.cmake)
 include(io/sources.cmake)
 include(bench/sources.cmake)
+include(analyze/sources.cmake)
 include(stats/sources.cmake)
 
 target_include_directories(noisegen_core PUBLIC

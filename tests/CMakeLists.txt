@@ -16,11 +16,13 @@ endfunction()
 
 # Each module's tests are listed in their own file.
 include(unit/variant.cmake)
+include(unit/request.cmake)
 include(unit/ref.cmake)
 include(unit/io.cmake)
 include(unit/pipeline.cmake)
 include(unit/bench.cmake)
 include(unit/shaping.cmake)
+include(unit/analyze.cmake)
 include(gpu/gpu.cmake)
 include(unit/splits.cmake)
 include(gpu/splits.cmake)

@@ -7,8 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "gen/assembly.h"
+#include "gen/forms.h"
 #include "gen/template_source.h"
 #include "util/result.h"
+#include "variant/registry.h"
 #include "variant/variant.h"
 
 namespace noisegen {
@@ -25,21 +28,6 @@ inline constexpr int kColumnsPerInvocation = 16;
 // for GPUs (templates/main/render_gpu.comp, NG_GPU_COLUMNS), chosen from
 // `noisegen stats` (docs/gpu-cost.md).
 inline constexpr int kGpuColumnsPerInvocation = 16;
-
-enum class ShaderForm {
-  shader,     // a compute shader that fills a buffer with one value per pixel
-  evaluator,  // a compute shader that evaluates a buffer of points
-  hashProbe,  // a compute shader that writes the lattice hash of each point's cell
-  library,    // includable GLSL functions, e.g. float ng_noise3(vec3 p)
-  // The render shader shaped for GPUs (templates/main/render_gpu.comp): one
-  // pixel per invocation, rows unpadded, values equal to `shader`'s.
-  gpuShader,
-};
-
-// Layout of split `table`'s textures (templates/split/table.glsl): GPU Gems 2
-// ch. 26's optimized layout (2D permutation texture + combined
-// permutation-gradient table) or the plain permutation + gradient tables.
-enum class TableLayout { gems, plain };
 
 struct GlslOptions {
   ShaderForm form = ShaderForm::shader;
@@ -62,11 +50,10 @@ struct GeneratedGlsl {
   std::vector<std::string> templates;  // every template read, in order
 };
 
-// Descriptor bindings of set 0. shader, gpuShader: 0 output buffer, 1 tables.
-// evaluator and hashProbe: 0 points, 1 values, 2 tables. library: 0 tables.
-// The tables are a uniform buffer laid out as GpuTables (run/tables.h).
-int tablesBinding(ShaderForm form);
-
+// Descriptor bindings of set 0 (gen/forms.h): each form's own, then the
+// tables (a uniform buffer laid out as GpuTables, run/tables.h), then the
+// lookup textures. shader: 0 output buffer, 1 tables. evaluator and
+// hashProbe: 0 points, 1 values, 2 tables. library: 0 tables.
 // Texture-based splits (table, texture, factorized) read combined image
 // samplers starting at the binding after the tables: shader 2, evaluator and
 // hashProbe 3, library 1 (src/gen/split_glsl.h lists them per split).
@@ -75,8 +62,8 @@ int lookupBinding(const GlslOptions& options);
 // Whether the variant reads the tables uniform buffer at all.
 bool usesTables(const Variant& variant);
 
-// The templates a variant reads, in assembly order.
-std::vector<std::string> templatesFor(const Variant& variant, ShaderForm form);
+// A name as a GLSL macro suffix: "mod61" -> "MOD61".
+std::string macroName(std::string_view name);
 
 // The #define lines that specialize the templates for `variant`.
 std::string definePreamble(const Variant& variant, const GlslOptions& options);

@@ -22,7 +22,10 @@
 #include "gen/generate.h"
 #include "io/atomic_file.h"
 #include "io/exr_file_stream.h"
+#include "io/read_file.h"
+#include "request/bake_request.h"
 #include "variant/registry.h"
+#include "vk/context.h"
 #include "vk/image.h"
 
 namespace noisegen {
@@ -54,22 +57,17 @@ Imf::FrameBuffer frameBuffer(const LookupDesc& desc, char* base) {
   return frame;
 }
 
-int readsPerEvaluation(const Variant& variant, const SplitOptions& options) {
-  if (variant.split == Split::table) {
-    static const int kGems[] = {2, 5, 9, 21};
-    static const int kPlain[] = {4, 10, 22, 46};
-    return (options.tableLayout == TableLayout::gems ? kGems : kPlain)[variant.dim - 1];
+// The index of the first word holding a NaN or infinity (float32: one value
+// per word; float16: two), or -1. Rendering such a texture gives NaN pixels.
+std::size_t firstNonFinite(const LookupData& data) {
+  const bool half = data.desc.format == TextureFormat::float16;
+  for (std::size_t i = 0; i < data.words.size(); ++i) {
+    const std::uint32_t w = data.words[i];
+    const bool bad = half ? ((w & 0x7c00u) == 0x7c00u || (w & 0x7c000000u) == 0x7c000000u)
+                          : (w & 0x7f800000u) == 0x7f800000u;
+    if (bad) return i;
   }
-  switch (variant.split) {
-    case Split::texture:
-      return 1;
-    case Split::factorized:
-      return variant.dim == 3 ? 2 : 4;
-    case Split::table:
-    case Split::compute:
-      break;
-  }
-  return 0;
+  return std::size_t(-1);
 }
 
 }  // namespace
@@ -92,7 +90,8 @@ std::string bakeSidecar(const Variant& variant, const SplitOptions& options,
   out["texels_per_unit"] =
       variant.split == Split::table ? Json(nullptr) : Json(options.texelsPerUnit);
   out["format"] = std::string(textureFormatName(options.format));
-  out["texture_reads_per_evaluation"] = readsPerEvaluation(variant, options);
+  out["texture_reads_per_evaluation"] =
+      info(variant.split).textureReads(variant.dim, options.tableLayout);
   if (variant.split == Split::table)
     out["table_layout"] = std::string(tableLayoutName(options.tableLayout));
   out["seed_dependent"] = variant.split != Split::factorized;
@@ -146,11 +145,17 @@ Status writeBake(const std::filesystem::path& exr, const Variant& variant,
                  const SplitOptions& options, const std::vector<LookupData>& data) {
   if (data.empty())
     return usageError("variant " + canonicalName(variant) + " reads no lookup textures");
+  // Both files or neither: the EXR and the sidecar that describes it.
+  io::OutputTransaction transaction;
   auto sidecar = io::AtomicFile::create(sidecarPath(exr));
   if (!sidecar) return sidecar.error();
   NG_TRY(sidecar->write(bakeSidecar(variant, options, data)));
   auto file = io::AtomicFile::create(exr);
   if (!file) return file.error();
+  if (!file->seekable()) {
+    return usageError(field("output") + " '" + exr.string() +
+                      "': EXR is written with seeks, which a FIFO or terminal cannot take");
+  }
   {
     io::ExrFileStream stream(file->stream(), exr.string());
     try {
@@ -188,12 +193,25 @@ Status writeBake(const std::filesystem::path& exr, const Variant& variant,
     }
   }
   NG_TRY(file->commit());
-  return sidecar->commit();
+  NG_TRY(sidecar->commit());
+  return transaction.publish();
+}
+
+Result<std::vector<LookupDesc>> bakeToFile(const BakeRequest& request) {
+  auto context = vk::Context::create({request.device, false});
+  if (!context) return context.error();
+  auto baked = bakeLookups(**context, request.variant, request.split);
+  if (!baked) return baked.error();
+  NG_TRY(writeBake(request.output, request.variant, request.split, *baked));
+  std::vector<LookupDesc> out;
+  for (const LookupData& data : *baked) out.push_back(data.desc);
+  return out;
 }
 
 Result<BakedFile> readBake(const std::filesystem::path& exr, const Variant& variant) {
-  const std::string where = "--lookup '" + exr.string() + "'";
+  const std::string where = field("lookup") + " '" + exr.string() + "'";
   BakedFile out;
+  NG_TRY(io::checkInputFile(exr, kMaxLookupFileBytes, "lookup"));
   try {
     Imf::MultiPartInputFile input(exr.c_str());
     if (input.parts() < 1) return usageError(where + ": no parts");
@@ -219,9 +237,9 @@ Result<BakedFile> readBake(const std::filesystem::path& exr, const Variant& vari
     out.options.texelsPerUnit = density->value();
     out.options.format = half ? TextureFormat::float16 : TextureFormat::float32;
     if (const auto* layout = first.findTypedAttribute<Imf::StringAttribute>(kLayoutAttribute)) {
-      const auto found = findTableLayout(layout->value());
+      const auto found = findNamed(tableLayouts(), layout->value(), "lookup", "table layout");
       if (!found) return usageError(where + ": unknown table layout '" + layout->value() + "'");
-      out.options.tableLayout = *found;
+      out.options.tableLayout = (*found)->value;
     }
     auto descs = lookupsFor(variant, out.options);
     if (!descs) return usageError(where + ": " + descs.error().message);
@@ -252,6 +270,10 @@ Result<BakedFile> readBake(const std::filesystem::path& exr, const Variant& vari
       Imf::InputPart part(input, int(i));
       part.setFrameBuffer(frameBuffer(desc, reinterpret_cast<char*>(data.words.data())));
       part.readPixels(0, desc.height - 1);
+      if (const std::size_t at = firstNonFinite(data); at != std::size_t(-1)) {
+        return usageError(where + ": texture '" + desc.name + "' holds a NaN or infinite texel" +
+                          " (word " + std::to_string(at) + "); it would render NaN");
+      }
       out.lookups.push_back(std::move(data));
     }
   } catch (const std::exception& e) {

@@ -1,6 +1,6 @@
 #include "run/render_form.h"
 
-#include "gen/split_glsl.h"
+#include "variant/registry.h"
 
 namespace noisegen {
 
@@ -36,14 +36,14 @@ ShaderForm shaderFormOf(RenderForm resolved) {
 
 int columnsPerInvocation(const Variant& variant, RenderForm resolved) {
   if (isShaped(variant.shaping)) return 1;
-  if (resolved == RenderForm::gpu && !splitRendersPerPixel(variant))
+  if (resolved == RenderForm::gpu && info(variant.split).renderTemplate.empty())
     return kGpuColumnsPerInvocation;
   return kColumnsPerInvocation;
 }
 
 bool padsRows(const Variant& variant, RenderForm resolved) {
   if (isShaped(variant.shaping)) return false;
-  return resolved != RenderForm::gpu || splitRendersPerPixel(variant);
+  return resolved != RenderForm::gpu || !info(variant.split).renderTemplate.empty();
 }
 
 }  // namespace noisegen

@@ -5,6 +5,7 @@
 #include "gen/split_glsl.h"
 #include "run/plane.h"
 #include "run/render_form.h"
+#include "variant/registry.h"
 
 namespace noisegen::stats {
 namespace {
@@ -164,7 +165,7 @@ Result<StatsShader> variantShader(const Variant& variant, Form form, TableLayout
   if (isShaped(variant.shaping)) return out;  // render_shaped.comp: no loops of known length
   // Lattice noise: the cell loop once, the pixel loop once per pixel.
   // split/render.comp's loop, when the compiler keeps it, runs over 4 quads.
-  out.loopPasses = splitRendersPerPixel(variant)
+  out.loopPasses = !info(variant.split).renderTemplate.empty()
                        ? std::array<double, 2>{4.0, 32.0}
                        : std::array<double, 2>{1.0, double(out.samplesPerInvocation)};
   return out;

@@ -124,7 +124,7 @@ Result<int> chooseDevice(const std::vector<DeviceInfo>& infos, const std::string
   if (isIndex) {
     const long index = choice.size() > 6 ? -1 : std::strtol(choice.c_str(), nullptr, 10);
     if (index < 0 || index >= static_cast<long>(infos.size())) {
-      return usageError("--device " + choice + ": index must be 0 to " +
+      return usageError(field("device") + " " + choice + ": index must be 0 to " +
                         std::to_string(infos.size() - 1) + " (devices: " + deviceList(infos) + ")");
     }
     return static_cast<int>(index);
@@ -132,7 +132,7 @@ Result<int> chooseDevice(const std::vector<DeviceInfo>& infos, const std::string
   for (const DeviceInfo& info : infos) {
     if (lower(info.name).find(lower(choice)) != std::string::npos) return info.index;
   }
-  return usageError("--device '" + choice +
+  return usageError(field("device") + " '" + choice +
                     "': no device name contains it (devices: " + deviceList(infos) + ")");
 }
 
@@ -210,10 +210,29 @@ Context::~Context() {
   if (device_.get() != VK_NULL_HANDLE && !info_.isNullHardware) vkDeviceWaitIdle(device_.get());
 }
 
+Status Context::waitForFence(VkFence fence, std::string_view what) const {
+  const std::uint64_t timeoutNs =
+      fenceTimeoutMs_ >= UINT64_MAX / 1000000 ? UINT64_MAX : fenceTimeoutMs_ * 1000000;
+  const VkResult result = vkWaitForFences(device(), 1, &fence, VK_TRUE, timeoutNs);
+  if (result == VK_TIMEOUT) {
+    return Error{ErrorKind::deviceHung, "the device did not finish " + std::string(what) +
+                                            " within " + std::to_string(fenceTimeoutMs_) +
+                                            " ms (NOISEGEN_FENCE_TIMEOUT_MS)"};
+  }
+  NG_VK_CHECK(result, what);
+  return okStatus();
+}
+
 int Context::validationMessages() const { return validation_ ? validation_->messages : 0; }
 
 Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) {
   std::unique_ptr<Context> context(new Context());
+  context->fenceTimeoutMs_ = options.fenceTimeoutMs;
+  if (const char* text = std::getenv("NOISEGEN_FENCE_TIMEOUT_MS")) {
+    char* end = nullptr;
+    const unsigned long long value = std::strtoull(text, &end, 10);
+    if (end != text && *end == '\0') context->fenceTimeoutMs_ = value;
+  }
   const bool validation = validationRequested(options);
   if (validation && !layerAvailable(kValidationLayer)) {
     return runtimeError(std::string("validation requested but ") + kValidationLayer +

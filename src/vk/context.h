@@ -38,6 +38,9 @@ struct ContextOptions {
   // disassembly of pipelines, vk/pipeline_stats.h); a device without it is a
   // runtime error naming the device.
   bool pipelineStatistics = false;
+  // How long a dispatch or upload may take before it counts as hung; the
+  // environment variable NOISEGEN_FENCE_TIMEOUT_MS overrides it.
+  std::uint64_t fenceTimeoutMs = 600000;
 };
 
 class Context {
@@ -55,6 +58,9 @@ class Context {
   const DeviceInfo& info() const { return info_; }
   // Nanoseconds per timestamp tick; 0 when the queue has no timestamps.
   double timestampPeriodNs() const { return timestampPeriodNs_; }
+
+  // Waits for `fence`; past the timeout, a deviceHung error naming `what`.
+  Status waitForFence(VkFence fence, std::string_view what) const;
   const VkPhysicalDeviceLimits& limits() const { return limits_; }
 
   // A memory type with all `required` properties, preferring `preferred` too.
@@ -79,6 +85,7 @@ class Context {
   std::uint32_t queueFamily_ = 0;
   DeviceInfo info_;
   double timestampPeriodNs_ = 0;
+  std::uint64_t fenceTimeoutMs_ = 600000;
   VkPhysicalDeviceLimits limits_{};
   bool pipelineStatistics_ = false;
 };

@@ -24,6 +24,22 @@ noisegen_add_test(shaping_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/shaping_cli
 target_compile_definitions(shaping_cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
 add_dependencies(shaping_cli_test noisegen)
 
+# The request layer seen from the command line: --spec with other options,
+# per-command help, options that would do nothing, distinct outputs, manifests.
+noisegen_add_test(request_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/request_cli_test.cpp LABELS cli)
+target_compile_definitions(request_cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
+add_dependencies(request_cli_test noisegen)
+
+# noisegen analyze: the report, --hashes, --hash-stream and bad usage.
+noisegen_add_test(analyze_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/analyze_cli_test.cpp LABELS cli)
+target_compile_definitions(analyze_cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
+target_link_libraries(analyze_cli_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(analyze_cli_test noisegen)
+
+# The short, fixed subset of the hash batteries through dieharder.
+add_test(NAME hash_battery COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/hash_battery_test.sh $<TARGET_FILE:noisegen>)
+set_tests_properties(hash_battery PROPERTIES LABELS cli TIMEOUT 120)
+
 # noisegen stats (RADV's null hardware) and --render-form.
 noisegen_add_test(stats_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/stats_cli_test.cpp LABELS cli)
 target_compile_definitions(stats_cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")

@@ -75,7 +75,10 @@ vec4 ng_table_sphere(uint i) { return ng_tables.sphere[i & 255u]; }
 // dimension innermost, always over four levels so that missing dimensions
 // count as 0 and noise_n(p) == noise_{n+1}(p, 0) for every seed:
 //   H = h(X + h(Y + h(Z + h(W + seed))))   (each coordinate reduced mod 61)
-// Exact: every operand is a whole number below 122^2 (see the float chain).
+// Exact: every operand is a whole number below 2^21 (see the float chain).
+// It defines what templates/hash/nested.glsl gives the other nested hashes
+// (ng_reduce, ng_hash, ng_hash_nest, ng_hash_top, ng_hash_index), so its
+// registry row names no skeleton: the chain runs in float, not in uint.
 // Needs: NG_SEED (a uint literal).
 
 const uint NG_HASH_RANGE = 61u;

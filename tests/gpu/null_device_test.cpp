@@ -114,7 +114,7 @@ TEST(SplitReads, FilteredSplitsSampleWhatTheSidecarStatesPerSample) {
 TEST(SplitReads, TableSplitFetchesTheStatedDistinctTexelsPerEvaluation) {
   std::vector<Variant> variants;
   for (int dim = kMinDim; dim <= kMaxDim; ++dim) {
-    Variant variant = variantFromPreset(*findPreset("improved"), dim);
+    Variant variant = variantFromPreset(**findNamed(presets(), "improved", "preset", "preset"), dim);
     variant.split = Split::table;
     variants.push_back(variant);
   }
