@@ -450,7 +450,8 @@ std::vector<FieldInfo> statsFields() {
        list,
        "NAME",
        "AMD GPU family to compile for (RADV_FORCE_FAMILY), e.g. vega10, navi21, gfx1100; "
-       "repeatable (default: vega10, navi21, gfx1100; `noisegen list families` lists them)",
+       "repeatable; all: every family (default: vega10, navi21, gfx1100; `noisegen list families` "
+       "lists them)",
        "",
        {stats},
        false},

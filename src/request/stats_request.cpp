@@ -41,9 +41,14 @@ Result<StatsJob> statsRequestFromFields(const Fields& fields) {
     request.forms.push_back(*form);
   }
   for (const std::string& name : fields.all("family")) {
+    if (name == "all") {
+      for (const vk::GpuFamily& family : vk::nullDeviceFamilies())
+        request.families.emplace_back(family.name);
+      continue;
+    }
     if (vk::findNullDeviceFamily(name) == nullptr) {
       return usageError(field("family") + " " + quoteToken(name) +
-                        ": unknown GPU family (allowed: " + vk::joinedNullDeviceFamilyNames() +
+                        ": unknown GPU family (allowed: all, " + vk::joinedNullDeviceFamilyNames() +
                         ")");
     }
     request.families.push_back(name);

@@ -55,6 +55,22 @@ TEST_F(CliTest, StatsWritesJsonCsvAndDisassembly) {
   }
 }
 
+TEST_F(CliTest, StatsFamilyAllCompilesForEveryListedFamily) {
+  const ProcessResult listed = run({"list", "families"});
+  ASSERT_EQ(listed.exitStatus, 0) << describe(listed);
+  std::vector<std::string> families;
+  for (const std::string& line : splitLines(listed.out)) {
+    if (line.rfind("  ", 0) == 0) families.push_back(line.substr(2, line.find(' ', 2) - 2));
+  }
+  ASSERT_GT(families.size(), 30u) << describe(listed);
+  const ProcessResult r = run(
+      {"stats", "--spec", kModified, "--family", "all", "--form", "library", "--json", "a.json"});
+  ASSERT_EQ(r.exitStatus, 0) << describe(r);
+  const auto rows = nlohmann::json::parse(read("a.json"))["rows"];
+  ASSERT_EQ(rows.size(), families.size());
+  for (std::size_t i = 0; i < families.size(); ++i) EXPECT_EQ(rows[i]["family"], families[i]) << i;
+}
+
 TEST_F(CliTest, StatsSetsTheFamilyItselfOverTheEnvironment) {
   const ProcessResult forced =
       run({"stats", "--spec", kModified, "--family", "navi21", "--form", "gpu", "--json", "a.json"},
@@ -97,6 +113,7 @@ TEST_F(CliTest, StatsBadUsageIsOneLineAndWritesNothing) {
       {{"--spec", "d5-corner-mod61-quintic-compute"}, {"d5"}},
       {{"--json", "missing/s.json"}, {"--json", "missing"}},
       {{"--disasm", "missing/isa"}, {"--disasm", "missing"}},
+      {{"--json", "s.csv"}, {"--json", "--csv"}},
   };
   for (const auto& [extra, parts] : cases) {
     std::vector<std::string> args{"stats", "--csv", "s.csv"};
