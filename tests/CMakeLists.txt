@@ -35,6 +35,11 @@ include(consumer/consumer.cmake)
 add_test(NAME golden_glsl COMMAND bash ${PROJECT_SOURCE_DIR}/tests/golden/check.sh $<TARGET_FILE:noisegen>)
 set_tests_properties(golden_glsl PROPERTIES LABELS cli)
 
+# docs/gpu-cost.md's tables are `noisegen stats` output (RADV's null hardware):
+# each block's command is run again and must print the block.
+add_test(NAME gpu_cost_doc COMMAND bash ${PROJECT_SOURCE_DIR}/tests/docs/gpu_cost_doc.sh $<TARGET_FILE:noisegen>)
+set_tests_properties(gpu_cost_doc PROPERTIES LABELS stats TIMEOUT 600)
+
 # The C++ sources follow .clang-format.
 add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/tests/format_check.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(format_check PROPERTIES LABELS lint)

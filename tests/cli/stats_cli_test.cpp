@@ -148,5 +148,40 @@ TEST_F(CliTest, RenderFormOptionPicksTheShaderAndRefusesOthers) {
   }
 }
 
+// emit's GPU form, by flag and by manifest key, says its layout in --json;
+// bench records the form it rendered with.
+TEST_F(CliTest, EmitAndBenchCarryTheRenderForm) {
+  ASSERT_EQ(run({"emit", "--spec", kModified, "-o", "runs.comp", "--json", "runs.json"}).exitStatus,
+            0);
+  const ProcessResult gpu = run({"emit", "--spec", kModified, "--render-form", "gpu", "-o",
+                                 "gpu.comp", "--json", "gpu.json"});
+  ASSERT_EQ(gpu.exitStatus, 0) << describe(gpu);
+  EXPECT_TRUE(contains(read("gpu.comp"), "--render-form gpu"));
+  EXPECT_TRUE(contains(read("gpu.comp"), "#define NG_GPU_COLUMNS 16"));
+  EXPECT_FALSE(contains(read("runs.comp"), "NG_GPU_COLUMNS"));
+  const auto runsJson = nlohmann::json::parse(read("runs.json"));
+  const auto gpuJson = nlohmann::json::parse(read("gpu.json"));
+  EXPECT_FALSE(runsJson.contains("render_form"));
+  EXPECT_EQ(gpuJson["render_form"], "gpu");
+  EXPECT_EQ(gpuJson["row_stride"], "width * 1 floats");
+  EXPECT_EQ(runsJson["row_stride"], "width rounded up to a multiple of 16 floats");
+  write("m.json", R"({"outputs": [{"spec": "d3-corner-mod61-quintic-compute", "output": "m.comp",
+                      "render_form": "gpu"}]})");
+  ASSERT_EQ(run({"emit", "--manifest", "m.json"}).exitStatus, 0);
+  EXPECT_EQ(read("m.comp"), read("gpu.comp"));
+  const ProcessResult bad = run({"emit", "--spec", kModified, "--render-form", "auto"});
+  EXPECT_EQ(bad.exitStatus, 2) << describe(bad);
+  expectOneErrorLine(bad, {"--render-form 'auto'", "runs, gpu"});
+
+  const ProcessResult bench = run({"bench", "--spec", kModified, "--size", "32x32", "--repeat", "1",
+                                   "--render-form", "gpu", "--json", "b.json"});
+  ASSERT_EQ(bench.exitStatus, 0) << describe(bench);
+  EXPECT_EQ(nlohmann::json::parse(read("b.json"))["render_form"], "gpu");
+  const ProcessResult automatic =
+      run({"bench", "--spec", kModified, "--size", "32x32", "--repeat", "1", "--json", "a.json"});
+  ASSERT_EQ(automatic.exitStatus, 0) << describe(automatic);
+  EXPECT_EQ(nlohmann::json::parse(read("a.json"))["render_form"], "runs");  // lavapipe: a CPU
+}
+
 }  // namespace
 }  // namespace noisegen::test

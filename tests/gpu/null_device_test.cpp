@@ -114,7 +114,8 @@ TEST(SplitReads, FilteredSplitsSampleWhatTheSidecarStatesPerSample) {
 TEST(SplitReads, TableSplitFetchesTheStatedDistinctTexelsPerEvaluation) {
   std::vector<Variant> variants;
   for (int dim = kMinDim; dim <= kMaxDim; ++dim) {
-    Variant variant = variantFromPreset(**findNamed(presets(), "improved", "preset", "preset"), dim);
+    Variant variant =
+        variantFromPreset(**findNamed(presets(), "improved", "preset", "preset"), dim);
     variant.split = Split::table;
     variants.push_back(variant);
   }
@@ -139,6 +140,33 @@ TEST(StatsLoops, RenderRunsHaveACellLoopAroundAPixelLoop) {
   // than evaluating the noise once per sample.
   EXPECT_LT(render->executedPerSample().instructions,
             library->executedPerSample().instructions / 2);
+}
+
+// Issue 16, item 3: the seed's variant is cheap where it was meant to run.
+// The bounds are webgl-noise's classic 3D noise (cnoise of
+// classicnoise3D.glsl, ashima/webgl-noise 6abed1e) in the same library
+// harness on Mesa 22.3.6, measured with `noisegen stats --custom` and
+// recorded in docs/gpu-cost.md (its code is not part of noisegen). d3
+// modified must stay at or below it: instructions, ACO's inverse throughput,
+// no vector memory reads, and no quarter-rate ALU (the integer divisions by
+// 61 that mod61's chain once had).
+TEST(ModifiedCost, D3LibraryStaysAtOrBelowWebglNoiseClassic3D) {
+  struct Bound {
+    const char* family;
+    double instructions;
+    double inverseThroughput;
+  };
+  const Bound bounds[] = {{"vega10", 400, 1552}, {"navi21", 372, 720}, {"gfx1100", 373, 722}};
+  const StatsReport report = collect({Variant{}}, {Form::library}, {"vega10", "navi21", "gfx1100"});
+  for (const Bound& bound : bounds) {
+    const StatsRow* row =
+        findRow(report, "d3-corner-mod61-quintic-compute", Form::library, bound.family);
+    ASSERT_TRUE(row);
+    EXPECT_LE(row->figure(kInstructions), bound.instructions) << bound.family;
+    EXPECT_LE(row->figure(kInverseThroughput), bound.inverseThroughput) << bound.family;
+    EXPECT_EQ(row->executedPerSample().vmemLoads, 0) << bound.family;
+    EXPECT_EQ(row->executedPerSample().slowAlu, 0) << bound.family;
+  }
 }
 
 TEST(NullDevice, EachContextCompilesForItsOwnFamily) {
