@@ -1,7 +1,7 @@
 // Which render shader a Renderer compiles. render.comp's runs of 16 pixels
 // per invocation were tuned for lavapipe, which runs both sides of every
 // branch and pays per invocation; a GPU wants occupancy, and gets
-// render_gpu.comp's one pixel per invocation. Both give the same values
+// render_gpu.comp: a store per value, rows unpadded. Both give the same values
 // (tests/gpu/render_form_test.cpp); docs/gpu-cost.md has the compiler
 // statistics behind the choice.
 #pragma once
@@ -19,7 +19,7 @@ namespace noisegen {
 enum class RenderForm {
   automatic,  // runs on a CPU device, gpu on every other
   runs,       // templates/main/render.comp: 16 neighbouring pixels per invocation
-  gpu,        // templates/main/render_gpu.comp: one pixel per invocation
+  gpu,        // templates/main/render_gpu.comp: runs with a store per value
 };
 
 // "auto", "runs", "gpu".

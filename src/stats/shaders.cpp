@@ -15,8 +15,9 @@ constexpr std::array kForms = {
              "render shader of runs of 16 pixels per invocation (templates/main/render.comp), "
              "the form lavapipe renders with"},
     FormInfo{Form::gpu, "gpu",
-             "render shader of one pixel per invocation (templates/main/render_gpu.comp), the "
-             "form GPUs render with"},
+             "render shader shaped for GPUs (templates/main/render_gpu.comp: runs of 16 pixels, a "
+             "store per value; a custom function one pixel per invocation), the form GPUs "
+             "render with"},
     FormInfo{Form::library, "library",
              "the library function ng_noiseN(p) called once per invocation in a minimal shader"},
 };

@@ -19,7 +19,7 @@ namespace noisegen::stats {
 
 enum class Form {
   render,   // the render shader of lavapipe's choice: runs of 16 pixels (render.comp)
-  gpu,      // the render shader shaped for GPUs: one pixel per invocation (render_gpu.comp)
+  gpu,      // the render shader shaped for GPUs (render_gpu.comp: runs, a store per value)
   library,  // the library function called once per invocation in a minimal shader
 };
 
