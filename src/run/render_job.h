@@ -17,12 +17,13 @@ struct RenderReport {
   std::string variantName;
   int width = 0;
   int height = 0;
+  int depth = 1;  // slices of a volume
   RenderTimings timings;
   RenderForm renderForm = RenderForm::runs;  // the form the device got
   double wallMs = 0;                         // from the call to the last output renamed into place
 };
 
-// Called after each band with the rows written so far.
+// Called after each band with the rows written so far (of height * depth).
 using RowProgress = std::function<void(int rowsDone)>;
 
 Result<RenderReport> renderToFiles(const RenderRequest& request, const RowProgress& progress = {});

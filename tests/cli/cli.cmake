@@ -52,6 +52,18 @@ add_test(NAME outputs COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/outputs_test.sh $<T
                               ${PROJECT_SOURCE_DIR})
 set_tests_properties(outputs PROPERTIES LABELS cli TIMEOUT 900)
 
+# Outputs engines import (issue 17): volumes, atlases, KTX2, EXR compression and
+# half floats, 16-bit PNG, ranges, sRGB, normal maps, tiling, fBm lattice lines,
+# each read back by a reader that is not noisegen's own (numpy, OpenImageIO:
+# Debian's python3-numpy and python3-openimageio, whose python3 is /usr/bin's).
+find_program(NOISEGEN_PYTHON3 NAMES python3 HINTS /usr/bin)
+add_test(NAME engine_outputs COMMAND ${NOISEGEN_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/engine_outputs_test.py $<TARGET_FILE:noisegen>)
+set_tests_properties(engine_outputs PROPERTIES LABELS cli TIMEOUT 600)
+
+# The SPIR-V cache from the command line (compile/spirv_cache.h).
+add_test(NAME spirv_cache_cli COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cache_test.sh $<TARGET_FILE:noisegen>)
+set_tests_properties(spirv_cache_cli PROPERTIES LABELS cli TIMEOUT 120)
+
 # noisegen stats (RADV's null hardware) and --render-form.
 noisegen_add_test(stats_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/stats_cli_test.cpp LABELS cli)
 target_compile_definitions(stats_cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
