@@ -8,6 +8,7 @@ add_executable(noisegen
   eval_command.cpp
   list_command.cpp
   render_command.cpp
+  stats_command.cpp
   bake_command.cpp
   analyze_command.cpp)
 target_include_directories(noisegen PRIVATE ${PROJECT_SOURCE_DIR})

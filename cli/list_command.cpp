@@ -4,10 +4,12 @@
 #include <memory>
 #include <string>
 
+#include "stats/collect.h"
 #include "variant/registry.h"
 #include "variant/registry_tables.h"
 #include "variant/shaping.h"
 #include "vk/context.h"
+#include "vk/null_device.h"
 
 namespace noisegen::cli {
 namespace {
@@ -94,6 +96,18 @@ int printDevices() {
   return 0;
 }
 
+// The AMD families `noisegen stats --family` compiles for (vk/null_device.h).
+void printFamilies() {
+  std::printf("GPU families for `noisegen stats --family` (RADV's null hardware, Mesa 22.3.6):\n");
+  for (const vk::GpuFamily& family : vk::nullDeviceFamilies()) {
+    bool isDefault = false;
+    for (std::string_view name : stats::kDefaultFamilies) isDefault |= name == family.name;
+    std::printf("  %-11s %-7s %-8s %s%s\n", std::string(family.name).c_str(),
+                std::string(family.architecture).c_str(), std::string(family.gfx).c_str(),
+                std::string(family.example).c_str(), isDefault ? "  [default]" : "");
+  }
+}
+
 struct Topic {
   std::string_view name;
   std::string_view description;
@@ -106,6 +120,7 @@ constexpr Topic kTopics[] = {
     {"hashes", "the same as axes"},
     {"variants", "every supported variant's canonical name"},
     {"devices", "the Vulkan devices (the default is marked)"},
+    {"families", "the AMD GPU families `noisegen stats` compiles for (RADV's null hardware)"},
     {"markdown", "the registry's tables in Markdown (docs/variants.md, \"Axes at a glance\")"},
 };
 
@@ -114,6 +129,7 @@ int runList(const ListOptions& options) {
   if (what == "presets" || what == "all") printPresets();
   if (what == "axes" || what == "hashes" || what == "all") printAxes();
   if (what == "variants") printVariants();
+  if (what == "families") printFamilies();
   if (what == "markdown") std::fputs(registryMarkdown().c_str(), stdout);
   if (what == "devices" || what == "all") return printDevices();
   return 0;

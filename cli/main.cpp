@@ -22,6 +22,7 @@
 #include "cli/field_options.h"
 #include "cli/list_command.h"
 #include "cli/render_command.h"
+#include "cli/stats_command.h"
 #include "io/temporaries.h"
 #include "vk/context.h"
 
@@ -33,7 +34,7 @@ using noisegen::cli::Action;
 constexpr void (*kCommands[])(CLI::App&, Action&) = {
     noisegen::cli::registerRender,  noisegen::cli::registerList,    noisegen::cli::registerEval,
     noisegen::cli::registerCompare, noisegen::cli::registerEmit,    noisegen::cli::registerBench,
-    noisegen::cli::registerBake,    noisegen::cli::registerAnalyze,
+    noisegen::cli::registerBake,    noisegen::cli::registerAnalyze, noisegen::cli::registerStats,
 };
 
 std::string commandNames(const CLI::App& app) {

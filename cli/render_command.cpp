@@ -18,6 +18,7 @@ void printTimings(const RenderReport& report, const Variant& variant) {
   if (variant.split != Split::compute) {
     std::printf("timings: lookup textures baked in %.3f ms\n", t.bakeMs);
   }
+  std::printf("timings: render form %s\n", std::string(renderFormName(report.renderForm)).c_str());
 }
 
 int runRender(const Fields& fields) {

@@ -10,6 +10,7 @@
 #include "bench/report.h"
 #include "compile/compile.h"
 #include "run/plane.h"
+#include "run/render_form.h"
 #include "util/result.h"
 #include "variant/variant.h"
 #include "vk/context.h"
@@ -22,6 +23,9 @@ struct BenchOptions {
   int warmup = 1;
   int repeat = 5;
   CompileOptions compile;
+  // Registry variants' render shader (run/render_form.h); custom functions
+  // always run in render.comp's layout of 16 pixels per invocation.
+  RenderForm renderForm = RenderForm::automatic;
 };
 
 // The plane every row samples, GPU and CPU alike: the render defaults (origin
@@ -38,6 +42,17 @@ struct CustomFunction {
   std::string entry;
   int dim = 3;
 };
+
+// A bad entry name or dimension: a usage error naming --entry or --dim.
+Status checkCustomFunction(const CustomFunction& function);
+
+// "float", "vec2", "vec3" or "vec4": the custom function's argument.
+std::string customPositionType(int dim);
+
+// The user's source as the generated shaders include it: after a #line
+// naming the file, with its own #version line commented out (line numbers
+// kept), ending in a newline. (`noisegen stats` wraps it in other mains.)
+std::string customFunctionSource(const CustomFunction& function);
 
 // The compute shader around a custom function: the push-constant block and
 // output binding 0 of templates/main/render.comp, and a main that passes the

@@ -69,8 +69,20 @@ struct Report {
   int warmup = 0;
   int repeat = 0;
   bool optimize = false;
+  // The registry variants' render shader: "runs" or "gpu" (run/render_form.h).
+  std::string renderForm = "runs";
   std::vector<Row> rows;
 };
+
+// Left-aligns column 0 and right-aligns the rest, two spaces apart (also
+// `noisegen stats`'s table).
+std::string alignColumns(const std::vector<std::vector<std::string>>& lines);
+
+// A CSV field, quoted per RFC 4180 when it needs to be.
+std::string csvField(const std::string& text);
+
+// The shortest text that reads back as the same double (JSON and CSV).
+std::string exact(double value);
 
 // The table printed on stdout: a few header lines naming the machine, then one
 // aligned row per measurement, M samples/s as median, min and max.
@@ -79,13 +91,14 @@ std::string formatTable(const Report& report);
 // JSON with keys noisegen_version, device{name, driver_name, driver_info,
 // type, api_version}, host{hardware_threads, lp_num_threads,
 // load_average}, size{width,
-// height}, warmup, repeat, optimize, rows[{name, backend, dim, threads,
+// height}, warmup, repeat, optimize, render_form, rows[{name, backend, dim, threads,
 // timer, generate_compile_ms, pipeline_ms, time_ms{median, min, max, runs},
 // samples_per_second{median, min, max}, checksum}].
 std::string toJson(const Report& report);
 
 // One header line, then one line per row; the machine's fields are repeated
-// on every line so each line stands alone. Fields are quoted per RFC 4180.
+// on every line so each line stands alone (render_form last, after the
+// row's fields). Fields are quoted per RFC 4180.
 std::string toCsv(const Report& report);
 
 }  // namespace noisegen::bench

@@ -6,6 +6,7 @@
 
 #include "bench/cpu_peers.h"
 #include "io/atomic_file.h"
+#include "run/render_form.h"
 #include "vk/context.h"
 
 namespace noisegen::bench {
@@ -64,6 +65,10 @@ Result<Report> runBench(const BenchRequest& request, const RowProgress& progress
   auto context = vk::Context::create({request.device, false});
   if (!context) return context.error();
   Report report = reportHeader(request, (*context)->info(), loadAverage);
+  // The render shader by the device's type unless named (run/render_form.h).
+  BenchRequest resolved = request;
+  resolved.options.renderForm = resolveRenderForm(request.options.renderForm, (*context)->info());
+  report.renderForm = renderFormName(resolved.options.renderForm);
   const std::vector<int> threadCounts = report.hardwareThreads > 1
                                             ? std::vector<int>{1, report.hardwareThreads}
                                             : std::vector<int>{1};
@@ -79,11 +84,11 @@ Result<Report> runBench(const BenchRequest& request, const RowProgress& progress
   };
   for (const Variant& variant : request.variants) {
     NG_TRY(add(canonicalName(variant),
-               [&] { return benchVariant(**context, variant, request.options); }));
+               [&] { return benchVariant(**context, variant, resolved.options); }));
   }
   if (request.custom) {
     NG_TRY(add("custom:" + request.custom->entry,
-               [&] { return benchCustom(**context, *request.custom, request.options); }));
+               [&] { return benchCustom(**context, *request.custom, resolved.options); }));
   }
   if (request.cpuPeers) {
     for (const CpuPeer& peer : cpuPeers()) {

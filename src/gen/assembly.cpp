@@ -65,14 +65,11 @@ std::string bakeTexelFile(const Variant& v, ShaderForm form) {
 std::string mainFile(const Variant& v, ShaderForm form) {
   const FormInfo& row = info(form);
   if (shapedForm(v, form)) return fixed(row.shapedMainTemplate);
-  // Splits that read filtered textures, and families without row
-  // coefficients (simplex), render one pixel at a time.
-  if (form == ShaderForm::shader && !info(v.split).renderTemplate.empty()) {
-    return fixed(info(v.split).renderTemplate);
-  }
-  if (form == ShaderForm::shader && !info(v.family).renderTemplate.empty()) {
-    return fixed(info(v.family).renderTemplate);
-  }
+  // Splits that read filtered textures render one pixel at a time, with
+  // their own render shader in both render forms; families without row
+  // coefficients (simplex) have their own run form.
+  const bool renders = form == ShaderForm::shader || form == ShaderForm::gpuShader;
+  if (renders && !ownRenderTemplate(v).empty()) return fixed(ownRenderTemplate(v));
   return fixed(row.mainTemplate);
 }
 

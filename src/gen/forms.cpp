@@ -28,6 +28,11 @@ constexpr std::array kForms{
              "templates/main/hash_probe.comp", "", kEvalBindings, false},
     FormInfo{ShaderForm::bake, "bake", "the texels of a lookup texture", "templates/main/bake.comp",
              "", kBakeBindings, false},
+    // Shaped variants already render one pixel per invocation: the same
+    // shaped main as `shader`. `emit --render-form gpu` emits it.
+    FormInfo{ShaderForm::gpuShader, "gpu-shader", "the render shader shaped for GPUs",
+             "templates/main/render_gpu.comp", "templates/main/render_shaped.comp", kRenderBindings,
+             false},
 };
 
 // shader and library lead the table, in that order.

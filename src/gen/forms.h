@@ -17,6 +17,10 @@ enum class ShaderForm {
   hashProbe,  // a compute shader that writes the lattice hash of each point's cell
   library,    // includable GLSL functions, e.g. float ng_noise3(vec3 p)
   bake,       // a compute shader that writes the texels of a lookup texture
+  // The render shader shaped for GPUs (templates/main/render_gpu.comp): runs
+  // of NG_GPU_COLUMNS pixels with a store per value, rows unpadded, values
+  // equal to `shader`'s (run/render_form.h).
+  gpuShader,
 };
 
 enum class BindingKind { storageBuffer, uniformBuffer, sampledImage };

@@ -123,6 +123,8 @@ std::string definePreamble(const Variant& variant, const GlslOptions& options) {
     out += "#define NG_LOCAL_SIZE_Y " + std::to_string(kLocalSizeY) + "\n";
     out += "#define NG_EVAL_LOCAL_SIZE " + std::to_string(kEvalLocalSize) + "\n";
     out += "#define NG_COLUMNS_PER_INVOCATION " + std::to_string(kColumnsPerInvocation) + "\n";
+    if (options.form == ShaderForm::gpuShader)
+      out += "#define NG_GPU_COLUMNS " + std::to_string(kGpuColumnsPerInvocation) + "\n";
   }
   return out;
 }
@@ -130,6 +132,7 @@ std::string definePreamble(const Variant& variant, const GlslOptions& options) {
 std::string reproduceCommand(const Variant& variant, const GlslOptions& options) {
   std::string command = "noisegen emit --spec " + canonicalName(variant);
   command += isLibrary(options) ? " --as library" : " --as shader";
+  if (options.form == ShaderForm::gpuShader) command += " --render-form gpu";
   if (isLibrary(options) && options.prefix != "ng_") command += " --prefix " + options.prefix;
   if (options.tablesSet != 0) command += " --tables-set " + std::to_string(options.tablesSet);
   if (options.tablesBinding >= 0)

@@ -7,12 +7,13 @@
 #include "io/output_paths.h"
 #include "io/read_file.h"
 #include "request/numbers.h"
+#include "request/render_request.h"
 #include "run/limits.h"
+#include "run/render_form.h"
 
 namespace noisegen {
-namespace {
 
-Result<std::vector<Variant>> variantsOf(const Fields& fields) {
+Result<std::vector<Variant>> matrixVariantsFromFields(const Fields& fields) {
   std::vector<Variant> out;
   for (const std::string& name : fields.all("spec")) {
     auto variant = parseVariant(name);
@@ -28,7 +29,7 @@ Result<std::vector<Variant>> variantsOf(const Fields& fields) {
   return out;
 }
 
-Result<std::optional<bench::CustomFunction>> customOf(const Fields& fields) {
+Result<std::optional<bench::CustomFunction>> customFromFields(const Fields& fields) {
   if (!fields.given("custom")) {
     for (std::string_view name : {"entry", "dim"}) {
       if (fields.given(name)) {
@@ -40,7 +41,7 @@ Result<std::optional<bench::CustomFunction>> customOf(const Fields& fields) {
   const std::string path = fields.text("custom");
   if (!fields.given("entry")) {
     return usageError(field("custom") + " " + quoteToken(path) + ": " + field("entry") +
-                      " NAME names the function to time");
+                      " NAME names the function");
   }
   auto dim = parseInteger(fields.text("dim"), "dim", 1, 4);
   if (!dim) return dim.error();
@@ -51,8 +52,6 @@ Result<std::optional<bench::CustomFunction>> customOf(const Fields& fields) {
   if (auto glsl = bench::generateCustomGlsl(function); !glsl) return glsl.error();
   return std::optional<bench::CustomFunction>(std::move(function));
 }
-
-}  // namespace
 
 Result<BenchRequest> benchRequestFromFields(const Fields& fields) {
   BenchRequest request;
@@ -67,6 +66,9 @@ Result<BenchRequest> benchRequestFromFields(const Fields& fields) {
   if (!warmup) return warmup.error();
   request.options.warmup = static_cast<int>(*warmup);
   request.options.compile.optimize = fields.given("optimize");
+  auto form = renderFormFromFields(fields);
+  if (!form) return form.error();
+  request.options.renderForm = *form;
   request.json = fields.text("json");
   request.csv = fields.text("csv");
   std::vector<io::NamedOutput> outputs;
@@ -76,10 +78,10 @@ Result<BenchRequest> benchRequestFromFields(const Fields& fields) {
     outputs.push_back({path, name});
   }
   NG_TRY(io::checkDistinctOutputs(outputs));
-  auto variants = variantsOf(fields);
+  auto variants = matrixVariantsFromFields(fields);
   if (!variants) return variants.error();
   request.variants = std::move(*variants);
-  auto custom = customOf(fields);
+  auto custom = customFromFields(fields);
   if (!custom) return custom.error();
   request.custom = std::move(*custom);
   request.cpuPeers = fields.given("cpu-peers");

@@ -26,4 +26,13 @@ struct BenchRequest {
 
 Result<BenchRequest> benchRequestFromFields(const Fields& fields);
 
+// The variants of the spec and matrix fields (bench, stats); neither given:
+// bench::defaultMatrix().
+Result<std::vector<Variant>> matrixVariantsFromFields(const Fields& fields);
+
+// The custom function of the custom, entry and dim fields, read and checked
+// before any device opens; empty without custom (when entry and dim are
+// refused).
+Result<std::optional<bench::CustomFunction>> customFromFields(const Fields& fields);
+
 }  // namespace noisegen

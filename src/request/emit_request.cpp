@@ -120,6 +120,17 @@ Status readGlslOptions(const Fields& fields, const Variant& variant, GlslOptions
   auto form = findNamed(emittedForms(), fields.text("as"), "as", "form");
   if (!form) return form.error();
   glsl.form = (*form)->value;
+  // The render shader for GPUs (run/render_form.h); no device, so no auto.
+  if (const std::string renderForm = fields.text("render-form"); renderForm == "gpu") {
+    if (glsl.form != ShaderForm::shader) {
+      return usageError(field("render-form") + " gpu: a render shader's form; " + field("as") +
+                        " library has none");
+    }
+    glsl.form = ShaderForm::gpuShader;
+  } else if (renderForm != "runs") {
+    return usageError(field("render-form") + " " + quoteToken(renderForm) +
+                      ": unknown render form for emit (allowed: runs, gpu)");
+  }
   if (fields.given("prefix") && glsl.form != ShaderForm::library) {
     return usageError(field("prefix") + " " + quoteToken(fields.text("prefix")) +
                       ": names the library form's functions; " + field("as") +

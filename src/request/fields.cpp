@@ -444,54 +444,63 @@ std::vector<FieldInfo> bakeFields() {
   };
 }
 
-std::vector<FieldInfo> benchFields() {
+// The variants a command measures (bench: times, stats: compiler
+// statistics): --spec, --matrix and a user's --custom function.
+std::vector<FieldInfo> matrixFields(Command command, const std::string& group,
+                                    const std::string& verb, const std::string& what) {
   return {
       {"spec",
        0,
-       "Bench",
+       group,
        list,
        "NAME",
-       "Canonical variant name to time; repeatable (default: every preset in dims 1-4 and every "
-       "valid split)",
+       "Canonical variant name to " + verb +
+           "; repeatable (default: every preset in dims 1-4 and every valid split)",
        "",
-       {bench},
+       {command},
        false},
       {"matrix",
        0,
-       "Bench",
+       group,
        text,
        "FILE",
-       "JSON file holding an array of canonical variant names to time",
+       "JSON file holding an array of canonical variant names to " + verb,
        "",
-       {bench},
+       {command},
        false},
       {"custom",
        0,
-       "Bench",
+       group,
        text,
        "FILE",
-       "GLSL file defining float NAME(vecN p), timed in the same harness as row custom:NAME",
+       "GLSL file defining float NAME(vecN p), " + what + " in the same harness as row custom:NAME",
        "",
-       {bench},
+       {command},
        false},
       {"entry",
        0,
-       "Bench",
+       group,
        text,
        "NAME",
-       "Function to time in the {custom} file",
+       "Function to " + verb + " in the {custom} file",
        "",
-       {bench},
+       {command},
        false},
       {"dim",
        0,
-       "Bench",
+       group,
        text,
        "N",
        "Dimension N of the {custom} function's vecN argument, 1 to 4",
        "3",
-       {bench},
+       {command},
        false},
+  };
+}
+
+std::vector<FieldInfo> benchFields() {
+  std::vector<FieldInfo> out = matrixFields(bench, "Bench", "time", "timed");
+  std::vector<FieldInfo> rest{
       {"cpu-peers",
        0,
        "Bench",
@@ -532,6 +541,50 @@ std::vector<FieldInfo> benchFields() {
        false},
       {"csv", 0, "Bench", text, "FILE", "Write the results as CSV", "", {bench}, false},
   };
+  out.insert(out.end(), rest.begin(), rest.end());
+  return out;
+}
+
+// noisegen stats (docs/gpu-cost.md): forms, GPU families, outputs.
+std::vector<FieldInfo> statsFields() {
+  std::vector<FieldInfo> out = matrixFields(stats, "Stats", "measure", "measured");
+  std::vector<FieldInfo> rest{
+      {"form",
+       0,
+       "Stats",
+       list,
+       "NAME",
+       "Shader form: render (lavapipe's render shader, runs of 16 pixels), gpu (the render "
+       "shader shaped for GPUs, {render-form} gpu) or library (the function called once); "
+       "repeatable (default: all three)",
+       "",
+       {stats},
+       false},
+      {"family",
+       0,
+       "Stats",
+       list,
+       "NAME",
+       "AMD GPU family to compile for (RADV_FORCE_FAMILY), e.g. vega10, navi21, gfx1100; "
+       "repeatable; all: every family (default: vega10, navi21, gfx1100; `noisegen list families` "
+       "lists them)",
+       "",
+       {stats},
+       false},
+      {"json", 0, "Stats", text, "FILE", "Write the results as JSON", "", {stats}, false},
+      {"csv", 0, "Stats", text, "FILE", "Write the results as CSV", "", {stats}, false},
+      {"disasm",
+       0,
+       "Stats",
+       text,
+       "DIR",
+       "Write each pipeline's disassembly to DIR/<variant>.<form>.<family>.s",
+       "",
+       {stats},
+       false},
+  };
+  out.insert(out.end(), rest.begin(), rest.end());
+  return out;
 }
 
 std::vector<FieldInfo> compareFields() {
@@ -739,7 +792,30 @@ std::vector<FieldInfo> commonFields() {
        "",
        "Run the SPIRV-Tools optimizer",
        "",
-       {render, emit, bench},
+       {render, emit, bench, stats},
+       true},
+      {"render-form",
+       0,
+       "Device",
+       text,
+       "FORM",
+       "Render shader: auto (runs on a CPU device, gpu on a GPU), runs "
+       "(templates/main/render.comp, "
+       "runs of 16 pixels with rows padded, tuned for lavapipe) or gpu "
+       "(templates/main/render_gpu.comp, a store per value, rows unpadded); the values are the "
+       "same",
+       "auto",
+       {render, bench},
+       false},
+      {"render-form",
+       0,
+       "Device",
+       text,
+       "FORM",
+       "With {as} shader: runs (templates/main/render.comp, lavapipe's form) or gpu "
+       "(templates/main/render_gpu.comp, the form GPUs render with)",
+       "runs",
+       {emit},
        true},
       {"timings",
        0,
@@ -769,7 +845,7 @@ std::vector<FieldInfo> buildTable() {
   std::vector<FieldInfo> out;
   for (auto part : {variantFields(), shapingFields(), lookupFields(), renderFields(),
                     encodingFields(), emitFields(), evalFields(), bakeFields(), benchFields(),
-                    compareFields(), analyzeFields(), commonFields()}) {
+                    statsFields(), compareFields(), analyzeFields(), commonFields()}) {
     out.insert(out.end(), part.begin(), part.end());
   }
   return out;
@@ -816,9 +892,11 @@ std::string_view commandName(Command command) {
     case compare:
       return "compare";
     case analyze:
+      return "analyze";
+    case stats:
       break;
   }
-  return "analyze";
+  return "stats";
 }
 
 void Fields::add(std::string name, std::string text) {

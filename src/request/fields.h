@@ -14,7 +14,7 @@
 
 namespace noisegen {
 
-enum class Command { render, eval, emit, bake, bench, compare, analyze };
+enum class Command { render, eval, emit, bake, bench, compare, analyze, stats };
 
 enum class FieldKind {
   text,  // one value

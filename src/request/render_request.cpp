@@ -115,6 +115,16 @@ Result<Plane> planeFromFields(const Fields& fields, const Variant& variant) {
   return makePlane(request);
 }
 
+Result<RenderForm> renderFormFromFields(const Fields& fields) {
+  const std::string name = fields.text("render-form");
+  const auto form = findRenderForm(name);
+  if (!form) {
+    return usageError(field("render-form") + " " + quoteToken(name) +
+                      ": unknown render form (allowed: " + joinedRenderFormNames() + ")");
+  }
+  return *form;
+}
+
 Result<RenderRequest> renderRequestFromFields(const Fields& fields) {
   RenderRequest request;
   auto chosen = variantAndLookupsFromFields(fields);
@@ -146,6 +156,9 @@ Result<RenderRequest> renderRequestFromFields(const Fields& fields) {
   }
   request.device = fields.text("device");
   request.compile.optimize = fields.given("optimize");
+  auto form = renderFormFromFields(fields);
+  if (!form) return form.error();
+  request.renderForm = *form;
   return request;
 }
 

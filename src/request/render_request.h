@@ -11,6 +11,7 @@
 #include "run/lookup_textures.h"
 #include "run/output_options.h"
 #include "run/plane.h"
+#include "run/render_form.h"
 #include "util/result.h"
 #include "variant/variant.h"
 
@@ -25,6 +26,7 @@ struct RenderRequest {
   std::string device;                // "" for the default device
   std::string lookup;                // a `noisegen bake` file to read, or ""
   CompileOptions compile;
+  RenderForm renderForm = RenderForm::automatic;  // run/render_form.h
 };
 
 // The plane fields (size, origin, scale, tile, region, max-pixels) of a
@@ -34,5 +36,8 @@ struct RenderRequest {
 Result<Plane> planeFromFields(const Fields& fields, const Variant& variant);
 
 Result<RenderRequest> renderRequestFromFields(const Fields& fields);
+
+// The render-form field of render and bench: auto, runs or gpu.
+Result<RenderForm> renderFormFromFields(const Fields& fields);
 
 }  // namespace noisegen

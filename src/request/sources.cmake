@@ -12,4 +12,5 @@ target_sources(noisegen_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/compare_request.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bench_request.cpp
   ${CMAKE_CURRENT_LIST_DIR}/emit_request.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/analyze_request.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/analyze_request.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/stats_request.cpp)

@@ -85,8 +85,8 @@ Result<RenderReport> renderToFiles(const RenderRequest& request, const RowProgre
     if (!read) return read.error();
     lookups = std::move(*read);
   }
-  auto renderer =
-      Renderer::create(**context, request.variant, request.compile, split, std::move(lookups));
+  auto renderer = Renderer::create(**context, request.variant, request.compile, split,
+                                   std::move(lookups), request.renderForm);
   if (!renderer) return renderer.error();
   std::vector<OutputFile> files = describeOutputs(request);
   NG_TRY(findRanges(*renderer, request, files));
@@ -125,6 +125,7 @@ Result<RenderReport> renderToFiles(const RenderRequest& request, const RowProgre
   report.height = request.plane.height;
   report.depth = request.plane.depth;
   report.timings = renderer->timings();
+  report.renderForm = renderer->renderForm();
   report.wallMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   return report;
 }

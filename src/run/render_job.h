@@ -6,6 +6,7 @@
 #include <string>
 
 #include "request/render_request.h"
+#include "run/render_form.h"
 #include "run/renderer.h"
 #include "util/result.h"
 
@@ -18,7 +19,8 @@ struct RenderReport {
   int height = 0;
   int depth = 1;  // slices of a volume
   RenderTimings timings;
-  double wallMs = 0;  // from the call to the last output renamed into place
+  RenderForm renderForm = RenderForm::runs;  // the form the device got
+  double wallMs = 0;                         // from the call to the last output renamed into place
 };
 
 // Called after each band with the rows written so far (of height * depth).

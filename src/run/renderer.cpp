@@ -38,9 +38,10 @@ int bandRows(int width, int height, int channels) {
 
 Result<Renderer> Renderer::create(const vk::Context& context, const Variant& variant,
                                   const CompileOptions& options, const SplitOptions& split,
-                                  std::unique_ptr<LookupTextures> lookups) {
+                                  std::unique_ptr<LookupTextures> lookups, RenderForm form) {
+  const RenderForm resolved = resolveRenderForm(form, context.info());
   auto start = Clock::now();
-  auto glsl = generateGlsl(variant, glslOptionsFor(ShaderForm::shader, split));
+  auto glsl = generateGlsl(variant, glslOptionsFor(shaderFormOf(resolved), split));
   if (!glsl) return glsl.error();
   const double generateMs = millisecondsSince(start);
 
@@ -59,6 +60,9 @@ Result<Renderer> Renderer::create(const vk::Context& context, const Variant& var
   auto out = createFromSpirv(context, *spirv, variant, std::move(lookups));
   if (!out) return out.error();
   out->timings_.bakeMs = bakeMs;
+  out->form_ = resolved;
+  out->columnsPerInvocation_ = columnsPerInvocation(variant, resolved);
+  out->paddedRows_ = padsRows(variant, resolved);
   out->spec_ = variant;
   out->timings_.generateMs = generateMs;
   out->timings_.compileMs = compileMs;
@@ -73,7 +77,8 @@ Result<Renderer> Renderer::createFromSpirv(const vk::Context& context, const Spi
   out.spec_ = variant;
   out.channels_ = outputChannels(variant.shaping, variant.dim);
   // Shaped variants (render_shaped.comp) compute one pixel per invocation.
-  out.columnsPerInvocation_ = isShaped(variant.shaping) ? 1 : kColumnsPerInvocation;
+  out.columnsPerInvocation_ = columnsPerInvocation(variant, RenderForm::runs);
+  out.paddedRows_ = padsRows(variant, RenderForm::runs);
   const auto start = Clock::now();
   const std::vector<VkDescriptorType> bindings =
       descriptorTypes(ShaderForm::shader, lookups ? lookups->count() : 0);
@@ -119,7 +124,7 @@ Status Renderer::render(const PlaneParams& plane, int height, const BandSink& si
   const std::size_t rowValues =
       static_cast<std::size_t>(plane.width) * static_cast<std::size_t>(channels_);
   const std::size_t stride =
-      columnsPerInvocation_ > 1 ? static_cast<std::size_t>(rowStride(widthPixels)) : rowValues;
+      paddedRows_ ? static_cast<std::size_t>(rowStride(widthPixels)) : rowValues;
   NG_TRY(ensureBuffer(static_cast<std::size_t>(rowsPerBand) * stride));
   PlaneParams params = plane;
   for (int y = 0; y < height; y += rowsPerBand) {

@@ -90,7 +90,8 @@ constexpr std::array kHashes{
         .name = "mod61",
         .description = "Olano's square-mod h(x) = x^2 mod 61, nested",
         .templateFile = "templates/hash/mod61.glsl",
-        .skeletonFile = "templates/hash/nested.glsl",
+        // mod61.glsl holds the whole chain, in float (no integer division).
+        .skeletonFile = "",
         .reference = ref::nestedHash,
         .nestStep = ref::squareMod61Step,
         .range = 61,
@@ -449,6 +450,11 @@ const GradientInfo& info(Gradient gradient) { return lookup(kGradients, gradient
 const HashInfo& info(Hash hash) { return lookup(kHashes, hash); }
 const FadeInfo& info(Fade fade) { return lookup(kFades, fade); }
 const SplitInfo& info(Split split) { return lookup(kSplits, split); }
+
+std::string_view ownRenderTemplate(const Variant& variant) {
+  if (!info(variant.split).renderTemplate.empty()) return info(variant.split).renderTemplate;
+  return info(variant.family).renderTemplate;
+}
 
 bool meets(const HashInfo& hash, SplitNeed need) {
   switch (need) {

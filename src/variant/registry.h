@@ -242,6 +242,11 @@ const HashInfo& info(Hash hash);
 const FadeInfo& info(Fade fade);
 const SplitInfo& info(Split split);
 
+// The render shader a variant brings itself, used by every render form: a
+// texture-based split's (split/render.comp) or a family's without row
+// coefficients (simplex/render.comp); "" when it takes the form's own.
+std::string_view ownRenderTemplate(const Variant& variant);
+
 // Every row type above (and the smaller tables elsewhere: fractals, patterns,
 // formats) has `name` and `description`; one lookup serves them all.
 template <typename Row>

@@ -22,6 +22,9 @@ struct DeviceInfo {
   std::string type;        // "cpu", "discrete-gpu", ...
   std::uint32_t apiVersion = 0;
   bool isLavapipe = false;
+  // RADV's null hardware (vk/null_device.h): it compiles pipelines but runs
+  // nothing, and has no queue to wait on.
+  bool isNullHardware = false;
 };
 
 struct ContextOptions {
@@ -31,6 +34,10 @@ struct ContextOptions {
   // Enables VK_LAYER_KHRONOS_validation and counts its messages
   // (also enabled by the environment variable NOISEGEN_VALIDATION=1).
   bool validation = false;
+  // Enables VK_KHR_pipeline_executable_properties (compiler statistics and
+  // disassembly of pipelines, vk/pipeline_stats.h); a device without it is a
+  // runtime error naming the device.
+  bool pipelineStatistics = false;
   // How long a dispatch or upload may take before it counts as hung; the
   // environment variable NOISEGEN_FENCE_TIMEOUT_MS overrides it.
   std::uint64_t fenceTimeoutMs = 600000;
@@ -72,6 +79,8 @@ class Context {
   // Validation messages reported so far (0 without validation).
   int validationMessages() const;
   bool validationEnabled() const { return validation_ != nullptr; }
+  // Whether VK_KHR_pipeline_executable_properties is enabled (ContextOptions).
+  bool pipelineStatisticsEnabled() const { return pipelineStatistics_; }
 
  private:
   Context() = default;
@@ -87,6 +96,7 @@ class Context {
   double timestampPeriodNs_ = 0;
   std::uint64_t fenceTimeoutMs_ = 600000;
   VkPhysicalDeviceLimits limits_{};
+  bool pipelineStatistics_ = false;
 };
 
 // Every device the loader reports, for `noisegen list`.

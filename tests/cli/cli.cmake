@@ -63,3 +63,9 @@ set_tests_properties(engine_outputs PROPERTIES LABELS cli TIMEOUT 600)
 # The SPIR-V cache from the command line (compile/spirv_cache.h).
 add_test(NAME spirv_cache_cli COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cache_test.sh $<TARGET_FILE:noisegen>)
 set_tests_properties(spirv_cache_cli PROPERTIES LABELS cli TIMEOUT 120)
+
+# noisegen stats (RADV's null hardware) and --render-form.
+noisegen_add_test(stats_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/stats_cli_test.cpp LABELS cli)
+target_compile_definitions(stats_cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
+target_link_libraries(stats_cli_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(stats_cli_test noisegen)
