@@ -1,5 +1,6 @@
 #include "bench/matrix.h"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -12,15 +13,34 @@
 
 namespace noisegen::bench {
 
+std::vector<Variant> familiesWithoutPreset() {
+  std::vector<Variant> out;
+  for (const FamilyInfo& family : families()) {
+    const bool named = std::any_of(presets().begin(), presets().end(),
+                                   [&](const Preset& p) { return p.family == family.value; });
+    if (named) continue;
+    Variant variant;
+    variant.family = family.value;
+    out.push_back(variant);
+  }
+  return out;
+}
+
 std::vector<Variant> defaultMatrix() {
   std::vector<Variant> out;
+  const auto add = [&](Variant variant, int dim, Split split) {
+    variant.dim = dim;
+    variant.split = split;
+    if (validate(variant)) out.push_back(variant);
+  };
   for (const Preset& preset : presets()) {
     for (int dim = kMinDim; dim <= kMaxDim; ++dim) {
-      for (const SplitInfo& split : splits()) {
-        Variant variant = variantFromPreset(preset, dim);
-        variant.split = split.value;
-        if (validate(variant)) out.push_back(variant);
-      }
+      for (const SplitInfo& split : splits()) add(variantFromPreset(preset, dim), dim, split.value);
+    }
+  }
+  for (const Variant& base : familiesWithoutPreset()) {
+    for (int dim = kMinDim; dim <= kMaxDim; ++dim) {
+      for (const SplitInfo& split : splits()) add(base, dim, split.value);
     }
   }
   return out;

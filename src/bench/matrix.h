@@ -13,8 +13,12 @@
 namespace noisegen::bench {
 
 // Presets x dims 1-4 x splits, in that nesting order, skipping the
-// combinations validate() refuses.
+// combinations validate() refuses; then, likewise, the default variant in
+// each family no preset names (value noise; familiesWithoutPreset()).
 std::vector<Variant> defaultMatrix();
+
+// The default variant (Variant{}) in each family that no preset names.
+std::vector<Variant> familiesWithoutPreset();
 
 // A JSON array of canonical names, e.g. ["d3-corner-mod61-quintic-compute"].
 // `origin` prefixes the messages ("--matrix m.json"); a name that does not

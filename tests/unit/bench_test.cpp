@@ -177,16 +177,34 @@ TEST(BenchReport, CsvQuotesFieldsAndRepeatsTheMachine) {
 
 TEST(BenchMatrix, DefaultIsEveryPresetDimAndSplitThatValidates) {
   const std::vector<Variant> matrix = defaultMatrix();
-  std::size_t expected = 0;
+  // Every family is in the default set: through a preset, or (value noise)
+  // as the default variant in that family.
+  for (const FamilyInfo& family : families()) {
+    EXPECT_TRUE(std::any_of(matrix.begin(), matrix.end(), [&](const Variant& v) {
+      return v.family == family.value;
+    })) << family.name;
+  }
+  std::vector<Variant> candidates;
   for (const Preset& preset : presets()) {
+    for (int dim = kMinDim; dim <= kMaxDim; ++dim)
+      candidates.push_back(variantFromPreset(preset, dim));
+  }
+  ASSERT_EQ(familiesWithoutPreset().size(), 1u);  // value noise
+  EXPECT_EQ(familiesWithoutPreset()[0].family, Family::value);
+  for (Variant variant : familiesWithoutPreset()) {
     for (int dim = kMinDim; dim <= kMaxDim; ++dim) {
-      for (const SplitInfo& split : splits()) {
-        Variant variant = variantFromPreset(preset, dim);
-        variant.split = split.value;
-        const bool inMatrix = std::find(matrix.begin(), matrix.end(), variant) != matrix.end();
-        EXPECT_EQ(inMatrix, validate(variant).ok()) << canonicalName(variant);
-        expected += validate(variant).ok() ? 1 : 0;
-      }
+      variant.dim = dim;
+      candidates.push_back(variant);
+    }
+  }
+  std::size_t expected = 0;
+  for (const Variant& candidate : candidates) {
+    for (const SplitInfo& split : splits()) {
+      Variant variant = candidate;
+      variant.split = split.value;
+      const bool inMatrix = std::find(matrix.begin(), matrix.end(), variant) != matrix.end();
+      EXPECT_EQ(inMatrix, validate(variant).ok()) << canonicalName(variant);
+      expected += validate(variant).ok() ? 1 : 0;
     }
   }
   EXPECT_EQ(matrix.size(), expected);
