@@ -13,10 +13,13 @@ NOISEGEN_PACKAGES=(
   libfftw3-dev dieharder python3-numpy python3-openimageio
 )
 
+# ng_install_missing [PACKAGE...]: those (default: NOISEGEN_PACKAGES) not yet
+# installed, with apt-get.
 ng_install_missing() {
   local missing=()
   local package
-  for package in "${NOISEGEN_PACKAGES[@]}"; do
+  [ $# -gt 0 ] || set -- "${NOISEGEN_PACKAGES[@]}"
+  for package in "$@"; do
     dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
       missing+=("$package")
   done
@@ -29,6 +32,22 @@ ng_install_missing() {
   fi
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq &&
     "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+# ng_install_node_tools BUILD_DIR: npm's ktx-parse (pinned) in
+# BUILD_DIR/node_modules, the KTX2 reader independent of noisegen that
+# engine_outputs_test.py checks the KTX2 outputs with (the test finds it there
+# through NODE_PATH set by tests/cli/cli.cmake). npm is Debian's when missing.
+# A failed install is a warning: the test then says it skipped that check.
+NOISEGEN_NODE_TOOLS=(ktx-parse@2.0.0)
+ng_install_node_tools() {
+  local dir=$1
+  [ -f "$dir/node_modules/ktx-parse/package.json" ] && return 0
+  command -v npm >/dev/null || ng_install_missing npm || return 0
+  mkdir -p "$dir"
+  npm install --prefix "$dir" --no-save --no-audit --no-fund --loglevel=error \
+    "${NOISEGEN_NODE_TOOLS[@]}" >/dev/null ||
+    echo "noisegen: warning: npm could not install ${NOISEGEN_NODE_TOOLS[*]}; engine_outputs skips the ktx-parse check" >&2
 }
 
 # ng_build BUILD_DIR [extra cmake arguments...]

@@ -43,11 +43,26 @@ std::string noiseFile(const Variant& v, ShaderForm form) {
   return split.noiseTemplate.empty() ? latticeNoiseFile(v) : fixed(split.noiseTemplate);
 }
 
+// A split that pre-bakes a fractal sum (texture) reads the whole sum from
+// its texture; its bake evaluates the sum with the family's own lattice.
+bool prebakedFractal(const Variant& v) {
+  return v.shaping.fractal != Fractal::none && !info(v.split).prebakedFractalTemplate.empty();
+}
+bool bakesFractal(const Variant& v, ShaderForm form) {
+  return form == ShaderForm::bake && prebakedFractal(v);
+}
+
 std::string shapingLatticeFile(const Variant& v, ShaderForm form) {
-  return shapedForm(v, form) ? fixed(info(v.family).shapedTemplate) : "";
+  if (bakesFractal(v, form)) return fixed(info(v.family).shapedTemplate);
+  if (!shapedForm(v, form)) return "";
+  const std::string_view split = info(v.split).shapedTemplate;
+  return fixed(split.empty() ? info(v.family).shapedTemplate : split);
 }
 std::string fractalFile(const Variant& v, ShaderForm form) {
-  return shapedForm(v, form) ? "templates/shaping/fractal.glsl" : "";
+  if (bakesFractal(v, form)) return "templates/shaping/fractal.glsl";
+  if (!shapedForm(v, form)) return "";
+  return prebakedFractal(v) ? fixed(info(v.split).prebakedFractalTemplate)
+                            : "templates/shaping/fractal.glsl";
 }
 std::string patternFile(const Variant& v, ShaderForm form) {
   return shapedForm(v, form) ? "templates/shaping/pattern.glsl" : "";
@@ -56,6 +71,7 @@ std::string patternFile(const Variant& v, ShaderForm form) {
 // factorized texture), else the split's.
 std::string bakeTexelFile(const Variant& v, ShaderForm form) {
   if (form != ShaderForm::bake) return "";
+  if (bakesFractal(v, form)) return fixed(info(v.split).prebakedFractalBakeTemplate);
   for (const FamilySplit& split : info(v.family).splits) {
     if (split.split == v.split && !split.bakeTemplate.empty()) return fixed(split.bakeTemplate);
   }

@@ -14,6 +14,8 @@ using enum FieldKind;
 
 const std::vector<Command> kVariantCommands{render, eval, emit, bake, analyze};
 const std::vector<Command> kShapingCommands{render, eval, emit, analyze};
+// A bake takes the fractal sum that split texture pre-bakes.
+const std::vector<Command> kBakedShapingCommands{render, eval, emit, bake, analyze};
 const std::vector<Command> kDeviceCommands{render, eval, bake, bench, compare, analyze};
 
 std::string rangeText(const NumberRange& range) { return range.text(); }
@@ -48,14 +50,14 @@ std::vector<FieldInfo> shapingFields() {
   return {
       {"fractal", 0, "Shaping", text, "NAME",
        "Fractal sum: " + joinedNames(fractals()) + " (turbulence with {pattern} marble)", "none",
-       kShapingCommands, true},
+       kBakedShapingCommands, true},
       {"octaves", 0, "Shaping", text, "N", "Octaves of the fractal sum, " + rangeText(kOctaveRange),
-       "4", kShapingCommands, true},
+       "4", kBakedShapingCommands, true},
       {"lacunarity", 0, "Shaping", text, "L",
-       "Frequency ratio between octaves, " + rangeText(kLacunarityRange), "2", kShapingCommands,
-       true},
+       "Frequency ratio between octaves, " + rangeText(kLacunarityRange), "2",
+       kBakedShapingCommands, true},
       {"gain", 0, "Shaping", text, "G", "Amplitude ratio between octaves, " + rangeText(kGainRange),
-       "0.5", kShapingCommands, true},
+       "0.5", kBakedShapingCommands, true},
       {"pattern", 0, "Shaping", text, "NAME", "Pattern: " + joinedNames(patterns()), "none",
        kShapingCommands, true},
       {"pattern-frequency", 0, "Shaping", text, "F",

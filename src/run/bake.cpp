@@ -93,8 +93,16 @@ std::string bakeSidecar(const Variant& variant, const SplitOptions& options,
   out["texels_per_unit"] =
       variant.split == Split::table ? Json(nullptr) : Json(options.texelsPerUnit);
   out["format"] = std::string(textureFormatName(options.format));
-  out["texture_reads_per_evaluation"] =
-      info(variant.split).textureReads(variant.dim, options.tableLayout);
+  out["texture_reads_per_evaluation"] = textureReadsPerSample(variant, options.tableLayout);
+  // A pre-baked fractal sum (docs/splits.md "Pre-baked octaves"): the
+  // octaves the one texture read stands for.
+  const Variant contents = bakedContents(variant);
+  if (contents.shaping.fractal != Fractal::none) {
+    out["prebaked_fractal"] = {{"fractal", std::string(fractalName(contents.shaping.fractal))},
+                               {"octaves", contents.shaping.octaves},
+                               {"lacunarity", contents.shaping.lacunarity},
+                               {"gain", contents.shaping.gain}};
+  }
   if (variant.split == Split::table)
     out["table_layout"] = std::string(tableLayoutName(options.tableLayout));
   out["seed_dependent"] = variant.split != Split::factorized;
@@ -243,10 +251,7 @@ Result<BakedFile> readBake(const std::filesystem::path& exr, const Variant& vari
     out.variant = variantName->value();
     auto baked = parseVariant(out.variant);
     if (!baked) return usageError(where + ": names an unknown variant '" + out.variant + "'");
-    Variant a = *baked;
-    Variant b = variant;
-    if (variant.split == Split::factorized) a.seed = b.seed = 0;
-    if (!(a == b)) {
+    if (!(bakedContents(*baked) == bakedContents(variant))) {
       return usageError(where + ": holds the textures of " + out.variant + ", not of " +
                         canonicalName(variant));
     }

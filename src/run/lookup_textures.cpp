@@ -30,10 +30,19 @@ struct BakeParams {
 constexpr std::uint64_t kMaxBakeBandBytes = std::uint64_t{64} << 20;
 
 // 1D shares the 2D texture when noise1(x) == noise2(x, 0) (design.md
-// section 3: corner gradients, or value noise, with a nested hash).
+// section 3: corner gradients, or value noise, with a nested hash). A
+// fractal sum's octaves are shifted off the y = 0 line (fractal.glsl), so a
+// pre-baked 1D sum is not row 0 of the 2D one.
 bool sharesTwoDimensionalTexture(const Variant& variant) {
   const bool slices = variant.family == Family::value || variant.gradient == Gradient::corner;
-  return slices && info(variant.hash).nested;
+  return slices && info(variant.hash).nested && variant.shaping.fractal == Fractal::none;
+}
+
+std::string texelMeaning(const Variant& baked) {
+  if (baked.shaping.fractal == Fractal::none) return "the noise of " + canonicalName(baked);
+  return "the normalized " + std::string(fractalName(baked.shaping.fractal)) + " sum of " +
+         std::to_string(baked.shaping.octaves) + " octaves, " + canonicalName(baked) +
+         " (pre-baked)";
 }
 
 LookupDesc textureLookup(const Variant& variant, const SplitOptions& options) {
@@ -46,11 +55,10 @@ LookupDesc textureLookup(const Variant& variant, const SplitOptions& options) {
   const bool twoD = variant.dim == 2 || sharesTwoDimensionalTexture(variant);
   desc.height = twoD ? desc.width : 1;
   desc.channels = 1;
-  desc.bakeVariant = variant;
+  desc.bakeVariant = bakedContents(variant);
   desc.bakeVariant.dim = twoD ? 2 : 1;
   const std::string where = twoD ? "(i / k, j / k)" : "i / k";
-  desc.named = {
-      {"noise", "the noise of " + canonicalName(desc.bakeVariant) + " at lattice point " + where}};
+  desc.named = {{"noise", texelMeaning(desc.bakeVariant) + " at lattice point " + where}};
   return desc;
 }
 
@@ -62,8 +70,7 @@ LookupDesc factorLookup(const Variant& variant, const SplitOptions& options) {
   desc.format = options.format;
   desc.width = desc.height = desc.period * options.texelsPerUnit;
   desc.channels = variant.dim == 3 ? 2 : 4;
-  desc.bakeVariant = variant;
-  desc.bakeVariant.seed = 0;
+  desc.bakeVariant = bakedContents(variant);
   const std::string corners =
       " of the four corners' seed-0 2D hashes H(X + cx, Y + cy), blended in x and y with the "
       "fade weights, at lattice point (i / k, j / k)";
@@ -245,6 +252,27 @@ VkFormat LookupDesc::vkFormat() const {
       break;
   }
   return half ? VK_FORMAT_R16G16B16A16_SFLOAT : VK_FORMAT_R32G32B32A32_SFLOAT;
+}
+
+Variant bakedContents(const Variant& variant) {
+  Variant out = variant;
+  if (variant.split == Split::factorized) out.seed = 0;
+  Shaping baked;
+  if (!info(variant.split).prebakedFractalTemplate.empty()) {
+    baked.fractal = variant.shaping.fractal;
+    baked.octaves = variant.shaping.octaves;
+    baked.lacunarity = variant.shaping.lacunarity;
+    baked.gain = variant.shaping.gain;
+  }
+  out.shaping = baked;
+  return out;
+}
+
+int textureReadsPerSample(const Variant& variant, TableLayout layout) {
+  const int reads = info(variant.split).textureReads(variant.dim, layout);
+  const bool perOctave = variant.shaping.fractal != Fractal::none &&
+                         info(variant.split).prebakedFractalTemplate.empty();
+  return perOctave ? reads * variant.shaping.octaves : reads;
 }
 
 Result<std::vector<LookupDesc>> lookupsFor(const Variant& variant, const SplitOptions& options) {

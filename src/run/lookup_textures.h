@@ -81,6 +81,16 @@ struct LookupDesc {
 // texels-per-unit field (range, and the memory limit).
 Result<std::vector<LookupDesc>> lookupsFor(const Variant& variant, const SplitOptions& options);
 
+// What a variant's lookup textures hold, as a variant: the seed only moves
+// the factorized split's offsets, a pattern is applied after the read, and
+// only split texture bakes a fractal sum into its texture (docs/splits.md).
+// Two variants with equal contents read the same baked file.
+Variant bakedContents(const Variant& variant);
+
+// Texture reads per sample: the split's per noise evaluation, once per
+// octave for a factorized fractal sum (a pre-baked sum reads once).
+int textureReadsPerSample(const Variant& variant, TableLayout layout);
+
 // A lookup texture's texels exactly as the bake shader wrote them: rows of
 // pitch() texels, each `channels` float32 words or float16 halves (two per
 // word, little-endian), padding texels 0.

@@ -144,6 +144,13 @@ struct SplitInfo {
   std::string_view bakeTemplate;
   // The bake template evaluates the cell noise (ng_noise_lattice) it stores.
   bool bakeReadsNoise;
+  // Shaped variants (docs/splits.md "Fractal sums"): the lattice the fractal
+  // and pattern templates read ("" for a split that takes the family's), and
+  // for a split that pre-bakes a fractal sum, the fractal it reads instead
+  // of templates/shaping/fractal.glsl and the texels of its bake.
+  std::string_view shapedTemplate;
+  std::string_view prebakedFractalTemplate;
+  std::string_view prebakedFractalBakeTemplate;
   // Which lookup-texture options apply: --texels-per-unit (textures sampled
   // per lattice unit), --table-layout, --texture-format / --lookup.
   bool readsTexelDensity;

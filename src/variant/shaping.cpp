@@ -124,13 +124,47 @@ int maxPeriod(const Variant& variant) {
   return period > 0 ? period : kMaxPcgPeriod;
 }
 
+namespace {
+
+// What the texture-based splits can shape (docs/splits.md "Fractal sums"):
+// a fractal sum and a pattern, which read only the noise's values; split
+// `texture` pre-bakes the whole sum into its one texture, `factorized`
+// samples its one texture per octave. Table's textures replace the corner
+// gradients, which the shaped lattice does not read.
+Status checkSplitShaping(const Variant& variant) {
+  const Shaping& s = variant.shaping;
+  const std::string split = "split '" + std::string(info(variant.split).name) + "'";
+  if (variant.split == Split::table) {
+    return usageError(field("split") +
+                      " table: fractal, pattern, period and derivatives need "
+                      "split 'compute' (or 'texture', 'factorized' for fractals and patterns)");
+  }
+  if (s.derivatives) {
+    return usageError(field("derivatives") + ": " + split +
+                      " stores only the noise's values in its textures; derivatives need "
+                      "split 'compute'");
+  }
+  if (hasPeriod(s)) {
+    return usageError(field("period") + ": " + split + " tiles at the hash's own period " +
+                      std::to_string(info(variant.hash).period) +
+                      " (its textures'); --period needs split 'compute'");
+  }
+  if (variant.split == Split::texture && s.fractal != Fractal::none && s.octaves > 1 &&
+      integerLacunarity(s) == 0) {
+    return usageError(field("lacunarity") + " " + messageNumber(s.lacunarity) + ": " + split +
+                      " pre-bakes the fractal sum over the hash period P, which holds the sum "
+                      "only for a whole-number lacunarity L (octave k's period P / L^k must "
+                      "divide P)");
+  }
+  return okStatus();
+}
+
+}  // namespace
+
 Status validateShaping(const Variant& variant) {
   const Shaping& s = variant.shaping;
   if (!isShaped(s)) return okStatus();
-  if (variant.split != Split::compute) {
-    return usageError(field("split") + " " + std::string(info(variant.split).name) +
-                      ": fractal, pattern, period and derivatives need split 'compute'");
-  }
+  if (variant.split != Split::compute) NG_TRY(checkSplitShaping(variant));
   const auto outside = [](std::string_view name, const std::string& value,
                           const NumberRange& range) {
     return usageError(field(name) + " " + value + ": must be " + range.text());

@@ -9,6 +9,12 @@ namespace {
 
 using BakeTest = CliTest;
 
+std::vector<std::string> with(std::vector<std::string> base,
+                              const std::vector<std::string>& extra) {
+  base.insert(base.end(), extra.begin(), extra.end());
+  return base;
+}
+
 TEST_F(BakeTest, WritesTheExrAndItsSidecar) {
   const auto r = run({"bake", "--spec", "d4-corner-mod61-quintic-factorized", "--texels-per-unit",
                       "2", "--texture-format", "float16", "-o", "lut.exr"});
@@ -71,6 +77,43 @@ TEST_F(BakeTest, RenderFromTheBakedFileEqualsRenderThatBakes) {
   EXPECT_EQ(read("a.npy"), read("b.npy"));
 }
 
+// Pre-baked octaves (docs/splits.md): the sidecar names the sum the one
+// texture holds, a render with a pattern on top reads the same file, and a
+// file baked with other octaves is refused.
+TEST_F(BakeTest, PrebakedFractalSumReadsBackFromTheFile) {
+  const std::vector<std::string> fbm{"--split",   "texture", "--dim",     "2",
+                                     "--fractal", "fbm",     "--octaves", "3"};
+  ASSERT_EQ(run(with(with({"bake"}, fbm), {"-o", "fbm.exr"})).exitStatus, 0);
+  const auto json = nlohmann::json::parse(read("fbm.json"));
+  EXPECT_EQ(json["variant"], "d2-corner-mod61-quintic-texture-fbm-o3-l2-g0.5");
+  EXPECT_EQ(json["texture_reads_per_evaluation"], 1);
+  EXPECT_EQ(json["prebaked_fractal"]["fractal"], "fbm");
+  EXPECT_EQ(json["prebaked_fractal"]["octaves"], 3);
+  EXPECT_EQ(json["textures"][0]["width"], 244);
+  const std::vector<std::string> render = with({"render"}, fbm);
+  const auto fromFile =
+      run(with(render, {"--lookup", "fbm.exr", "--size", "48x40", "-o", "a.npy"}));
+  ASSERT_EQ(fromFile.exitStatus, 0) << describe(fromFile);
+  ASSERT_EQ(run(with(render, {"--size", "48x40", "-o", "b.npy"})).exitStatus, 0);
+  EXPECT_EQ(read("a.npy"), read("b.npy"));
+  const auto marble = with(render, {"--pattern", "marble", "--size", "48x40"});
+  ASSERT_EQ(run(with(marble, {"--lookup", "fbm.exr", "-o", "m1.npy"})).exitStatus, 0);
+  ASSERT_EQ(run(with(marble, {"-o", "m2.npy"})).exitStatus, 0);
+  EXPECT_EQ(read("m1.npy"), read("m2.npy"));
+  const auto other = run({"render", "--split", "texture", "--dim", "2", "--fractal", "fbm",
+                          "--octaves", "4", "--lookup", "fbm.exr", "-o", "c.npy"});
+  EXPECT_EQ(other.exitStatus, 2) << describe(other);
+  EXPECT_TRUE(contains(other.err, "fbm-o3")) << other.err;
+
+  // The factorized split reads its one (octave-free) texture per octave.
+  ASSERT_EQ(
+      run({"bake", "--split", "factorized", "--fractal", "turbulence", "-o", "f.exr"}).exitStatus,
+      0);
+  const auto factor = nlohmann::json::parse(read("f.json"));
+  EXPECT_EQ(factor["texture_reads_per_evaluation"], 8);  // 2 reads x 4 octaves
+  EXPECT_FALSE(factor.contains("prebaked_fractal"));
+}
+
 TEST_F(BakeTest, EvalAndEmitTakeTheSplitOptions) {
   const std::string points = "0.3 1.7 2.2\n-5.5 3.25 9.9\n";
   const auto exact = run({"eval", "--dim", "3"}, points);
@@ -120,12 +163,6 @@ TEST_P(BakeBadUsage, ExitsTwoWithOneLineAndWritesNothing) {
 
 const std::vector<std::string> kFactorized{"bake", "--split", "factorized", "-o", "lut.exr"};
 
-std::vector<std::string> with(std::vector<std::string> base,
-                              const std::vector<std::string>& extra) {
-  base.insert(base.end(), extra.begin(), extra.end());
-  return base;
-}
-
 INSTANTIATE_TEST_SUITE_P(
     Options, BakeBadUsage,
     testing::Values(
@@ -169,6 +206,26 @@ INSTANTIATE_TEST_SUITE_P(
                 {"bake", "--split", "texture", "--dim", "2", "--hash", "pcg", "-o", "l.exr"},
                 {"--split", "period"},
                 {}},
+        BadBake{"prebake_lacunarity",
+                {"bake", "--split", "texture", "--dim", "2", "--fractal", "fbm", "--lacunarity",
+                 "2.5", "-o", "l.exr"},
+                {"--lacunarity", "whole-number"},
+                {}},
+        BadBake{"prebake_derivatives",
+                {"bake", "--spec", "d2-corner-mod61-quintic-texture-fbm-o4-l2-g0.5-deriv", "-o",
+                 "l.exr"},
+                {"derivatives", "compute"},
+                {}},
+        BadBake{
+            "factorized_period",
+            {"render", "--split", "factorized", "--fractal", "fbm", "--period", "8", "-o", "a.npy"},
+            {"--period", "61"},
+            {}},
+        BadBake{
+            "table_fractal",
+            {"bake", "--preset", "improved", "--split", "table", "--fractal", "fbm", "-o", "l.exr"},
+            {"--split", "compute"},
+            {}},
         BadBake{
             "output_png", {"bake", "--split", "factorized", "-o", "lut.png"}, {"-o", ".exr"}, {}},
         BadBake{"output_missing_folder",

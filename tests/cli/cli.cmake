@@ -58,7 +58,8 @@ set_tests_properties(outputs PROPERTIES LABELS cli TIMEOUT 900)
 # Debian's python3-numpy and python3-openimageio, whose python3 is /usr/bin's).
 find_program(NOISEGEN_PYTHON3 NAMES python3 HINTS /usr/bin)
 add_test(NAME engine_outputs COMMAND ${NOISEGEN_PYTHON3} ${CMAKE_CURRENT_LIST_DIR}/engine_outputs_test.py $<TARGET_FILE:noisegen>)
-set_tests_properties(engine_outputs PROPERTIES LABELS cli TIMEOUT 600)
+set_tests_properties(engine_outputs PROPERTIES LABELS cli TIMEOUT 600
+                     ENVIRONMENT "NODE_PATH=${CMAKE_BINARY_DIR}/node_modules")
 
 # The SPIR-V cache from the command line (compile/spirv_cache.h).
 add_test(NAME spirv_cache_cli COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cache_test.sh $<TARGET_FILE:noisegen>)

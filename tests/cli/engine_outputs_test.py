@@ -161,9 +161,11 @@ def ktx_parse_check(paths):
     """The files read by ktx-parse (npm), when NODE_PATH holds it: its
     header, level and DFD reading must agree with read_ktx2()'s."""
     script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "ktx2_parse_check.mjs")
-    if shutil.which("node") is None or not os.environ.get("NODE_PATH"):
-        print("skipped: ktx-parse (set NODE_PATH to a node_modules with `npm install "
-              "ktx-parse`)")
+    folders = [f for f in os.environ.get("NODE_PATH", "").split(os.pathsep) if f]
+    if shutil.which("node") is None or not any(
+            os.path.isfile(os.path.join(f, "ktx-parse", "package.json")) for f in folders):
+        print("skipped: ktx-parse (./scripts/test installs it with npm into the build "
+              "folder's node_modules; or set NODE_PATH to one that holds it)")
         return
     r = subprocess.run(["node", script] + paths, capture_output=True, text=True)
     if not check(r.returncode == 0, "ktx-parse: %s" % r.stderr.strip()):
@@ -417,6 +419,24 @@ def seam_ratio(image):
     return max(wrap_x / np.median(inner_x), wrap_y / np.median(inner_y))
 
 
+def check_seamless(args):
+    """Renders a --period 8 --tile image to every output kind and checks
+    each file, read back by a reader that is not noisegen's, for a seam."""
+    cwd = folder()
+    render(args + ["--period", "8", "--tile", "-o", "t.npy", "-o", "t.exr", "-o", "t.png",
+                   "-o", "t.ktx2"], cwd)
+    for name in ["t.npy", "t.exr", "t.png", "t.ktx2"]:
+        path = os.path.join(cwd, name)
+        if name.endswith(".npy"):
+            image = np.load(path)
+        elif name.endswith(".ktx2"):
+            image = read_ktx2(path)["texels"][0]
+        else:
+            image = read_oiio(path)[1]
+        ratio = seam_ratio(image)
+        check(ratio < 2.0, "%s %s: seam %.2f x the median step" % (" ".join(args), name, ratio))
+
+
 def test_tiling():
     # The measure sees a seam: the issue's render that did not tile (now
     # refused with --period) has one of about 76x without a period. A
@@ -428,25 +448,17 @@ def test_tiling():
     ratio = seam_ratio(np.load(os.path.join(cwd, "s.npy")))
     check(ratio > 10, "an image that does not tile has a seam of only %.2f" % ratio)
     # Every hash, plain, fractal and pattern, every output kind.
-    for hash_name, period in [("perm", "8"), ("mod61", "8"), ("mod289", "8"), ("pcg", "8")]:
+    for hash_name in ["perm", "mod61", "mod289", "pcg"]:
         for shaping in [[], ["--fractal", "fbm", "--octaves", "4"],
                         ["--fractal", "ridged", "--octaves", "3"],
                         ["--pattern", "marble"]]:
-            cwd = folder()
-            args = ["--hash", hash_name, "--period", period, "--size", "1000x1000", "--tile",
-                    "-o", "t.npy", "-o", "t.exr", "-o", "t.png", "-o", "t.ktx2"] + shaping
-            render(args, cwd)
-            for name in ["t.npy", "t.exr", "t.png", "t.ktx2"]:
-                path = os.path.join(cwd, name)
-                if name.endswith(".npy"):
-                    image = np.load(path)
-                elif name.endswith(".ktx2"):
-                    image = read_ktx2(path)["texels"][0]
-                else:
-                    image = read_oiio(path)[1]
-                ratio = seam_ratio(image)
-                check(ratio < 2.0, "%s %s %s: seam %.2f x the median step" %
-                      (hash_name, " ".join(shaping), name, ratio))
+            check_seamless(["--hash", hash_name, "--size", "1000x1000"] + shaping)
+    # The other families that tile, the same way (value noise: its lattice
+    # values wrap like the gradients do).
+    for hash_name in ["mod61", "pcg"]:
+        for shaping in [[], ["--fractal", "fbm", "--octaves", "4"]]:
+            check_seamless(["--family", "value", "--hash", hash_name, "--size", "512x512"] +
+                           shaping)
     cwd = folder()
     render(["--period", "4", "--size", "256x256", "--tile", "--normal-map", "1", "-o", "n.exr"],
            cwd)

@@ -58,15 +58,20 @@ TEST_F(CliTest, SpecAloneStillSelectsTheVariant) {
 
 // --- help lists only what a command reads --------------------------------------
 
-TEST_F(CliTest, BakeHelpListsNoShapingOrPlaneOptions) {
+// A bake takes the fractal sum that split texture pre-bakes, nothing that
+// is applied after the read or that the textures cannot hold.
+TEST_F(CliTest, BakeHelpListsTheFractalButNoOtherShapingOrPlaneOptions) {
   const ProcessResult r = run({"bake", "--help"});
   ASSERT_EQ(r.exitStatus, 0) << describe(r);
-  for (const char* option : {"--fractal", "--octaves", "--lacunarity", "--gain", "--pattern",
-                             "--period", "--derivatives", "--size", "--origin", "--timings"}) {
+  // (--fractal's help mentions --pattern: options are matched as they are
+  // listed, at the start of a line.)
+  for (const char* option :
+       {"  --pattern", "  --period", "  --derivatives", "  --size", "  --origin", "  --timings"}) {
     EXPECT_FALSE(contains(r.out, option)) << option << "\n" << describe(r);
   }
-  for (const char* option : {"--spec", "--split", "--texels-per-unit", "--texture-format",
-                             "--table-layout", "--output", "--device"}) {
+  for (const char* option :
+       {"--spec", "--split", "--texels-per-unit", "--texture-format", "--table-layout", "--output",
+        "--device", "--fractal", "--octaves", "--lacunarity", "--gain"}) {
     EXPECT_TRUE(contains(r.out, option)) << option << "\n" << describe(r);
   }
 }
