@@ -1,5 +1,6 @@
 #include "cli/render_command.h"
 
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
@@ -22,20 +23,30 @@ void printTimings(const RenderReport& report, const Variant& variant) {
 }
 
 int runRender(const Fields& fields) {
-  auto request = renderRequestFromFields(fields);
-  if (!request) return reportError(request.error());
-  Progress progress("render", "rows", request->plane.height * request->plane.depth,
-                    double(request->plane.width));
-  auto report = renderToFiles(*request, [&](int rows) { progress.update(rows); });
-  progress.clear();
-  if (!report) return reportError(report.error());
-  for (const std::string& output : request->outputs) {
-    const std::string depth = report->depth > 1 ? "x" + std::to_string(report->depth) : "";
-    std::printf("noisegen: wrote %s (%dx%d%s, %s, %s)\n", output.c_str(), report->width,
-                report->height, depth.c_str(), report->variantName.c_str(),
-                report->deviceName.c_str());
+  auto requests = renderRequestsFromFields(fields);
+  if (!requests) return reportError(requests.error());
+  std::int64_t rows = 0;
+  for (const RenderRequest& request : *requests) {
+    rows += std::int64_t(request.plane.height) * request.plane.depth;
   }
-  if (fields.given("timings")) printTimings(*report, request->variant);
+  Progress progress("render", "rows", rows, double(requests->front().plane.width));
+  auto reports = renderAllToFiles(*requests, [&](std::int64_t done) { progress.update(done); });
+  progress.clear();
+  if (!reports) return reportError(reports.error());
+  for (std::size_t i = 0; i < requests->size(); ++i) {
+    const RenderReport& report = (*reports)[i];
+    for (const std::string& output : (*requests)[i].outputs) {
+      const std::string depth = report.depth > 1 ? "x" + std::to_string(report.depth) : "";
+      std::printf("noisegen: wrote %s (%dx%d%s, %s, %s)\n", output.c_str(), report.width,
+                  report.height, depth.c_str(), report.variantName.c_str(),
+                  report.deviceName.c_str());
+    }
+  }
+  if (fields.given("timings")) {
+    for (std::size_t i = 0; i < requests->size(); ++i) {
+      printTimings((*reports)[i], (*requests)[i].variant);
+    }
+  }
   return 0;
 }
 

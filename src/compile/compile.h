@@ -16,6 +16,8 @@ enum class TargetEnv { vulkan1_0, vulkan1_1, vulkan1_2, vulkan1_3 };
 struct CompileOptions {
   TargetEnv target = TargetEnv::vulkan1_0;
   bool optimize = false;
+
+  bool operator==(const CompileOptions&) const = default;
 };
 
 struct SpirvModule {

@@ -1,11 +1,10 @@
 #include "request/emit_request.h"
 
-#include <nlohmann/json.hpp>
-
 #include "gen/forms.h"
 #include "gen/library_form.h"
 #include "io/output_paths.h"
 #include "request/lookup_request.h"
+#include "request/manifest.h"
 #include "request/numbers.h"
 #include "request/variant_request.h"
 #include "util/error_text.h"
@@ -13,8 +12,6 @@
 
 namespace noisegen {
 namespace {
-
-using Json = nlohmann::json;
 
 Result<int> binding(const Fields& fields, std::string_view name, int limit) {
   if (!fields.given(name)) return -1;
@@ -152,45 +149,7 @@ Status readGlslOptions(const Fields& fields, const Variant& variant, GlslOptions
   return readPlacements(fields, variant, glsl);
 }
 
-// A manifest value as field text: strings as they are, numbers in JSON's
-// spelling, booleans for flags.
-Result<std::string> valueText(const Json& value, const FieldInfo& info, const std::string& at) {
-  if (info.kind == FieldKind::flag) {
-    if (!value.is_boolean()) return usageError(at + ": expected true or false");
-    return std::string(value.get<bool>() ? "true" : "false");
-  }
-  if (value.is_string()) return value.get<std::string>();
-  if (value.is_number()) return value.dump();
-  return usageError(at + ": expected a string" +
-                    std::string(info.placeholder == "N" ? " or a number" : ""));
-}
-
-Result<Fields> entryFields(const Json& item, const std::string& at) {
-  Fields fields(Command::emit);
-  if (!item.is_object()) return usageError(at + ": expected an object");
-  for (const auto& [key, value] : item.items()) {
-    std::string name = key;
-    std::replace(name.begin(), name.end(), '_', '-');
-    const FieldInfo* info = findField(Command::emit, name);
-    if (info == nullptr || !info->inManifest || key.find('-') != std::string::npos) {
-      return usageError(at + ": unknown key \"" + key + "\"");
-    }
-    auto text = valueText(value, *info, at + "." + key);
-    if (!text) return text.error();
-    // A false flag is the flag left out.
-    if (info->kind != FieldKind::flag || *text == "true") fields.add(name, *text);
-  }
-  if (!fields.given("output")) return usageError(at + ": \"output\" is required");
-  return fields;
-}
-
 }  // namespace
-
-std::string manifestKey(std::string_view name) {
-  std::string key(name);
-  std::replace(key.begin(), key.end(), '-', '_');
-  return key;
-}
 
 Result<ManifestEntry> emitEntryFromFields(const Fields& fields) {
   ManifestEntry entry;
@@ -220,30 +179,13 @@ Result<ManifestEntry> emitEntryFromFields(const Fields& fields) {
 }
 
 Result<std::vector<ManifestEntry>> parseManifest(std::string_view text, std::string_view source) {
-  const std::string where(source);
-  Json document;
-  try {
-    document = Json::parse(text);
-  } catch (const Json::exception& error) {  // parse_error, and out_of_range for 1e999
-    std::string message = error.what();
-    return usageError(where + ": not valid JSON: " + message.substr(message.find(' ') + 1));
-  }
-  if (!document.is_object() || !document.contains("outputs") || !document["outputs"].is_array()) {
-    return usageError(where + ": expected an object with an \"outputs\" array");
-  }
+  auto items = manifestEntries(text, source, "outputs", Command::emit,
+                               [](const FieldInfo& info) { return info.inManifest; });
+  if (!items) return items.error();
   std::vector<ManifestEntry> entries;
-  const Json& outputs = document["outputs"];
-  for (std::size_t i = 0; i < outputs.size(); ++i) {
-    const std::string at = "outputs[" + std::to_string(i) + "]";
-    auto fields = entryFields(outputs[i], where + ": " + at);
-    if (!fields) return fields.error();
-    auto entry = emitEntryFromFields(*fields);
-    if (!entry) {
-      // The entry's fields are its keys: outputs[2].octaves.
-      return usageError(where + ": " + spellFields(entry.error().message, [&](std::string_view f) {
-                          return at + "." + manifestKey(f);
-                        }));
-    }
+  for (const ManifestEntryFields& item : *items) {
+    auto entry = emitEntryFromFields(item.fields);
+    if (!entry) return entryError(item, entry.error());
     entries.push_back(std::move(*entry));
   }
   return entries;

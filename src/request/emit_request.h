@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "request/fields.h"
+#include "request/manifest.h"
 #include "run/emit.h"
 #include "util/result.h"
 
@@ -22,8 +23,5 @@ Result<ManifestEntry> emitEntryFromFields(const Fields& fields);
 // keys are emit fields (docs/build-integration.md). Errors name the source,
 // the entry and the key: "m.json: outputs[2].octaves 0: must be 1 to 16".
 Result<std::vector<ManifestEntry>> parseManifest(std::string_view text, std::string_view source);
-
-// The manifest key of field `name`: "target-env" -> "target_env".
-std::string manifestKey(std::string_view name);
 
 }  // namespace noisegen

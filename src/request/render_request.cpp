@@ -8,10 +8,13 @@
 
 #include "io/image_writer.h"
 #include "io/output_paths.h"
+#include "io/read_file.h"
 #include "request/lookup_request.h"
+#include "request/manifest.h"
 #include "request/numbers.h"
 #include "request/output_request.h"
 #include "request/variant_request.h"
+#include "run/limits.h"
 #include "run/tiling.h"
 
 namespace noisegen {
@@ -160,6 +163,43 @@ Result<RenderRequest> renderRequestFromFields(const Fields& fields) {
   if (!form) return form.error();
   request.renderForm = *form;
   return request;
+}
+
+namespace {
+
+// A manifest entry gives everything of one render; these apply to the run.
+bool perRender(const FieldInfo& info) {
+  return info.name != "manifest" && info.name != "device" && info.name != "timings" &&
+         info.name != "no-cache";
+}
+
+}  // namespace
+
+Result<std::vector<RenderRequest>> renderRequestsFromFields(const Fields& fields) {
+  std::vector<RenderRequest> out;
+  if (!fields.given("manifest")) {
+    auto request = renderRequestFromFields(fields);
+    if (!request) return request.error();
+    out.push_back(std::move(*request));
+    return out;
+  }
+  NG_TRY(checkManifestAlone(fields, perRender));
+  const std::string manifest = fields.text("manifest");
+  auto text = io::readBoundedFile(manifest, kMaxManifestBytes, "manifest");
+  if (!text) return text.error();
+  auto items = manifestEntries(*text, manifest, "renders", Command::render, perRender);
+  if (!items) return items.error();
+  if (items->empty()) return usageError(manifest + ": the \"renders\" array is empty");
+  std::vector<io::NamedOutput> outputs{{manifest, "manifest"}};
+  for (ManifestEntryFields& item : *items) {
+    if (fields.given("device")) item.fields.add("device", fields.text("device"));
+    auto request = renderRequestFromFields(item.fields);
+    if (!request) return entryError(item, request.error());
+    for (const std::string& output : request->outputs) outputs.push_back({output, "output"});
+    out.push_back(std::move(*request));
+  }
+  NG_TRY(io::checkDistinctOutputs(outputs));
+  return out;
 }
 
 }  // namespace noisegen

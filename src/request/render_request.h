@@ -37,6 +37,12 @@ Result<Plane> planeFromFields(const Fields& fields, const Variant& variant);
 
 Result<RenderRequest> renderRequestFromFields(const Fields& fields);
 
+// The renders of one run: the request of the fields, or with {manifest}
+// FILE one per entry of its "renders" array (docs/cli.md "Render
+// manifests"); {device} applies to them all, and no two outputs of the run
+// may be one file.
+Result<std::vector<RenderRequest>> renderRequestsFromFields(const Fields& fields);
+
 // The render-form field of render and bench: auto, runs or gpu.
 Result<RenderForm> renderFormFromFields(const Fields& fields);
 

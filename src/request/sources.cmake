@@ -3,6 +3,7 @@
 target_sources(noisegen_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/fields.cpp
   ${CMAKE_CURRENT_LIST_DIR}/numbers.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/manifest.cpp
   ${CMAKE_CURRENT_LIST_DIR}/variant_request.cpp
   ${CMAKE_CURRENT_LIST_DIR}/lookup_request.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render_request.cpp

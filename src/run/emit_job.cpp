@@ -20,18 +20,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// With --manifest each entry gives its own per-output fields.
-Status checkManifestAlone(const Fields& fields) {
-  for (const std::string& name : fields.givenNames()) {
-    const FieldInfo* info = findField(Command::emit, name);
-    if (info != nullptr && info->inManifest) {
-      return usageError(field(name) + ": with " + field("manifest") +
-                        ", each entry gives its own (key \"" + manifestKey(name) + "\")");
-    }
-  }
-  return okStatus();
-}
-
 // Every output, metadata file and depfile is its own file.
 Status checkDistinct(const EmitJob& job) {
   std::vector<io::NamedOutput> outputs;
@@ -101,7 +89,7 @@ Result<EmitJob> emitJobFromFields(const Fields& fields) {
     job.templateDir = dir;
   }
   if (fields.given("manifest")) {
-    NG_TRY(checkManifestAlone(fields));
+    NG_TRY(checkManifestAlone(fields, [](const FieldInfo& info) { return info.inManifest; }));
     job.manifest = fields.text("manifest");
     auto text = io::readBoundedFile(job.manifest, kMaxManifestBytes, "manifest");
     if (!text) return text.error();

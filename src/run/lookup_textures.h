@@ -36,6 +36,8 @@ struct SplitOptions {
   int texelsPerUnit = kDefaultTexelsPerUnit;
   TextureFormat format = TextureFormat::float32;
   TableLayout tableLayout = TableLayout::gems;  // split table only
+
+  bool operator==(const SplitOptions&) const = default;
 };
 
 struct TableLayoutInfo {

@@ -72,27 +72,30 @@ Status findRanges(Renderer& renderer, const RenderRequest& request,
   return okStatus();
 }
 
-}  // namespace
+// A renderer serves every request whose shader and lookup textures are the
+// same: everything of the request but its plane and outputs.
+bool sameShader(const RenderRequest& a, const RenderRequest& b) {
+  return a.variant == b.variant && a.split == b.split && a.lookup == b.lookup &&
+         a.compile == b.compile && a.renderForm == b.renderForm;
+}
 
-Result<RenderReport> renderToFiles(const RenderRequest& request, const RowProgress& progress) {
-  const auto start = Clock::now();
-  auto context = vk::Context::create({request.device, false});
-  if (!context) return context.error();
+Result<Renderer> createRenderer(const vk::Context& context, const RenderRequest& request) {
   SplitOptions split = request.split;
   std::unique_ptr<LookupTextures> lookups;
   if (!request.lookup.empty()) {
-    auto read = readLookups(**context, request, split);
+    auto read = readLookups(context, request, split);
     if (!read) return read.error();
     lookups = std::move(*read);
   }
-  auto renderer = Renderer::create(**context, request.variant, request.compile, split,
-                                   std::move(lookups), request.renderForm);
-  if (!renderer) return renderer.error();
+  return Renderer::create(context, request.variant, request.compile, split, std::move(lookups),
+                          request.renderForm);
+}
+
+// One request's outputs, completed into the caller's transaction.
+Status renderOutputs(Renderer& renderer, const RenderRequest& request, std::int64_t rowsBefore,
+                     const RowProgress& progress) {
   std::vector<OutputFile> files = describeOutputs(request);
-  NG_TRY(findRanges(*renderer, request, files));
-  // Every output or none: a failure before publish() removes every
-  // temporary, finished or not.
-  io::OutputTransaction transaction;
+  NG_TRY(findRanges(renderer, request, files));
   std::vector<std::unique_ptr<io::ImageWriter>> writers;
   for (const OutputFile& file : files) {
     auto writer = openOutput(file);
@@ -100,7 +103,7 @@ Result<RenderReport> renderToFiles(const RenderRequest& request, const RowProgre
     writers.push_back(std::move(*writer));
   }
   NG_TRY(
-      renderAll(*renderer, request, [&](int y, int rows, std::span<const float> values) -> Status {
+      renderAll(renderer, request, [&](int y, int rows, std::span<const float> values) -> Status {
         // Outputs of the same kind share one conversion.
         std::vector<float> converted[3];
         for (std::size_t i = 0; i < writers.size(); ++i) {
@@ -113,21 +116,64 @@ Result<RenderReport> renderToFiles(const RenderRequest& request, const RowProgre
           }
           NG_TRY(writers[i]->writeRows(y, rows, data));
         }
-        if (progress) progress(y + rows);
+        if (progress) progress(rowsBefore + y + rows);
         return okStatus();
       }));
   for (auto& writer : writers) NG_TRY(writer->finish());
+  return okStatus();
+}
+
+}  // namespace
+
+Result<std::vector<RenderReport>> renderAllToFiles(const std::vector<RenderRequest>& requests,
+                                                   const RowProgress& progress) {
+  if (requests.empty()) return std::vector<RenderReport>{};
+  const auto start = Clock::now();
+  auto context = vk::Context::create({requests.front().device, false});
+  if (!context) return context.error();
+  // Every output or none: a failure before publish() removes every
+  // temporary, finished or not.
+  io::OutputTransaction transaction;
+  std::vector<std::unique_ptr<Renderer>> renderers;
+  std::vector<std::size_t> rendererOf;
+  std::int64_t rowsBefore = 0;
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    std::size_t which = renderers.size();
+    for (std::size_t j = 0; j < i; ++j) {
+      if (sameShader(requests[j], requests[i])) which = rendererOf[j];
+    }
+    if (which == renderers.size()) {
+      auto renderer = createRenderer(**context, requests[i]);
+      if (!renderer) return renderer.error();
+      renderers.push_back(std::make_unique<Renderer>(std::move(*renderer)));
+    }
+    rendererOf.push_back(which);
+    NG_TRY(renderOutputs(*renderers[which], requests[i], rowsBefore, progress));
+    rowsBefore += std::int64_t(requests[i].plane.height) * requests[i].plane.depth;
+  }
   NG_TRY(transaction.publish());
-  RenderReport report;
-  report.deviceName = (*context)->info().name;
-  report.variantName = canonicalName(request.variant);
-  report.width = request.plane.width;
-  report.height = request.plane.height;
-  report.depth = request.plane.depth;
-  report.timings = renderer->timings();
-  report.renderForm = renderer->renderForm();
-  report.wallMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-  return report;
+  const double wallMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  std::vector<RenderReport> reports;
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    const Renderer& renderer = *renderers[rendererOf[i]];
+    RenderReport report;
+    report.deviceName = (*context)->info().name;
+    report.variantName = canonicalName(requests[i].variant);
+    report.width = requests[i].plane.width;
+    report.height = requests[i].plane.height;
+    report.depth = requests[i].plane.depth;
+    report.timings = renderer.timings();
+    report.renderForm = renderer.renderForm();
+    report.wallMs = wallMs;
+    reports.push_back(std::move(report));
+  }
+  return reports;
+}
+
+Result<RenderReport> renderToFiles(const RenderRequest& request, const RowProgress& progress) {
+  auto reports = renderAllToFiles({request}, progress);
+  if (!reports) return reports.error();
+  return std::move(reports->front());
 }
 
 }  // namespace noisegen

@@ -2,6 +2,7 @@
 // output written (or, on any failure, none changed), a report out.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -24,8 +25,16 @@ struct RenderReport {
 };
 
 // Called after each band with the rows written so far (of height * depth).
-using RowProgress = std::function<void(int rowsDone)>;
+using RowProgress = std::function<void(std::int64_t rowsDone)>;
 
 Result<RenderReport> renderToFiles(const RenderRequest& request, const RowProgress& progress = {});
+
+// Several renders in one run (a render manifest): one Vulkan device, one
+// pipeline per distinct variant and shader options (a volume's slices or
+// many planes of one variant compile once), and every output of every
+// render or none (one io::OutputTransaction). `progress` counts the rows of
+// all renders together.
+Result<std::vector<RenderReport>> renderAllToFiles(const std::vector<RenderRequest>& requests,
+                                                   const RowProgress& progress = {});
 
 }  // namespace noisegen

@@ -26,7 +26,8 @@ add_dependencies(shaping_cli_test noisegen)
 
 # The request layer seen from the command line: --spec with other options,
 # per-command help, options that would do nothing, distinct outputs, manifests.
-noisegen_add_test(request_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/request_cli_test.cpp LABELS cli)
+noisegen_add_test(request_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/request_cli_test.cpp
+                  ${CMAKE_CURRENT_LIST_DIR}/render_manifest_test.cpp LABELS cli)
 target_compile_definitions(request_cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
 add_dependencies(request_cli_test noisegen)
 
