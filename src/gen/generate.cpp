@@ -7,6 +7,7 @@
 #include "gen/library_form.h"
 #include "gen/shaping_glsl.h"
 #include "gen/split_glsl.h"
+#include "ref/cellular.h"
 #include "variant/registry.h"
 
 namespace noisegen {
@@ -72,6 +73,16 @@ std::string familyDefines(const Variant& variant) {
     out += "#define NG_SIMPLEX_R2 " + glslFloat(kernel.radiusSquared[index]) + "\n";
     out += "#define NG_SIMPLEX_SCALE " + glslFloat(kernel.scale[index]) + "\n";
     out += "#define NG_SIMPLEX_REVERSED " + std::string(hash.xInnermost ? "1" : "0") + "\n";
+  }
+  if (variant.family == Family::cellular) {
+    const Cellular& c = variant.cellular;
+    out += "#define NG_FEATURE_" + macroName(info(c.feature).name) + " 1\n";
+    out += "#define NG_METRIC_" + macroName(info(c.metric).name) + " 1\n";
+    out +=
+        "#define NG_CELLULAR_SECOND " + std::string(info(c.feature).readsSecond ? "1" : "0") + "\n";
+    out += "#define NG_JITTER " + glslFloat(c.jitter) + "\n";
+    out += "#define NG_CELLULAR_BOX_LOW " + glslFloat(0.5 * (1.0 - c.jitter)) + "\n";
+    out += "#define NG_CELLULAR_RINGS " + std::to_string(ref::cellularRingCap(variant)) + "\n";
   }
   return out;
 }

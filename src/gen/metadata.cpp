@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cctype>
+#include <cmath>
 
 #include "gen/library_form.h"
 #include "gen/split_glsl.h"
@@ -63,7 +64,8 @@ std::string bindingMetadata(const Variant& variant, const GlslOptions& options, 
   // (docs/variants.md); others have no closed-form bound and are omitted
   // rather than guessed.
   if (const double bound = info(variant.family).absBound(variant); bound > 0.0) {
-    out["abs_bound"] = static_cast<int>(bound);
+    // Whole bounds as integers (the bytes they had); cellular noise's F2 bound is not whole.
+    out["abs_bound"] = bound == std::floor(bound) ? Json(static_cast<int>(bound)) : Json(bound);
   }
   Json bindings = Json::array();
   if (options.form == ShaderForm::library) {

@@ -123,6 +123,8 @@ std::uint32_t permHash(const Variant& variant, const glm::ivec4& corner) {
   return v;
 }
 
+std::uint32_t permStep(std::uint32_t x) { return kPerm[x & 255u]; }
+
 std::uint32_t squareMod61Step(std::uint32_t x) { return (x * x) % 61u; }
 
 std::uint32_t polynomialMod289Step(std::uint32_t x) { return (34u * x * x + 10u * x) % 289u; }

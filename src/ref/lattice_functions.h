@@ -28,6 +28,9 @@ std::uint32_t pcg4dHash(const Variant& variant, const glm::ivec4& corner);
 // nestStep as h (docs/variants.md "Hashes").
 std::uint32_t nestedHash(const Variant& variant, const glm::ivec4& corner);
 
+// Perlin's permutation as one step, perm[x & 255] (cellular noise chains it).
+std::uint32_t permStep(std::uint32_t x);
+
 // One level h(x) of the nested hashes, x in [0, 2M).
 std::uint32_t squareMod61Step(std::uint32_t x);
 std::uint32_t polynomialMod289Step(std::uint32_t x);

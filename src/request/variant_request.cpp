@@ -10,11 +10,27 @@
 namespace noisegen {
 namespace {
 
-constexpr std::array<std::string_view, 18> kVariantFields{
-    "preset",       "dim",    "family",     "gradient",          "hash",
-    "fade",         "split",  "seed",       "fractal",           "octaves",
-    "lacunarity",   "gain",   "pattern",    "pattern-frequency", "pattern-strength",
-    "pattern-axis", "period", "derivatives"};
+constexpr std::array<std::string_view, 21> kVariantFields{"preset",
+                                                          "dim",
+                                                          "family",
+                                                          "gradient",
+                                                          "hash",
+                                                          "fade",
+                                                          "split",
+                                                          "feature",
+                                                          "metric",
+                                                          "jitter",
+                                                          "seed",
+                                                          "fractal",
+                                                          "octaves",
+                                                          "lacunarity",
+                                                          "gain",
+                                                          "pattern",
+                                                          "pattern-frequency",
+                                                          "pattern-strength",
+                                                          "pattern-axis",
+                                                          "period",
+                                                          "derivatives"};
 
 template <typename Row>
 Result<const Row*> named(const Fields& fields, std::span<const Row> rows, std::string_view name,
@@ -158,6 +174,17 @@ Result<Variant> applyFields(const Fields& fields, Variant variant) {
     variant.dim = static_cast<int>(*dim);
   }
   NG_TRY(applyAxis(fields, families(), "family", variant.family));
+  // A family that does not take the preset's gradient set (cellular noise's
+  // point sets) starts from its own first preset's set and hash.
+  if (fields.given("family") && !fields.given("preset") && !fields.given("gradient") &&
+      !info(variant.family).gradients.empty() && familyGradient(variant) == nullptr) {
+    for (const Preset& preset : presets()) {
+      if (preset.family != variant.family) continue;
+      variant.gradient = preset.gradient;
+      if (!fields.given("hash")) variant.hash = preset.hash;
+      break;
+    }
+  }
   NG_TRY(applyAxis(fields, gradients(), "gradient", variant.gradient));
   NG_TRY(applyAxis(fields, hashes(), "hash", variant.hash));
   NG_TRY(applyAxis(fields, fades(), "fade", variant.fade));
@@ -176,13 +203,28 @@ Result<Variant> applyFields(const Fields& fields, Variant variant) {
   if (!family.fades) {
     if (fields.given("fade")) {
       return usageError(field("fade") + " " + quoteToken(fields.text("fade")) + ": " +
-                        std::string(family.name) +
-                        " noise has no fade (each corner is weighted by the radial kernel "
-                        "(r^2 - d^2)^4)");
+                        std::string(family.name) + " noise has no fade " +
+                        noFadeReason(family.value));
     }
     variant.fade = kUnusedFade;
   }
   NG_TRY(applyAxis(fields, splits(), "split", variant.split));
+  for (std::string_view name : {"feature", "metric", "jitter"}) {
+    if (fields.given(name) && variant.family != Family::cellular) {
+      return usageError(field(name) + ": applies to " + field("family") + " cellular only");
+    }
+  }
+  NG_TRY(applyAxis(fields, features(), "feature", variant.cellular.feature));
+  NG_TRY(applyAxis(fields, metrics(), "metric", variant.cellular.metric));
+  if (fields.given("jitter")) {
+    auto jitter = number(fields, "jitter");
+    if (!jitter) return jitter.error();
+    if (!kJitterRange.contains(*jitter)) {
+      return usageError(field("jitter") + " " + quoteToken(fields.text("jitter")) + ": must be " +
+                        kJitterRange.text());
+    }
+    variant.cellular.jitter = *jitter;
+  }
   if (fields.given("seed")) {
     auto seed = parseInteger(fields.text("seed"), "seed", 0, 4294967295);
     if (!seed) return seed.error();

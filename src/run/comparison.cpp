@@ -31,7 +31,8 @@ std::vector<StripPanel> familyPanels() {
   return {{"gradient", presetVariant("modified")},
           {"value", value},
           {"simplex", presetVariant("simplex")},
-          {"ashima", presetVariant("ashima")}};
+          {"ashima", presetVariant("ashima")},
+          {"cellular", presetVariant("worley")}};
 }
 
 }  // namespace noisegen

@@ -4,6 +4,7 @@
 #include <array>
 #include <string>
 
+#include "ref/cellular.h"
 #include "ref/factorized.h"
 #include "ref/lattice_functions.h"
 #include "ref/reference.h"
@@ -61,6 +62,19 @@ constexpr std::array kGradients{
                        "(2D), an octahedron (3D), a cross polytope (4D), normalized",
         .templateFile = "templates/simplex/ashima_gradient.glsl",
         .reference = ref::ashimaGradient,
+        .readsTables = false,
+        .slices = false,
+    },
+    // Cellular noise's point sets read several hash words per cell; their
+    // reference is ref::cellularFeature (ref/cellular.h), not a function of
+    // one hash value.
+    GradientInfo{
+        .value = Gradient::worley,
+        .name = "worley",
+        .description = "cellular noise's feature points (Worley 1996): one per cell, uniform in "
+                       "its box shrunk by --jitter, from the hash",
+        .templateFile = "templates/cellular/points.glsl",
+        .reference = nullptr,
         .readsTables = false,
         .slices = false,
     },
@@ -273,6 +287,13 @@ constexpr std::array kPresets{
            Family::simplex},
     Preset{"ashima", Gradient::ashima, Hash::mod289, kUnusedFade,
            "webgl-noise's snoise (McEwan, Ashima Arts, and Gustavson)", Family::simplex},
+    Preset{"worley", Gradient::worley, Hash::pcg4d, kUnusedFade,
+           "Worley 1996: cellular noise, F1, euclidean, feature points from pcg4d",
+           Family::cellular},
+    Preset{"ashima-cellular", Gradient::ashima, Hash::mod289, kUnusedFade,
+           "webgl-noise's cellular (Gustavson 2011): mod289 points on a 7x7 (2D) or 7x7x6 (3D) "
+           "grid, F1",
+           Family::cellular},
 };
 
 // Every gradient set of the lattice family, as its gradient row has it.
@@ -341,11 +362,37 @@ constexpr std::array kValueSplits{
 
 constexpr std::array kSimplexSplits{FamilySplit{Split::compute, ""}};
 
+// Cellular noise's feature-point sets (the gradient slot: templates/cellular/points.glsl).
+constexpr std::array kCellularGradients{
+    FamilyGradient{Gradient::worley,
+                   2,
+                   kMaxDim,
+                   std::nullopt,
+                   "",
+                   nullptr,
+                   {},
+                   {},
+                   "Worley 1996: one point per cell, uniform in its jittered box"},
+    FamilyGradient{Gradient::ashima,
+                   2,
+                   3,
+                   Hash::mod289,
+                   "templates/cellular/points.glsl",
+                   nullptr,
+                   {},
+                   {},
+                   "webgl-noise's cellular: the mod289 value's base-7 digits on a 7x7 (2D) or "
+                   "7x7x6 (3D) grid, x innermost"},
+};
+
+constexpr std::array kCellularSplits{FamilySplit{Split::compute, ""}};
+
 double cornerBound(const Variant& variant) {
   return variant.gradient == Gradient::corner ? variant.dim : 0.0;
 }
 double unitBound(const Variant&) { return 1.0; }
 double noBound(const Variant&) { return 0.0; }
+double cellularBound(const Variant& variant) { return ref::cellularBound(variant); }
 
 constexpr std::array kFamilies{
     FamilyInfo{
@@ -427,6 +474,33 @@ constexpr std::array kFamilies{
         .slices = false,
         .periodic = false,
         .absBound = noBound,
+    },
+    FamilyInfo{
+        .value = Family::cellular,
+        .name = "cellular",
+        .description = "cellular (Worley) noise: distances to feature points jittered in their "
+                       "cells, F1, F2, F2 - F1 or the nearest cell's value (Worley 1996)",
+        .minDim = 2,
+        .maxDim = kMaxDim,
+        .gradients = kCellularGradients,
+        .fades = false,
+        .splits = kCellularSplits,
+        .splitReason = "distances to the nearest points are not a blend of lattice values, so no "
+                       "texture holds them at a fixed texel density exactly, and no table "
+                       "replaces the point hash",
+        .periodReason = "",
+        .latticeTemplate = "templates/cellular/lattice.glsl",
+        .noiseTemplate = "templates/cellular/noise.glsl",
+        .renderTemplate = "templates/cellular/render.comp",
+        .shapedTemplate = "templates/cellular/shaped.glsl",
+        .hashDigits = true,
+        .reference = ref::cellularNoise,
+        .valueGradient = ref::cellularLatticeNoise,
+        .factorTexel = nullptr,
+        .zeroAtLattice = false,
+        .slices = false,
+        .periodic = true,
+        .absBound = cellularBound,
     },
 };
 

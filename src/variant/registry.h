@@ -220,6 +220,35 @@ struct FamilyInfo {
   double (*absBound)(const Variant& variant);
 };
 
+// Cellular noise's outputs and distance metrics (docs/variants.md
+// "cellular"); rows of their own like the axes above.
+struct FeatureInfo {
+  Feature value;
+  std::string_view name;
+  std::string_view description;
+  // Reads the second-nearest point (the search runs until F2 is exact).
+  bool readsSecond;
+};
+
+struct MetricInfo {
+  Metric value;
+  std::string_view name;
+  std::string_view description;
+};
+
+// --jitter: how far a feature point may move from its cell's centre, as a
+// fraction of the cell (each coordinate in 0.5 +- jitter / 2).
+inline constexpr NumberRange kJitterRange{0, 1, false};
+
+// Hashes that can place a cellular feature point: several words per cell
+// (pcg4d) or a range below 2^32, whose chain gives more values.
+bool cellularTakes(const HashInfo& hash);
+
+std::span<const FeatureInfo> features();
+std::span<const MetricInfo> metrics();
+const FeatureInfo& info(Feature feature);
+const MetricInfo& info(Metric metric);
+
 struct Preset {
   std::string_view name;
   Gradient gradient;

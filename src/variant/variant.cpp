@@ -30,6 +30,7 @@ std::vector<std::string_view> nameFields(const FamilyInfo& family) {
   if (!family.gradients.empty()) out.push_back("gradient");
   out.push_back("hash");
   if (family.fades) out.push_back("fade");
+  if (family.value == Family::cellular) out.insert(out.end(), {"feature", "metric"});
   out.push_back("split");
   return out;
 }
@@ -88,10 +89,27 @@ std::string familyRefusal(const Variant& variant) {
              " (got " + std::string(info(variant.hash).name) + ")";
     }
   }
+  if (variant.family == Family::cellular && !cellularTakes(info(variant.hash))) {
+    std::vector<std::string_view> names;
+    for (const HashInfo& h : hashes()) {
+      if (cellularTakes(h)) names.push_back(h.name);
+    }
+    return field("hash") + " " + std::string(info(variant.hash).name) +
+           ": cellular noise takes the hashes " + listOf(names) +
+           " (a point and its value need several words per cell: pcg4d's four, or a "
+           "small-range hash's chain)";
+  }
   if (!family.fades && variant.fade != kUnusedFade) {
     return field("fade") + " " + std::string(info(variant.fade).name) + ": " +
-           std::string(family.name) +
-           " noise has no fade (each corner is weighted by the radial kernel (r^2 - d^2)^4)";
+           std::string(family.name) + " noise has no fade " + noFadeReason(family.value);
+  }
+  if (variant.family != Family::cellular && variant.cellular != Cellular{}) {
+    return field("feature") + ", " + field("metric") + " and " + field("jitter") +
+           ": apply to the cellular family only";
+  }
+  if (!kJitterRange.contains(variant.cellular.jitter)) {
+    return field("jitter") + " " + messageNumber(variant.cellular.jitter) + ": must be " +
+           kJitterRange.text();
   }
   for (const FamilySplit& split : family.splits) {
     if (split.split == variant.split) return "";
@@ -133,6 +151,12 @@ std::string splitRefusal(const Variant& variant) {
 
 }  // namespace
 
+std::string noFadeReason(Family family) {
+  return family == Family::cellular
+             ? "(it measures distances to feature points)"
+             : "(each corner is weighted by the radial kernel (r^2 - d^2)^4)";
+}
+
 std::string canonicalName(const Variant& variant) {
   const FamilyInfo& family = info(variant.family);
   std::string name = "d" + std::to_string(variant.dim);
@@ -140,7 +164,14 @@ std::string canonicalName(const Variant& variant) {
   if (!family.gradients.empty()) name += "-" + std::string(info(variant.gradient).name);
   name += "-" + std::string(info(variant.hash).name);
   if (family.fades) name += "-" + std::string(info(variant.fade).name);
+  if (variant.family == Family::cellular) {
+    name += "-" + std::string(info(variant.cellular.feature).name) + "-" +
+            std::string(info(variant.cellular.metric).name);
+  }
   name += "-" + std::string(info(variant.split).name);
+  if (variant.family == Family::cellular && variant.cellular.jitter != 1.0) {
+    name += "-j" + formatNumber(variant.cellular.jitter);
+  }
   if (variant.seed != 0) name += "-s" + std::to_string(variant.seed);
   name += shapingSuffix(variant.shaping, variant.dim);
   return name;
@@ -166,7 +197,8 @@ Result<Variant> parseVariant(std::string_view name) {
       return usageError(shown +
                         ": expected d<dim>-<gradient>-<hash>-<fade>-<split>[-s<seed>][shaping], "
                         "e.g. d3-corner-mod61-quintic-compute, or a family after the dimension "
-                        "(d3-value-mod61-quintic-compute, d3-simplex-edge-perm-compute)" +
+                        "(d3-value-mod61-quintic-compute, d3-simplex-edge-perm-compute, "
+                        "d3-cellular-worley-pcg4d-f1-euclidean-compute)" +
                         missingFields(fields, parts.size() - 1));
     }
     std::string pattern = "d<dim>";
@@ -202,7 +234,7 @@ Result<Variant> parseVariant(std::string_view name) {
     if (!gradient) {
       if (family->value != Family::gradient) return gradient.error();
       return usageError(gradient.error().message +
-                        "; or a family after the dimension: value, simplex");
+                        "; or a family after the dimension: value, simplex, cellular");
     }
     variant.gradient = (*gradient)->value;
   } else {
@@ -218,9 +250,30 @@ Result<Variant> parseVariant(std::string_view name) {
   } else {
     variant.fade = kUnusedFade;
   }
+  if (family->value == Family::cellular) {
+    const auto feature = axis(features(), parts[next++], "feature");
+    if (!feature) return feature.error();
+    variant.cellular.feature = (*feature)->value;
+    const auto metric = axis(metrics(), parts[next++], "metric");
+    if (!metric) return metric.error();
+    variant.cellular.metric = (*metric)->value;
+  }
   const auto split = axis(splits(), parts[next++], "split");
   if (!split) return split.error();
   variant.split = (*split)->value;
+  if (family->value == Family::cellular && parts.size() > next && !parts[next].empty() &&
+      parts[next][0] == 'j') {
+    const std::string_view text = parts[next++].substr(1);
+    double jitter = 0.0;
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), jitter);
+    if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() ||
+        formatNumber(jitter) != text || !kJitterRange.contains(jitter) || jitter == 1.0) {
+      return usageError(shown +
+                        ": jitter suffix must be j0 to j1 in shortest decimals, e.g. "
+                        "j0.5 (jitter 1 has no suffix)");
+    }
+    variant.cellular.jitter = jitter;
+  }
   if (parts.size() > next && !parts[next].empty() && parts[next][0] == 's') {
     const auto seedText = parts[next++];
     if (seedText.size() < 2 || !parseCanonicalWhole(seedText.substr(1), variant.seed) ||
