@@ -66,6 +66,17 @@ void printAxes() {
     std::printf("  %-10s %s (dims %d-%d)\n", std::string(split.name).c_str(),
                 std::string(split.description).c_str(), split.minDim, split.maxDim);
   }
+  std::printf("cellular noise (--family cellular; its gradient is the point set):\n");
+  for (const FeatureInfo& feature : features()) {
+    std::printf("  --feature %-9s %s\n", std::string(feature.name).c_str(),
+                std::string(feature.description).c_str());
+  }
+  for (const MetricInfo& metric : metrics()) {
+    std::printf("  --metric %-10s %s\n", std::string(metric.name).c_str(),
+                std::string(metric.description).c_str());
+  }
+  std::printf("  --jitter %-10s how far points move from their cells' centres (default 1)\n",
+              kJitterRange.text().c_str());
   std::printf("shaping (docs/shaping.md; split compute):\n");
   std::printf("  %-10s %s (--octaves %s, --lacunarity %s, --gain %s)\n", "fractal",
               joinedNames(fractals()).c_str(), kOctaveRange.text().c_str(),

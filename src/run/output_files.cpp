@@ -25,6 +25,9 @@ std::pair<double, double> defaultRange(const RenderRequest& request, OutputKind 
   if (kind == OutputKind::normal || rendersColour(request.variant)) return {0.0, 1.0};
   if (kind == OutputKind::preview) return {-1.0, 1.0};  // the lit bump
   if (s.fractal == Fractal::turbulence || s.fractal == Fractal::ridged) return {0.0, 1.0};
+  // Cellular distances (F1, F2, F2 - F1) are non-negative, about 1 at most.
+  const Variant& v = request.variant;
+  if (v.family == Family::cellular && v.cellular.feature != Feature::cell) return {0.0, 1.0};
   return {-1.0, 1.0};
 }
 

@@ -15,13 +15,21 @@ constexpr int kLabelHeight = io::kGlyphHeight * kTextScale + 2 * kMargin;
 constexpr float kBackground = -1.0f;  // black
 constexpr float kInk = 1.0f;          // white
 
+bool displaysDistance(const Variant& variant) {
+  return variant.family == Family::cellular && variant.cellular.feature != Feature::cell;
+}
+
 // Copies `rows` rendered rows of one panel into the figure's band, from
 // band row `firstRow`, at column `left`.
 void placePanel(std::span<const float> values, const StripPanel& panel, int side, int firstRow,
                 int rows, int channels, int figureWidth, int left, std::vector<float>& band) {
-  const std::vector<float> preview = channels == 1
-                                         ? std::vector<float>(values.begin(), values.end())
-                                         : previewPixels(panel.variant, values);
+  std::vector<float> preview = channels == 1 ? std::vector<float>(values.begin(), values.end())
+                                             : previewPixels(panel.variant, values);
+  // Cellular distances lie in [0, about 1]: shown as 2 F - 1, so that they
+  // span the figure's black..white as the other families' [-1, 1] do.
+  if (channels == 1 && displaysDistance(panel.variant)) {
+    for (float& v : preview) v = 2.0f * v - 1.0f;
+  }
   const int sourceChannels = channels == 1 ? 1 : previewChannels(panel.variant);
   for (int row = 0; row < rows; ++row) {
     for (int i = 0; i < side; ++i) {

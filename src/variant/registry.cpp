@@ -292,7 +292,7 @@ constexpr std::array kPresets{
            Family::cellular},
     Preset{"ashima-cellular", Gradient::ashima, Hash::mod289, kUnusedFade,
            "webgl-noise's cellular (Gustavson 2011): mod289 points on a 7x7 (2D) or 7x7x6 (3D) "
-           "grid, F1",
+           "grid, F1, its 3x3 (3x3x3) window (not exact for F2)",
            Family::cellular},
 };
 
@@ -382,7 +382,8 @@ constexpr std::array kCellularGradients{
                    {},
                    {},
                    "webgl-noise's cellular: the mod289 value's base-7 digits on a 7x7 (2D) or "
-                   "7x7x6 (3D) grid, x innermost"},
+                   "7x7x6 (3D) grid, x innermost, searched in its 3x3 (3x3x3) window, which is "
+                   "not exact (F2 off by up to 0.06 at 4 in 10^5 points, docs/variants.md)"},
 };
 
 constexpr std::array kCellularSplits{FamilySplit{Split::compute, ""}};

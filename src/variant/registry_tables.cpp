@@ -101,6 +101,24 @@ std::string registryMarkdown() {
              kernelText(g) + " |\n";
     }
   }
+  std::string pointHashes;
+  for (const HashInfo& h : hashes()) {
+    if (cellularTakes(h)) pointHashes += (pointHashes.empty() ? "" : ", ") + std::string(h.name);
+  }
+  out += "\n| cellular point set | what | dims | hashes |\n|---|---|---|---|\n";
+  for (const FamilyGradient& g : info(Family::cellular).gradients) {
+    out += "| " + code(info(g.gradient).name) + " | " + std::string(g.description) + " | " +
+           std::to_string(g.minDim) + "-" + std::to_string(g.maxDim) + " | " +
+           (g.onlyHash ? std::string(info(*g.onlyHash).name) : pointHashes) + " |\n";
+  }
+  out += "\n| cellular feature | what |\n|---|---|\n";
+  for (const FeatureInfo& f : features()) {
+    out += "| " + code(f.name) + " | " + std::string(f.description) + " |\n";
+  }
+  out += "\n| cellular metric | what |\n|---|---|\n";
+  for (const MetricInfo& m : metrics()) {
+    out += "| " + code(m.name) + " | " + std::string(m.description) + " |\n";
+  }
   out += "\n| gradient | what | reads the sphere table | slices |\n|---|---|---|---|\n";
   for (const GradientInfo& g : gradients()) {
     out += "| " + code(g.name) + " | " + std::string(g.description) + " | " + yesNo(g.readsTables) +
@@ -143,6 +161,7 @@ std::string registryMarkdown() {
   out += "| `--pattern` | " + joinedNames(patterns()) + " |\n";
   out += "| `--pattern-frequency` | " + kPatternFrequencyRange.text() + " |\n";
   out += "| `--pattern-strength` | " + kPatternStrengthRange.text() + " |\n";
+  out += "| `--jitter` (cellular) | " + kJitterRange.text() + " |\n";
   out += "| `--period` | 1 to the hash's period (" + std::to_string(kMaxPcgPeriod) +
          " for a hash without one) |\n";
   return out;

@@ -149,21 +149,24 @@ TEST(CellularGpu, RendersMatchTheReference) {
 }
 
 // The analytic gradient the shader writes equals the reference's (which
-// tests/unit/cellular_test.cpp checks against central differences).
+// tests/unit/cellular_test.cpp checks against central differences), and so
+// do fractal sums of cellular noise.
 TEST(CellularGpu, DerivativesMatchTheReference) {
   const auto points = randomPoints(2048, 100.0, 22);
   for (const char* name : {"d3-cellular-worley-pcg4d-f1-euclidean-compute-deriv",
                            "d2-cellular-worley-pcg4d-f2-squared-compute-deriv",
                            "d4-cellular-worley-pcg4d-f2f1-euclidean-compute-deriv",
                            "d3-cellular-worley-mod289-f1-manhattan-compute-deriv",
-                           "d2-cellular-worley-pcg4d-f2-chebyshev-compute-deriv"}) {
+                           "d2-cellular-worley-pcg4d-f2-chebyshev-compute-deriv",
+                           "d3-cellular-worley-pcg4d-f1-euclidean-compute-fbm-o3-l2-g0.5-deriv",
+                           "d2-cellular-worley-mod61-f2f1-euclidean-compute-ridged-o2-l3-g0.5"}) {
     const Variant variant = named(name);
     auto evaluator = Evaluator::create(vulkan(), variant);
     ASSERT_TRUE(evaluator.ok()) << evaluator.error().message;
     auto values = evaluator->evaluate(points);
     ASSERT_TRUE(values.ok()) << values.error().message;
     const int channels = evaluator->channels();
-    ASSERT_EQ(channels, 1 + variant.dim);
+    ASSERT_EQ(channels, variant.shaping.derivatives ? 1 + variant.dim : 1);
     double worst = 0.0;
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (nearTie(variant, points[i])) continue;

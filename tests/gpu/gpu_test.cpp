@@ -269,8 +269,11 @@ void expectPanels(const ComparisonOptions& options, const std::vector<StripPanel
         const float value =
             figure->pixels[std::size_t(labelHeight + j) * std::size_t(figure->width) +
                            std::size_t(left + i)];
-        maxError = std::max(
-            maxError, std::abs(double(value) - ref::noise(variant, samplePoint(params, i, j))));
+        double expected = ref::noise(variant, samplePoint(params, i, j));
+        // Cellular distances are shown as 2 F - 1 (run/panel_strip.cpp).
+        if (variant.family == Family::cellular && variant.cellular.feature != Feature::cell)
+          expected = 2.0 * expected - 1.0;
+        maxError = std::max(maxError, std::abs(double(value) - expected));
       }
     }
     EXPECT_LE(maxError, 2e-6) << panels[index].label;
@@ -301,9 +304,10 @@ TEST(Gpu, FamiliesFigureHoldsOnePanelPerFamily) {
   ComparisonOptions options;
   options.panel = 32;
   const std::vector<StripPanel> panels = familyPanels();
-  ASSERT_EQ(panels.size(), 4u);
+  ASSERT_EQ(panels.size(), 5u);
   EXPECT_EQ(panels[1].variant.family, Family::value);
   EXPECT_EQ(panels[2].variant.family, Family::simplex);
+  EXPECT_EQ(panels[4].variant.family, Family::cellular);
   expectPanels(options, panels);
 }
 

@@ -66,7 +66,7 @@ TEST(Variant, UnsupportedSplitsSayWhy) {
 }
 
 TEST(Registry, EnumeratesEveryComputeCombination) {
-  std::size_t compute[3] = {0, 0, 0};
+  std::size_t compute[4] = {0, 0, 0, 0};
   for (const Variant& variant : allVariants()) {
     compute[static_cast<int>(variant.family)] += variant.split == Split::compute;
   }
@@ -82,14 +82,27 @@ TEST(Registry, EnumeratesEveryComputeCombination) {
     simplex += std::size_t(g.maxDim - g.minDim + 1) * (g.onlyHash ? 1u : hashes().size());
   }
   EXPECT_EQ(compute[2], simplex);
+  // Cellular noise: each point set over its dims, with every hash that can
+  // place a point (or its one hash); no fades; the default feature and metric.
+  std::size_t takes = 0;
+  for (const HashInfo& hash : hashes()) takes += cellularTakes(hash);
+  std::size_t cellular = 0;
+  for (const FamilyGradient& g : info(Family::cellular).gradients) {
+    cellular += std::size_t(g.maxDim - g.minDim + 1) * (g.onlyHash ? 1u : takes);
+  }
+  EXPECT_EQ(compute[3], cellular);
+  EXPECT_EQ(cellular, 14u);
 }
 
 TEST(Registry, PresetsMatchThePaperFigure) {
-  ASSERT_EQ(presets().size(), 6u);
+  ASSERT_EQ(presets().size(), 8u);
   ASSERT_EQ(paperPresets().size(), 4u);
   for (const Preset* preset : paperPresets()) EXPECT_EQ(preset->family, Family::gradient);
   EXPECT_EQ((*findNamed(presets(), "simplex", "preset", "preset"))->family, Family::simplex);
   EXPECT_EQ((*findNamed(presets(), "ashima", "preset", "preset"))->hash, Hash::mod289);
+  EXPECT_EQ((*findNamed(presets(), "worley", "preset", "preset"))->hash, Hash::pcg4d);
+  EXPECT_EQ((*findNamed(presets(), "ashima-cellular", "preset", "preset"))->family,
+            Family::cellular);
   EXPECT_EQ((*findNamed(presets(), "original", "preset", "preset"))->gradient, Gradient::sphere);
   EXPECT_EQ((*findNamed(presets(), "original", "preset", "preset"))->fade, Fade::cubic);
   EXPECT_EQ((*findNamed(presets(), "improved", "preset", "preset"))->gradient, Gradient::edge);
