@@ -69,3 +69,9 @@ noisegen_add_test(stats_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/stats_cli_tes
 target_compile_definitions(stats_cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
 target_link_libraries(stats_cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(stats_cli_test noisegen)
+
+# Cellular noise from the command line: --family cellular, --feature,
+# --metric, --jitter, the presets, metadata, and their bad usage.
+noisegen_add_test(cellular_cli_test SOURCES ${CMAKE_CURRENT_LIST_DIR}/cellular_cli_test.cpp LABELS cli)
+target_compile_definitions(cellular_cli_test PRIVATE NOISEGEN_BINARY="$<TARGET_FILE:noisegen>")
+add_dependencies(cellular_cli_test noisegen)
