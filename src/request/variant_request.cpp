@@ -10,27 +10,12 @@
 namespace noisegen {
 namespace {
 
-constexpr std::array<std::string_view, 21> kVariantFields{"preset",
-                                                          "dim",
-                                                          "family",
-                                                          "gradient",
-                                                          "hash",
-                                                          "fade",
-                                                          "split",
-                                                          "feature",
-                                                          "metric",
-                                                          "jitter",
-                                                          "seed",
-                                                          "fractal",
-                                                          "octaves",
-                                                          "lacunarity",
-                                                          "gain",
-                                                          "pattern",
-                                                          "pattern-frequency",
-                                                          "pattern-strength",
-                                                          "pattern-axis",
-                                                          "period",
-                                                          "derivatives"};
+constexpr std::array<std::string_view, 21> kVariantFields{
+    "preset",       "dim",    "family",      "gradient",          "hash",
+    "fade",         "split",  "seed",        "fractal",           "octaves",
+    "lacunarity",   "gain",   "pattern",     "pattern-frequency", "pattern-strength",
+    "pattern-axis", "period", "derivatives", "feature",           "metric",
+    "jitter"};
 
 template <typename Row>
 Result<const Row*> named(const Fields& fields, std::span<const Row> rows, std::string_view name,
