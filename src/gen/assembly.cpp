@@ -13,6 +13,10 @@ bool shapedForm(const Variant& variant, ShaderForm form) {
 
 std::string fixed(std::string_view file) { return std::string(file); }
 
+bool shapedRunsForm(const Variant& variant, ShaderForm form) {
+  return form == ShaderForm::shader && shapedRuns(variant);
+}
+
 std::string fadeFile(const Variant&, ShaderForm) { return "templates/fade.glsl"; }
 std::string tablesFile(const Variant&, ShaderForm) { return "templates/tables.glsl"; }
 std::string hashFile(const Variant& v, ShaderForm) { return fixed(info(v.hash).templateFile); }
@@ -52,6 +56,9 @@ std::string fractalFile(const Variant& v, ShaderForm form) {
 std::string patternFile(const Variant& v, ShaderForm form) {
   return shapedForm(v, form) ? "templates/shaping/pattern.glsl" : "";
 }
+std::string shapedRunsFile(const Variant& v, ShaderForm form) {
+  return shapedRunsForm(v, form) ? "templates/shaping/runs.glsl" : "";
+}
 // The family's own bake template where it has one (value noise's
 // factorized texture), else the split's.
 std::string bakeTexelFile(const Variant& v, ShaderForm form) {
@@ -64,6 +71,7 @@ std::string bakeTexelFile(const Variant& v, ShaderForm form) {
 
 std::string mainFile(const Variant& v, ShaderForm form) {
   const FormInfo& row = info(form);
+  if (shapedRunsForm(v, form)) return "templates/main/render_shaped_runs.comp";
   if (shapedForm(v, form)) return fixed(row.shapedMainTemplate);
   // Splits that read filtered textures render one pixel at a time, with
   // their own render shader in both render forms; families without row
@@ -85,11 +93,22 @@ constexpr std::array kSlots{
     AssemblySlot{"shaping lattice", shapingLatticeFile},
     AssemblySlot{"fractal", fractalFile},
     AssemblySlot{"pattern", patternFile},
+    AssemblySlot{"shaping runs", shapedRunsFile},
     AssemblySlot{"bake texels", bakeTexelFile},
     AssemblySlot{"main", mainFile},
 };
 
 }  // namespace
+
+bool shapedRuns(const Variant& variant) {
+  const Shaping& s = variant.shaping;
+  if (!isShaped(s) || variant.family != Family::gradient || variant.split != Split::compute)
+    return false;
+  if (s.fractal == Fractal::none || integerLacunarity(s) == 0) return true;
+  double top = 1.0;
+  for (int k = 1; k < s.octaves; ++k) top *= integerLacunarity(s);
+  return top <= 16777216.0;  // 2^24
+}
 
 std::span<const AssemblySlot> assemblySlots() { return kSlots; }
 

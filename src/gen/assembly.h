@@ -22,6 +22,14 @@ struct AssemblySlot {
 
 std::span<const AssemblySlot> assemblySlots();
 
+// Whether the shader form of a shaped variant renders runs of
+// kColumnsPerInvocation pixels (templates/main/render_shaped_runs.comp, the
+// row coefficients of templates/shaping/runs.glsl) rather than a pixel per
+// invocation (render_shaped.comp): gradient noise with an exact split, while
+// L^(octaves - 1) of an integer lacunarity stays at or below 2^24 (runs.glsl
+// takes floor(L^k F) as an exact float).
+bool shapedRuns(const Variant& variant);
+
 // The templates a variant reads in `form`, in assembly order. For the bake
 // form, `variant.split` names the split whose lookup texture is baked.
 std::vector<std::string> templatesFor(const Variant& variant, ShaderForm form);

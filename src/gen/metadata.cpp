@@ -4,6 +4,7 @@
 
 #include <cctype>
 
+#include "gen/assembly.h"
 #include "gen/library_form.h"
 #include "gen/split_glsl.h"
 #include "variant/registry.h"
@@ -93,10 +94,14 @@ std::string bindingMetadata(const Variant& variant, const GlslOptions& options, 
     const bool gpuForm =
         options.form == ShaderForm::gpuShader && ownRenderTemplate(variant).empty();
     if (options.form == ShaderForm::gpuShader) out["render_form"] = "gpu";
-    out["row_stride"] = isShaped(variant.shaping) || gpuForm
+    // Shaped variants in runs (render_shaped_runs.comp) pad like render.comp.
+    const bool shapedRunsForm = options.form == ShaderForm::shader && shapedRuns(variant);
+    const bool onePixel = isShaped(variant.shaping) && !shapedRunsForm;
+    const std::string perPixel = channels == 1 ? "" : ", times " + std::to_string(channels);
+    out["row_stride"] = onePixel || gpuForm
                             ? "width * " + std::to_string(channels) + " floats"
                             : "width rounded up to a multiple of " +
-                                  std::to_string(kColumnsPerInvocation) + " floats";
+                                  std::to_string(kColumnsPerInvocation) + perPixel + " floats";
     out["push_constants"] = Json::array({
         pushConstant("originCell", 0, "ivec4"),
         pushConstant("originFrac", 16, "vec4"),
@@ -108,10 +113,8 @@ std::string bindingMetadata(const Variant& variant, const GlslOptions& options, 
         pushConstant("firstColumn", 76, "uint"),
     });
     out["push_constant_bytes"] = 80;
-    // Shaped variants (render_shaped.comp) render one pixel per invocation.
-    const int columns = isShaped(variant.shaping) ? 1
-                        : gpuForm                 ? kGpuColumnsPerInvocation
-                                                  : kColumnsPerInvocation;
+    // Other shaped variants (render_shaped.comp) render one pixel per invocation.
+    const int columns = onePixel ? 1 : gpuForm ? kGpuColumnsPerInvocation : kColumnsPerInvocation;
     out["columns_per_invocation"] = columns;
     out["dispatch"] =
         "ceil(width / " + std::to_string(kLocalSizeX * columns) + ") x ceil(rows / " +

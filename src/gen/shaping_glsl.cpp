@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 
+#include "gen/assembly.h"
 #include "ref/shaped.h"
 #include "variant/registry.h"
 
@@ -55,6 +56,10 @@ std::string shapingPreamble(const Variant& variant, const GlslOptions& options) 
     define("NG_OCTAVE_SHIFT", "vec4(" + glslFloat(shift[0]) + ", " + glslFloat(shift[1]) + ", " +
                                   glslFloat(shift[2]) + ", " + glslFloat(shift[3]) + ")");
   }
+  // The runs form (gen/assembly.h shapedRuns()) hashes a nested chain's inner
+  // levels once per octave and run (templates/shaping/runs.glsl).
+  if (options.form == ShaderForm::shader && shapedRuns(variant))
+    define("NG_RUN_NESTED", info(variant.hash).nested ? "1" : "0");
   define("NG_PATTERN", s.pattern != Pattern::none ? "1" : "0");
   if (s.pattern != Pattern::none) {
     define("NG_PATTERN_" + macroName(patternName(s.pattern)), "1");

@@ -1,5 +1,6 @@
 #include "run/render_form.h"
 
+#include "gen/assembly.h"
 #include "variant/registry.h"
 
 namespace noisegen {
@@ -35,14 +36,15 @@ ShaderForm shaderFormOf(RenderForm resolved) {
 }
 
 int columnsPerInvocation(const Variant& variant, RenderForm resolved) {
-  if (isShaped(variant.shaping)) return 1;
+  if (isShaped(variant.shaping))
+    return resolved == RenderForm::runs && shapedRuns(variant) ? kColumnsPerInvocation : 1;
   if (resolved == RenderForm::gpu && ownRenderTemplate(variant).empty())
     return kGpuColumnsPerInvocation;
   return kColumnsPerInvocation;
 }
 
 bool padsRows(const Variant& variant, RenderForm resolved) {
-  if (isShaped(variant.shaping)) return false;
+  if (isShaped(variant.shaping)) return resolved == RenderForm::runs && shapedRuns(variant);
   return resolved != RenderForm::gpu || !ownRenderTemplate(variant).empty();
 }
 

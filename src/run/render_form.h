@@ -2,7 +2,8 @@
 // per invocation were tuned for lavapipe, which runs both sides of every
 // branch and pays per invocation; a GPU wants occupancy, and gets
 // render_gpu.comp: a store per value, rows unpadded. Both give the same values
-// (tests/gpu/render_form_test.cpp); docs/gpu-cost.md has the compiler
+// for plain noise (tests/gpu/render_form_test.cpp; shaped variants within
+// float rounding, tests/gpu/render_shaped_runs_test.cpp); docs/gpu-cost.md has the compiler
 // statistics behind the choice.
 #pragma once
 
@@ -36,14 +37,16 @@ RenderForm resolveRenderForm(RenderForm requested, const vk::DeviceInfo& device)
 ShaderForm shaderFormOf(RenderForm resolved);
 
 // Pixels of one row an invocation of the resolved form's render shader
-// computes: 1 for shaped variants (render_shaped.comp), kGpuColumnsPerInvocation
+// computes: 1 for shaped variants (render_shaped.comp) except those the runs
+// form renders in runs (shapedRuns(): render_shaped_runs.comp), kGpuColumnsPerInvocation
 // for the GPU form of lattice noise (render_gpu.comp), kColumnsPerInvocation
 // otherwise (render.comp, and the shaders variants bring themselves, used in
 // both forms: split/render.comp, simplex/render.comp; ownRenderTemplate()).
 int columnsPerInvocation(const Variant& variant, RenderForm resolved);
 
 // Whether the render shader pads each row to whole runs of
-// kColumnsPerInvocation floats (render.comp and split/render.comp do).
+// kColumnsPerInvocation pixels (render.comp, split/render.comp and
+// render_shaped_runs.comp, the last with the variant's channels per pixel).
 bool padsRows(const Variant& variant, RenderForm resolved);
 
 }  // namespace noisegen

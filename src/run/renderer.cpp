@@ -76,7 +76,8 @@ Result<Renderer> Renderer::createFromSpirv(const vk::Context& context, const Spi
   out.context_ = &context;
   out.spec_ = variant;
   out.channels_ = outputChannels(variant.shaping, variant.dim);
-  // Shaped variants (render_shaped.comp) compute one pixel per invocation.
+  // Shaped variants compute one pixel per invocation (render_shaped.comp) or
+  // runs (render_shaped_runs.comp).
   out.columnsPerInvocation_ = columnsPerInvocation(variant, RenderForm::runs);
   out.paddedRows_ = padsRows(variant, RenderForm::runs);
   const auto start = Clock::now();
@@ -123,8 +124,9 @@ Status Renderer::render(const PlaneParams& plane, int height, const BandSink& si
   // (plain noise pads rows to whole runs; shaped variants do not).
   const std::size_t rowValues =
       static_cast<std::size_t>(plane.width) * static_cast<std::size_t>(channels_);
-  const std::size_t stride =
-      paddedRows_ ? static_cast<std::size_t>(rowStride(widthPixels)) : rowValues;
+  const std::size_t stride = paddedRows_ ? static_cast<std::size_t>(rowStride(widthPixels)) *
+                                               static_cast<std::size_t>(channels_)
+                                         : rowValues;
   NG_TRY(ensureBuffer(static_cast<std::size_t>(rowsPerBand) * stride));
   PlaneParams params = plane;
   for (int y = 0; y < height; y += rowsPerBand) {
@@ -147,8 +149,9 @@ Status Renderer::render(const PlaneParams& plane, int height, const BandSink& si
       NG_TRY(sink(y, rows, std::span<const float>(values, count)));
       continue;
     }
-    // Drop the padding at the end of each row (render.comp pads rows to
-    // whole runs of kColumnsPerInvocation pixels).
+    // Drop the padding at the end of each row (render.comp and
+    // render_shaped_runs.comp pad rows to whole runs of kColumnsPerInvocation
+    // pixels).
     packed_.resize(count);
     for (std::size_t row = 0; row < static_cast<std::size_t>(rows); ++row) {
       std::memcpy(packed_.data() + row * rowValues, values + row * stride,

@@ -78,7 +78,7 @@ class Renderer {
   Variant spec_;
   int channels_ = 1;
   int columnsPerInvocation_ = 1;  // kColumnsPerInvocation for render.comp's runs
-  bool paddedRows_ = false;       // render.comp pads rows to whole runs
+  bool paddedRows_ = false;       // render.comp pads rows to whole runs (channels per pixel)
   RenderForm form_ = RenderForm::runs;
   std::unique_ptr<vk::ComputeKernel> kernel_;
   std::unique_ptr<vk::Dispatcher> dispatcher_;
@@ -89,9 +89,10 @@ class Renderer {
   RenderTimings timings_;
 };
 
-// Floats from one row of a band to the next in the output buffer of plain
+// Pixels from one row of a band to the next in the output buffer of plain
 // noise: the width rounded up to whole runs of kColumnsPerInvocation pixels.
-// (Shaped variants write width * channels floats per row, unpadded.)
+// (Shaped variants in runs write channels floats per pixel of that; those
+// rendered a pixel per invocation width * channels floats per row, unpadded.)
 int rowStride(int width);
 
 // Rows per band for an image `width` wide with `channels` values per pixel.

@@ -163,7 +163,9 @@ Result<StatsShader> variantShader(const Variant& variant, Form form, TableLayout
   out.layout = variantLayout(variant, tableLayout, sizeof(PlaneParams));
   const RenderForm resolved = form == Form::gpu ? RenderForm::gpu : RenderForm::runs;
   out.samplesPerInvocation = columnsPerInvocation(variant, resolved);
-  if (isShaped(variant.shaping)) return out;  // render_shaped.comp: no loops of known length
+  // Shaped shaders: no loops of known length (render_shaped_runs.comp passes
+  // its loops per octave, as often as the octaves' cells make it).
+  if (isShaped(variant.shaping)) return out;
   // Lattice noise: the cell loop once, the pixel loop once per pixel.
   // split/render.comp's loop, when the compiler keeps it, runs over 4 quads.
   out.loopPasses = !info(variant.split).renderTemplate.empty()

@@ -26,6 +26,7 @@
 #define NG_FRACTAL_NORM 1.875
 #define NG_CELL_MODULUS ivec4(16, 16, 0, 0)
 #define NG_OCTAVE_SHIFT vec4(0.6179199, 0.7548828, 0.5698242, 0.38183594)
+#define NG_RUN_NESTED 0
 #define NG_PATTERN 1
 #define NG_PATTERN_MARBLE 1
 #define NG_PATTERN_FREQUENCY 0.75
@@ -545,17 +546,389 @@ void ng_shaped_sample(ivec4 cell, vec4 f, out vec4 c, out float c4) {
   c4 = vg.g.w;
 #endif
 }
-#line 1 "templates/main/render_shaped.comp"
-// Render, shaped variants (docs/shaping.md): NG_CHANNELS values per pixel of a
-// W x H plane through nD space (fractal, pattern colour, derivatives). The
-// plane arithmetic is render.comp's, so both sample the same points.
-// Pixel (i, j) samples origin + i * stepX + j * stepY. The origin arrives
-// split into an integer lattice cell and a float fraction (computed on the
-// CPU in double), so the hash stays exact far from the origin; only the
-// in-plane offset is float. A render larger than one dispatch is issued in
-// bands of rows starting at firstRow; a region of a larger image starts at
-// (firstColumn, firstRow).
-// Needs: NG_LOCAL_SIZE_X, NG_LOCAL_SIZE_Y, NG_CHANNELS, ng_shaped_sample().
+#line 1 "templates/shaping/runs.glsl"
+// Shaped gradient noise along rows (templates/main/render_shaped_runs.comp):
+// each octave of the fractal sum is an axis-aligned lattice too, so
+// render.comp's row coefficients apply to it. Along a row through a cell only
+// x varies and the noise there is lerp(fade(fx), ax fx + a0, bx (fx - 1) + b0)
+// (lattice.glsl). Its gradient across the row (d/dy, d/dz, d/dw) is a row of
+// the same form: the blends over y, z, w have constant weights along the row,
+// and differentiating a blend a + v (b - a) along its axis adds v' (b - a),
+// a row as well. d/dx is the row polynomial's own derivative.
+// A row is built from the cell's two x faces (ng_face): the next cell along
+// x shares one, and a nested hash's inner levels (y, z, w) are hashed once per
+// octave and run (ng_inner).
+// Octave k's position is fractal.glsl's: with an integer lacunarity L the
+// cell is (L^k C mod m + floor(L^k F)) mod m and the fraction fract(L^k F)
+// (one product, exact for a power-of-two L; the generator uses this form only
+// while L^k stays at or below 2^24, so floor(L^k F) is an exact integer), then
+// the octave shift, k * NG_OCTAVE_SHIFT, its whole cells to the cell and its
+// part to the fraction. Frequency L^k and the gains step as in fractal.glsl's
+// loop (frequency *= L). Pixels share an octave's row while the octave's
+// whole cells along x stay the same.
+// Needs: NG_DIM, NG_DERIVATIVES, NG_FRACTAL_*, NG_OCTAVES, NG_LACUNARITY,
+// NG_LACUNARITY_INT, NG_GAIN, NG_FRACTAL_NORM, NG_CELL_MODULUS,
+// NG_OCTAVE_SHIFT, NG_PERIODIC, NG_RUN_NESTED (then ng_hash_nest,
+// NG_HASH_RANGE, NG_SEED), ng_periodic, ng_periodic_corner, ng_hash,
+// ng_grad_vector, ng_dot, ng_fade, ng_fade_derivative, ng_lerp, ng_cell_mod
+// (fractals).
+
+#if defined(NG_FRACTAL_NONE)
+#define NG_RUN_OCTAVES 1
+#define NG_RUN_SHIFT vec4(0.0)
+#define NG_RUN_MODULUS ivec4(0)
+#else
+#define NG_RUN_OCTAVES NG_OCTAVES
+#define NG_RUN_SHIFT NG_OCTAVE_SHIFT
+#define NG_RUN_MODULUS NG_CELL_MODULUS
+#endif
+
+// A row's value coefficients and, with derivatives, the rows of d/dy, d/dz,
+// d/dw (those past NG_DIM stay 0).
+struct NgRow {
+  vec4 v;
+#if NG_DERIVATIVES
+  vec4 dy, dz, dw;
+#endif
+};
+
+// One x face of a cell: its corners at x offset `side`, blended over y, z,
+// w. A corner term is g.x fx + (the rest of g . (f - c)), so a face is two
+// numbers (g.x and the rest, blended), and a cell's row is (face 0, face 1):
+// lattice.glsl's ng_row_pair split in halves. Face 1 of cell X is face 0 of
+// cell X + 1, so a row moving along x sets up one new face per cell.
+struct NgFace {
+  vec2 v;
+#if NG_DERIVATIVES
+  vec2 dy, dz, dw;
+#endif
+};
+
+// A nested hash's chain (hash/nested.glsl) with the highest dimension
+// innermost, h(X + h(Y + h(Z + h(W + seed)))), leaves x to the last level:
+// along a row the inner part of each y, z, w corner is the same for every
+// cell of an octave, so it is hashed once per octave and run
+// (NG_RUN_NESTED, from the registry's `nested`). Corner c = y + 2 z + 4 w's
+// inner hash is component c % 4 of lo (c < 4) or hi.
+#if NG_RUN_NESTED && defined(NG_HASH_MOD61)
+// mod61's chain runs in float (hash/mod61.glsl): its inner levels stay
+// whole floats, with no conversion per level.
+#define NG_INNER_T float
+#define NG_INNER_VEC vec4
+NG_INNER_T ng_run_nest(int q, NG_INNER_T inner) {
+  return ng_square_mod_exact(ng_reduce_exact(q) + inner);
+}
+NG_INNER_T ng_run_seed() { return float(NG_SEED % NG_HASH_RANGE); }
+#else
+#define NG_INNER_T uint
+#define NG_INNER_VEC uvec4
+#if NG_RUN_NESTED
+NG_INNER_T ng_run_nest(int q, NG_INNER_T inner) { return ng_hash_nest(q, inner); }
+NG_INNER_T ng_run_seed() { return NG_SEED % NG_HASH_RANGE; }
+#endif
+#endif
+
+struct NgInner {
+  NG_INNER_VEC lo, hi;
+};
+
+#if NG_RUN_NESTED
+NG_INNER_T ng_inner_of(ivec4 cell, ivec4 c) {
+  ivec4 q = ng_periodic_corner(cell, c);
+  NG_INNER_T v = ng_run_seed();
+  v = ng_run_nest(q.w, v);
+  v = ng_run_nest(q.z, v);
+  return ng_run_nest(q.y, v);
+}
+#endif
+
+// The inner hashes of a reduced cell's y, z, w corners (zeros without
+// NG_RUN_NESTED: the corners are then hashed whole).
+NgInner ng_inner(ivec4 cell) {
+  NgInner r;
+  r.lo = NG_INNER_VEC(0);
+  r.hi = NG_INNER_VEC(0);
+#if NG_RUN_NESTED
+  r.lo.x = ng_inner_of(cell, ivec4(0, 0, 0, 0));
+#if NG_DIM >= 2
+  r.lo.y = ng_inner_of(cell, ivec4(0, 1, 0, 0));
+#endif
+#if NG_DIM >= 3
+  r.lo.z = ng_inner_of(cell, ivec4(0, 0, 1, 0));
+  r.lo.w = ng_inner_of(cell, ivec4(0, 1, 1, 0));
+#endif
+#if NG_DIM >= 4
+  r.hi.x = ng_inner_of(cell, ivec4(0, 0, 0, 1));
+  r.hi.y = ng_inner_of(cell, ivec4(0, 1, 0, 1));
+  r.hi.z = ng_inner_of(cell, ivec4(0, 0, 1, 1));
+  r.hi.w = ng_inner_of(cell, ivec4(0, 1, 1, 1));
+#endif
+#endif
+  return r;
+}
+
+// Corner c of a reduced cell (f relative to the cell's origin); `inner` its
+// y, z, w corner's inner hash.
+NgFace ng_face_corner(ivec4 cell, ivec4 c, vec4 f, NG_INNER_T inner) {
+  ivec4 q = ng_periodic_corner(cell, c);
+#if NG_RUN_NESTED
+  uint h = uint(ng_run_nest(q.x, inner));
+#else
+  uint h = ng_hash(q);
+#endif
+  vec4 g = ng_grad_vector(h);
+  NgFace r;
+  r.v = vec2(g.x, ng_dot(g * vec4(0.0, 1.0, 1.0, 1.0), f - vec4(c)));
+#if NG_DERIVATIVES
+  r.dy = vec2(0.0, g.y);
+  r.dz = vec2(0.0, g.z);
+  r.dw = vec2(0.0, g.w);
+#endif
+  return r;
+}
+
+// a + u (b - a) along `axis` (1 y, 2 z, 3 w; a constant at every call).
+NgFace ng_face_blend(NgFace a, NgFace b, float u, float du, int axis) {
+  NgFace r;
+  r.v = a.v + u * (b.v - a.v);
+#if NG_DERIVATIVES
+  r.dy = a.dy + u * (b.dy - a.dy);
+  r.dz = a.dz + u * (b.dz - a.dz);
+  r.dw = a.dw + u * (b.dw - a.dw);
+  vec2 across = du * (b.v - a.v);
+  if (axis == 1) {
+    r.dy += across;
+  } else if (axis == 2) {
+    r.dz += across;
+  } else {
+    r.dw += across;
+  }
+#endif
+  return r;
+}
+
+// Face `side` of a reduced cell: blended over y, then z, then w, as
+// noise/noise<N>.glsl blends.
+NgFace ng_face(ivec4 cell, int side, vec4 f, NgInner inner) {
+#if NG_DIM == 1
+  return ng_face_corner(cell, ivec4(side, 0, 0, 0), f, inner.lo.x);
+#else
+  float v = ng_fade(f.y);
+  float dv = ng_fade_derivative(f.y);
+  NgFace r = ng_face_blend(ng_face_corner(cell, ivec4(side, 0, 0, 0), f, inner.lo.x),
+                           ng_face_corner(cell, ivec4(side, 1, 0, 0), f, inner.lo.y), v, dv, 1);
+#if NG_DIM >= 3
+  float w = ng_fade(f.z);
+  float dw = ng_fade_derivative(f.z);
+  NgFace z1 = ng_face_blend(ng_face_corner(cell, ivec4(side, 0, 1, 0), f, inner.lo.z),
+                            ng_face_corner(cell, ivec4(side, 1, 1, 0), f, inner.lo.w), v, dv, 1);
+  r = ng_face_blend(r, z1, w, dw, 2);
+#endif
+#if NG_DIM == 4
+  NgFace w10 = ng_face_blend(ng_face_corner(cell, ivec4(side, 0, 0, 1), f, inner.hi.x),
+                             ng_face_corner(cell, ivec4(side, 1, 0, 1), f, inner.hi.y), v, dv, 1);
+  NgFace w11 = ng_face_blend(ng_face_corner(cell, ivec4(side, 0, 1, 1), f, inner.hi.z),
+                             ng_face_corner(cell, ivec4(side, 1, 1, 1), f, inner.hi.w), v, dv, 1);
+  r = ng_face_blend(r, ng_face_blend(w10, w11, w, dw, 2), ng_fade(f.w), ng_fade_derivative(f.w),
+                    3);
+#endif
+  return r;
+#endif
+}
+
+// A cell's rows from its two faces.
+NgRow ng_row_of(NgFace low, NgFace high) {
+  NgRow r;
+  r.v = vec4(low.v, high.v);
+#if NG_DERIVATIVES
+  r.dy = vec4(low.dy, high.dy);
+  r.dz = vec4(low.dz, high.dz);
+  r.dw = vec4(low.dw, high.dw);
+#endif
+  return r;
+}
+
+// Octave k's fraction on one axis, and the whole cells it adds: `whole`, the
+// floor of the scaled coordinate, and `carry`, the octave shift's carry.
+// frequency is L^k, shift k times the octave shift.
+float ng_octave_frac(int k, int c0, float f0, float frequency, float shift, out float whole,
+                     out float carry) {
+#if NG_LACUNARITY_INT
+  float t = f0 * frequency;
+#else
+  float t = (float(c0) + f0) * frequency;
+#endif
+  whole = floor(t);
+  float s = (t - whole) + (shift - floor(shift));
+  carry = floor(s);
+  // Octave 0 is the sample itself (exactly so for a non-integer L too).
+  whole = k == 0 ? 0.0 : whole;
+  carry = k == 0 ? 0.0 : carry;
+  return k == 0 ? f0 : s - carry;
+}
+
+// With a power-of-two lacunarity (or none), L^k x is exact in float and its
+// fraction is fract(L^k F), so along a row the octave's fraction and whole
+// cells follow from the row's x alone: the inner loop skips the octave-0 cell.
+#if defined(NG_FRACTAL_NONE)
+#define NG_RUN_SCALED_X 1
+#elif NG_LACUNARITY_INT > 0 && (NG_LACUNARITY_INT & (NG_LACUNARITY_INT - 1)) == 0
+#define NG_RUN_SCALED_X 1
+#else
+#define NG_RUN_SCALED_X 0
+#endif
+
+// Octave k's fraction at x (L^k x, shifted; the same value as
+// ng_octave_frac's there), and `key`, its whole cells along x.
+float ng_octave_x(float x, float frequency, float shift, out float key) {
+  float t = x * frequency;
+  float whole = floor(t);
+  float s = (t - whole) + (shift - floor(shift));
+  float carry = floor(s);
+  key = whole + carry;
+  return s - carry;
+}
+
+// Octave k's cell on one axis (m: the axis's cell modulus, 0 for none;
+// power: L^k mod m, or L^k wrapping around when m is 0, ng_next_power()).
+int ng_octave_cell(int k, int c0, float whole, float carry, float shift, int m, int power) {
+#if defined(NG_FRACTAL_NONE)
+  return c0;
+#else
+  int c = ng_cell_mod(c0, m);
+#if NG_LACUNARITY_INT
+  // m is a constant at every call: one branch folds away. c, power < m <=
+  // 65536, so the product fits 32 unsigned bits.
+  if (m == 0) {
+    c = c * power + int(whole);
+  } else {
+    c = ng_cell_mod(int((uint(c) * uint(power)) % uint(m)) + int(whole), m);
+  }
+#else
+  c = k == 0 ? c : int(whole);
+#endif
+  return c + int(carry) + int(floor(shift));
+#endif
+}
+
+// L^(k+1) from L^k, as ng_octave_cell takes it.
+int ng_next_power(int power, int m) {
+#if NG_LACUNARITY_INT
+  if (m == 0) return power * NG_LACUNARITY_INT;
+  return int((uint(power) * uint(NG_LACUNARITY_INT)) % uint(m));
+#else
+  return power;
+#endif
+}
+
+ivec4 ng_next_power(ivec4 power) {
+  return ivec4(ng_next_power(power.x, NG_RUN_MODULUS.x), ng_next_power(power.y, NG_RUN_MODULUS.y),
+               ng_next_power(power.z, NG_RUN_MODULUS.z), ng_next_power(power.w, NG_RUN_MODULUS.w));
+}
+
+// Octave k's cell and fraction around the sample cell0 + f0 on every axis
+// (power: ng_next_power's L^k per axis).
+void ng_octave_cell_of(int k, ivec4 cell0, vec4 f0, float frequency, vec4 shift, ivec4 power,
+                       out ivec4 ck, out vec4 fk) {
+  ck = ivec4(0);
+  fk = vec4(0.0);
+  float whole, carry;
+  fk.x = ng_octave_frac(k, cell0.x, f0.x, frequency, shift.x, whole, carry);
+  ck.x = ng_octave_cell(k, cell0.x, whole, carry, shift.x, NG_RUN_MODULUS.x, power.x);
+#if NG_DIM >= 2
+  fk.y = ng_octave_frac(k, cell0.y, f0.y, frequency, shift.y, whole, carry);
+  ck.y = ng_octave_cell(k, cell0.y, whole, carry, shift.y, NG_RUN_MODULUS.y, power.y);
+#endif
+#if NG_DIM >= 3
+  fk.z = ng_octave_frac(k, cell0.z, f0.z, frequency, shift.z, whole, carry);
+  ck.z = ng_octave_cell(k, cell0.z, whole, carry, shift.z, NG_RUN_MODULUS.z, power.z);
+#endif
+#if NG_DIM >= 4
+  fk.w = ng_octave_frac(k, cell0.w, f0.w, frequency, shift.w, whole, carry);
+  ck.w = ng_octave_cell(k, cell0.w, whole, carry, shift.w, NG_RUN_MODULUS.w, power.w);
+#endif
+}
+
+float ng_row_at(vec4 row, float u, float fx) {
+  return ng_lerp(u, row.x * fx + row.y, row.z * (fx - 1.0) + row.w);
+}
+
+// One octave's term at fraction fx along its row, as fractal.glsl weighs it
+// (|n| for turbulence, (1 - |n|)^2 for ridged), and the term's gradient
+// (zero without NG_DERIVATIVES).
+float ng_octave_term(NgRow row, float fx, out vec4 slope) {
+  vec4 r = row.v;
+  float u = ng_fade(fx);
+  float a = r.x * fx + r.y;
+  float b = r.z * (fx - 1.0) + r.w;
+  float n = ng_lerp(u, a, b);
+  slope = vec4(0.0);
+#if NG_DERIVATIVES
+  slope.x = ng_lerp(u, r.x, r.z) + ng_fade_derivative(fx) * (b - a);
+#if NG_DIM >= 2
+  slope.y = ng_row_at(row.dy, u, fx);
+#endif
+#if NG_DIM >= 3
+  slope.z = ng_row_at(row.dz, u, fx);
+#endif
+#if NG_DIM >= 4
+  slope.w = ng_row_at(row.dw, u, fx);
+#endif
+#endif
+  float value = n;
+#if defined(NG_FRACTAL_TURBULENCE) || defined(NG_FRACTAL_RIDGED)
+  float negative = n < 0.0 ? -1.0 : 1.0;
+#endif
+#if defined(NG_FRACTAL_TURBULENCE)
+  value = abs(n);
+  slope *= negative;
+#elif defined(NG_FRACTAL_RIDGED)
+  float ridge = 1.0 - min(abs(n), 1.0);
+  value = ridge * ridge;
+  slope *= abs(n) < 1.0 ? -2.0 * ridge * negative : 0.0;
+#endif
+  return value;
+}
+
+// The sums' divisor: the sum of the gains (fractal.glsl's normalization).
+#if defined(NG_FRACTAL_NONE)
+#define NG_RUN_NORM 1.0
+#else
+#define NG_RUN_NORM NG_FRACTAL_NORM
+#endif
+#line 1 "templates/main/render_shaped_runs.comp"
+// Render, shaped gradient noise (docs/shaping.md) in runs: NG_CHANNELS values
+// per pixel of a W x H plane through nD space, 16 neighbouring pixels of a
+// row per invocation, as render.comp renders plain noise. For each octave the
+// run passes three loops: one per segment whose y, z, w cells stay the same
+// (the whole run along x, a pixel on oblique rows), one per cell of that
+// octave the segment touches, setting its row coefficients up from the
+// cell's two x faces (templates/shaping/runs.glsl; the next cell along x
+// shares a face, so only one is new), and one per pixel inside the cell.
+// (lavapipe skips work only by leaving a loop: an `if` runs under a lane
+// mask, and a loop's body runs at least once; docs/performance.md.) The
+// pixels' sums pass through
+// shift registers of four vec4s per channel: each pixel's sum so far leaves
+// at the front and returns at the back with the octave's term added, so after
+// the 16 pixels of an octave every sum is back in place. A pattern is applied
+// to the sums at the end, per pixel.
+// The plane arithmetic is render.comp's, so both sample the same points.
+// Pixel (i, j) samples origin + i * stepX + j * stepY; the origin arrives
+// split into an integer lattice cell and a float fraction. A render larger
+// than one dispatch is issued in bands of rows starting at firstRow; a
+// region of a larger image starts at (firstColumn, firstRow).
+// Output: NG_CHANNELS floats per pixel (channels interleaved), rows padded to
+// whole runs of 16 pixels, so row j starts at float
+// j * NG_CHANNELS * ((width + 15) & ~15); every store is a vec4.
+// Needs: NG_LOCAL_SIZE_X, NG_LOCAL_SIZE_Y, NG_COLUMNS_PER_INVOCATION,
+// NG_CHANNELS, NG_RUN_OCTAVES, NG_RUN_NORM, ng_in_dimensions(),
+// ng_octave_frac(), ng_octave_cell(), ng_octave_cell_of(), ng_next_power(),
+// ng_periodic(), ng_inner(), ng_face(), ng_row_of(),
+// ng_octave_term(), ng_pattern().
+
+#if NG_COLUMNS_PER_INVOCATION != 16
+#error "render_shaped_runs.comp renders runs of 16 pixels"
+#endif
 
 layout(local_size_x = NG_LOCAL_SIZE_X, local_size_y = NG_LOCAL_SIZE_Y) in;
 
@@ -570,18 +943,218 @@ layout(push_constant) uniform NgRenderParams {
   uint firstColumn;
 } ng_params;
 
-layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { float ng_values[]; };
+layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]; };
+
+uint ng_row_pixels() { return (ng_params.width + 15u) & ~15u; }
+
+vec4 ng_position(uint column, vec4 rowOffset) {
+  return ng_in_dimensions(ng_params.originFrac +
+                          ng_params.stepX * float(column + ng_params.firstColumn) + rowOffset);
+}
+
+// One channel of the run's 16 values, pixel i at component i % 4 of the
+// (i / 4)-th vec4.
+struct NgQuads {
+  vec4 a, b, c, d;
+};
+
+NgQuads ng_quads_zero() { return NgQuads(vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0)); }
+
+// The front value leaves, and `value` enters at the back.
+void ng_push(inout NgQuads q, float value) {
+  q.a = vec4(q.a.yzw, q.b.x);
+  q.b = vec4(q.b.yzw, q.c.x);
+  q.c = vec4(q.c.yzw, q.d.x);
+  q.d = vec4(q.d.yzw, value);
+}
+
+// The front pixel's sum returns at the back with `term` added.
+void ng_accumulate(inout NgQuads q, float term) { ng_push(q, q.a.x + term); }
+
+// Four pixels' channels (v, x, y, z, w: the first NG_CHANNELS), interleaved
+// into NG_CHANNELS vec4s from quad `at` on.
+void ng_store(uint at, vec4 v, vec4 x, vec4 y, vec4 z, vec4 w) {
+#if NG_CHANNELS == 1
+  ng_quads[at] = v;
+#elif NG_CHANNELS == 2
+  ng_quads[at] = vec4(v.x, x.x, v.y, x.y);
+  ng_quads[at + 1u] = vec4(v.z, x.z, v.w, x.w);
+#elif NG_CHANNELS == 3
+  ng_quads[at] = vec4(v.x, x.x, y.x, v.y);
+  ng_quads[at + 1u] = vec4(x.y, y.y, v.z, x.z);
+  ng_quads[at + 2u] = vec4(y.z, v.w, x.w, y.w);
+#elif NG_CHANNELS == 4
+  ng_quads[at] = vec4(v.x, x.x, y.x, z.x);
+  ng_quads[at + 1u] = vec4(v.y, x.y, y.y, z.y);
+  ng_quads[at + 2u] = vec4(v.z, x.z, y.z, z.z);
+  ng_quads[at + 3u] = vec4(v.w, x.w, y.w, z.w);
+#else
+  ng_quads[at] = vec4(v.x, x.x, y.x, z.x);
+  ng_quads[at + 1u] = vec4(w.x, v.y, x.y, y.y);
+  ng_quads[at + 2u] = vec4(z.y, w.y, v.z, x.z);
+  ng_quads[at + 3u] = vec4(y.z, z.z, w.z, v.w);
+  ng_quads[at + 4u] = vec4(x.w, y.w, z.w, w.w);
+#endif
+}
+
+void ng_store_run(uint at, NgQuads v, NgQuads x, NgQuads y, NgQuads z, NgQuads w) {
+  const uint c = uint(NG_CHANNELS);
+  ng_store(at, v.a, x.a, y.a, z.a, w.a);
+  ng_store(at + c, v.b, x.b, y.b, z.b, w.b);
+  ng_store(at + 2u * c, v.c, x.c, y.c, z.c, w.c);
+  ng_store(at + 3u * c, v.d, x.d, y.d, z.d, w.d);
+}
 
 void main() {
-  uvec2 id = gl_GlobalInvocationID.xy;
-  if (id.x >= ng_params.width || id.y >= ng_params.rows) return;
-  vec4 p = ng_params.originFrac + ng_params.stepX * float(id.x + ng_params.firstColumn) +
-           ng_params.stepY * float(id.y + ng_params.firstRow);
-  vec4 whole = floor(p);
-  ivec4 cell = ng_params.originCell + ivec4(whole);
-  vec4 c;
-  float c4;
-  ng_shaped_sample(cell, p - whole, c, c4);
-  uint base = (id.y * ng_params.width + id.x) * uint(NG_CHANNELS);
-  for (uint k = 0u; k < uint(NG_CHANNELS); ++k) ng_values[base + k] = k < 4u ? c[k] : c4;
+  uint row = gl_GlobalInvocationID.y;
+  uint first = gl_GlobalInvocationID.x * 16u;
+  if (row >= ng_params.rows || first >= ng_params.width) return;
+  vec4 rowOffset = ng_params.stepY * float(row + ng_params.firstRow);
+  ivec4 originCell = ng_in_dimensions(ng_params.originCell);
+  // Rows with y, z or w components set every octave's cell up per pixel.
+  bool alongX = all(equal(ng_in_dimensions(ng_params.stepX).yzw, vec3(0.0)));
+  NgQuads sum = ng_quads_zero();
+  NgQuads dx = ng_quads_zero(), dy = dx, dz = dx, dw = dx;
+  float amplitude = 1.0;
+  float frequency = 1.0;
+  ivec4 power = ivec4(1);
+  for (int k = 0; k < NG_RUN_OCTAVES; ++k) {
+    vec4 shift = float(k) * NG_RUN_SHIFT;
+    float slopeWeight = amplitude * frequency;
+    uint column = first;
+    int lastX = 0;
+    NgFace high;
+    // Segments of the run with the same cells on y, z and w: the whole run
+    // along x, a pixel on oblique rows. Their cells, fractions and the
+    // corners' inner hashes there are set up once per segment.
+    while (column < first + 16u) {
+      ivec4 segmentCell;
+      vec4 segmentFrac;
+      {
+        vec4 p = ng_position(column, rowOffset);
+        vec4 whole = floor(p);
+        ng_octave_cell_of(k, originCell + ivec4(whole), p - whole, frequency, shift, power,
+                          segmentCell, segmentFrac);
+      }
+      ivec4 reduced = ng_periodic(segmentCell);
+      NgInner inner = ng_inner(reduced);
+#if NG_RUN_SCALED_X
+      float segmentKey;
+      ng_octave_x(ng_position(column, rowOffset).x, frequency, shift.x, segmentKey);
+#endif
+      // Cells of the segment: only x changes.
+      do {
+        float x = ng_position(column, rowOffset).x;
+        float wholeOfX = floor(x);
+        int cellX = originCell.x + int(wholeOfX);
+#if NG_RUN_SCALED_X
+        // The octave's cell is L^k originCell.x + key + the shift's whole
+        // cells (ng_octave_x), so it moves with the key from the segment's
+        // first cell: congruent modulo m to ng_octave_cell's, which is all the
+        // hash and the period reduction see. (No division per cell.)
+        float key;
+        float fx = ng_octave_x(x, frequency, shift.x, key);
+        int ckX = segmentCell.x + int(key - segmentKey);
+#else
+        float wholeX, carryX;
+        float fx = ng_octave_frac(k, cellX, x - wholeOfX, frequency, shift.x, wholeX, carryX);
+        int ckX = ng_octave_cell(k, cellX, wholeX, carryX, shift.x, NG_RUN_MODULUS.x, power.x);
+        float key = wholeX + carryX;
+#endif
+#if NG_PERIODIC
+        reduced.x = ng_period_mod(ckX, NG_PERIOD.x);
+#else
+        reduced.x = ckX;
+#endif
+        vec4 fk = vec4(fx, segmentFrac.yzw);
+        // The next cell along x shares this one's face 1: one face to set up.
+        bool sharesFace = alongX && column != first && ckX == lastX + 1;
+        NgFace low = high;
+        for (int side = sharesFace ? 1 : 0; side < 2; ++side) {
+          NgFace face = ng_face(reduced, side, fk, inner);
+          if (side == 0) low = face;
+          high = face;
+        }
+        lastX = ckX;
+        NgRow rowInCell = ng_row_of(low, high);
+        float keyHere = key;
+        int cellHere = cellX;
+        // Pixels of the cell; this loop carries x alone.
+        do {
+          vec4 slope;
+          float term = ng_octave_term(rowInCell, fx, slope);
+          ng_accumulate(sum, amplitude * term);
+#if NG_DERIVATIVES
+          ng_accumulate(dx, slopeWeight * slope.x);
+#if NG_DIM >= 2
+          ng_accumulate(dy, slopeWeight * slope.y);
+#endif
+#if NG_DIM >= 3
+          ng_accumulate(dz, slopeWeight * slope.z);
+#endif
+#if NG_DIM >= 4
+          ng_accumulate(dw, slopeWeight * slope.w);
+#endif
+#endif
+          ++column;
+          x = ng_position(column, rowOffset).x;
+#if NG_RUN_SCALED_X
+          // The octave's whole cells along x change whenever x's own do.
+          fx = ng_octave_x(x, frequency, shift.x, keyHere);
+#else
+          wholeOfX = floor(x);
+          cellHere = originCell.x + int(wholeOfX);
+          float wholeHere, carryHere;
+          fx = ng_octave_frac(k, cellHere, x - wholeOfX, frequency, shift.x, wholeHere, carryHere);
+          keyHere = wholeHere + carryHere;
+#endif
+        } while (alongX && column < first + 16u && cellHere == cellX && keyHere == key);
+      } while (alongX && column < first + 16u);
+    }
+    power = ng_next_power(power);
+#if !defined(NG_FRACTAL_NONE)
+    amplitude *= NG_GAIN;
+    frequency *= NG_LACUNARITY;
+#endif
+  }
+  uint at = ((row * ng_row_pixels() + first) * uint(NG_CHANNELS)) >> 2u;
+#if NG_PATTERN
+  // The pattern of each pixel's sum, by the pixel's position.
+  NgQuads red = ng_quads_zero(), green = red, blue = red;
+  for (uint column = first; column < first + 16u; ++column) {
+    vec4 p = ng_position(column, rowOffset);
+    vec4 whole = floor(p);
+    vec3 colour = ng_pattern(originCell + ivec4(whole), p - whole, sum.a.x / NG_RUN_NORM);
+    ng_push(sum, 0.0);
+    ng_push(red, colour.r);
+    ng_push(green, colour.g);
+    ng_push(blue, colour.b);
+  }
+  ng_store_run(at, red, green, blue, blue, blue);
+#else
+  const float norm = NG_RUN_NORM;
+  sum.a /= norm;
+  sum.b /= norm;
+  sum.c /= norm;
+  sum.d /= norm;
+#if NG_DERIVATIVES
+  dx.a /= norm;
+  dx.b /= norm;
+  dx.c /= norm;
+  dx.d /= norm;
+  dy.a /= norm;
+  dy.b /= norm;
+  dy.c /= norm;
+  dy.d /= norm;
+  dz.a /= norm;
+  dz.b /= norm;
+  dz.c /= norm;
+  dz.d /= norm;
+  dw.a /= norm;
+  dw.b /= norm;
+  dw.c /= norm;
+  dw.d /= norm;
+#endif
+  ng_store_run(at, sum, dx, dy, dz, dw);
+#endif
 }

@@ -101,9 +101,16 @@ TEST(StatsShaders, SamplesPerInvocationFollowTheForm) {
   const auto render = variantShader(modified, Form::render)->loopPasses;
   EXPECT_EQ(render[0], 1.0);
   EXPECT_EQ(render[1], double(kColumnsPerInvocation));
+  // Shaped gradient noise renders runs too (render_shaped_runs.comp); the GPU
+  // form and other families' shaped shaders a pixel per invocation.
   Variant shaped;
   shaped.shaping.fractal = Fractal::fbm;
-  EXPECT_EQ(variantShader(shaped, Form::render)->samplesPerInvocation, 1);
+  EXPECT_EQ(variantShader(shaped, Form::render)->samplesPerInvocation, kColumnsPerInvocation);
+  EXPECT_EQ(variantShader(shaped, Form::gpu)->samplesPerInvocation, 1);
+  Variant value = shaped;
+  value.family = Family::value;
+  value.gradient = kUnusedGradient;
+  EXPECT_EQ(variantShader(value, Form::render)->samplesPerInvocation, 1);
 }
 
 TEST(StatsShaders, CustomFunctionsAreCheckedAndWrapped) {

@@ -1,0 +1,261 @@
+// Render, shaped gradient noise (docs/shaping.md) in runs: NG_CHANNELS values
+// per pixel of a W x H plane through nD space, 16 neighbouring pixels of a
+// row per invocation, as render.comp renders plain noise. For each octave the
+// run passes three loops: one per segment whose y, z, w cells stay the same
+// (the whole run along x, a pixel on oblique rows), one per cell of that
+// octave the segment touches, setting its row coefficients up from the
+// cell's two x faces (templates/shaping/runs.glsl; the next cell along x
+// shares a face, so only one is new), and one per pixel inside the cell.
+// (lavapipe skips work only by leaving a loop: an `if` runs under a lane
+// mask, and a loop's body runs at least once; docs/performance.md.) The
+// pixels' sums pass through
+// shift registers of four vec4s per channel: each pixel's sum so far leaves
+// at the front and returns at the back with the octave's term added, so after
+// the 16 pixels of an octave every sum is back in place. A pattern is applied
+// to the sums at the end, per pixel.
+// The plane arithmetic is render.comp's, so both sample the same points.
+// Pixel (i, j) samples origin + i * stepX + j * stepY; the origin arrives
+// split into an integer lattice cell and a float fraction. A render larger
+// than one dispatch is issued in bands of rows starting at firstRow; a
+// region of a larger image starts at (firstColumn, firstRow).
+// Output: NG_CHANNELS floats per pixel (channels interleaved), rows padded to
+// whole runs of 16 pixels, so row j starts at float
+// j * NG_CHANNELS * ((width + 15) & ~15); every store is a vec4.
+// Needs: NG_LOCAL_SIZE_X, NG_LOCAL_SIZE_Y, NG_COLUMNS_PER_INVOCATION,
+// NG_CHANNELS, NG_RUN_OCTAVES, NG_RUN_NORM, ng_in_dimensions(),
+// ng_octave_frac(), ng_octave_cell(), ng_octave_cell_of(), ng_next_power(),
+// ng_periodic(), ng_inner(), ng_face(), ng_row_of(),
+// ng_octave_term(), ng_pattern().
+
+#if NG_COLUMNS_PER_INVOCATION != 16
+#error "render_shaped_runs.comp renders runs of 16 pixels"
+#endif
+
+layout(local_size_x = NG_LOCAL_SIZE_X, local_size_y = NG_LOCAL_SIZE_Y) in;
+
+layout(push_constant) uniform NgRenderParams {
+  ivec4 originCell;
+  vec4 originFrac;
+  vec4 stepX;
+  vec4 stepY;
+  uint width;
+  uint rows;
+  uint firstRow;
+  uint firstColumn;
+} ng_params;
+
+layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]; };
+
+uint ng_row_pixels() { return (ng_params.width + 15u) & ~15u; }
+
+vec4 ng_position(uint column, vec4 rowOffset) {
+  return ng_in_dimensions(ng_params.originFrac +
+                          ng_params.stepX * float(column + ng_params.firstColumn) + rowOffset);
+}
+
+// One channel of the run's 16 values, pixel i at component i % 4 of the
+// (i / 4)-th vec4.
+struct NgQuads {
+  vec4 a, b, c, d;
+};
+
+NgQuads ng_quads_zero() { return NgQuads(vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0)); }
+
+// The front value leaves, and `value` enters at the back.
+void ng_push(inout NgQuads q, float value) {
+  q.a = vec4(q.a.yzw, q.b.x);
+  q.b = vec4(q.b.yzw, q.c.x);
+  q.c = vec4(q.c.yzw, q.d.x);
+  q.d = vec4(q.d.yzw, value);
+}
+
+// The front pixel's sum returns at the back with `term` added.
+void ng_accumulate(inout NgQuads q, float term) { ng_push(q, q.a.x + term); }
+
+// Four pixels' channels (v, x, y, z, w: the first NG_CHANNELS), interleaved
+// into NG_CHANNELS vec4s from quad `at` on.
+void ng_store(uint at, vec4 v, vec4 x, vec4 y, vec4 z, vec4 w) {
+#if NG_CHANNELS == 1
+  ng_quads[at] = v;
+#elif NG_CHANNELS == 2
+  ng_quads[at] = vec4(v.x, x.x, v.y, x.y);
+  ng_quads[at + 1u] = vec4(v.z, x.z, v.w, x.w);
+#elif NG_CHANNELS == 3
+  ng_quads[at] = vec4(v.x, x.x, y.x, v.y);
+  ng_quads[at + 1u] = vec4(x.y, y.y, v.z, x.z);
+  ng_quads[at + 2u] = vec4(y.z, v.w, x.w, y.w);
+#elif NG_CHANNELS == 4
+  ng_quads[at] = vec4(v.x, x.x, y.x, z.x);
+  ng_quads[at + 1u] = vec4(v.y, x.y, y.y, z.y);
+  ng_quads[at + 2u] = vec4(v.z, x.z, y.z, z.z);
+  ng_quads[at + 3u] = vec4(v.w, x.w, y.w, z.w);
+#else
+  ng_quads[at] = vec4(v.x, x.x, y.x, z.x);
+  ng_quads[at + 1u] = vec4(w.x, v.y, x.y, y.y);
+  ng_quads[at + 2u] = vec4(z.y, w.y, v.z, x.z);
+  ng_quads[at + 3u] = vec4(y.z, z.z, w.z, v.w);
+  ng_quads[at + 4u] = vec4(x.w, y.w, z.w, w.w);
+#endif
+}
+
+void ng_store_run(uint at, NgQuads v, NgQuads x, NgQuads y, NgQuads z, NgQuads w) {
+  const uint c = uint(NG_CHANNELS);
+  ng_store(at, v.a, x.a, y.a, z.a, w.a);
+  ng_store(at + c, v.b, x.b, y.b, z.b, w.b);
+  ng_store(at + 2u * c, v.c, x.c, y.c, z.c, w.c);
+  ng_store(at + 3u * c, v.d, x.d, y.d, z.d, w.d);
+}
+
+void main() {
+  uint row = gl_GlobalInvocationID.y;
+  uint first = gl_GlobalInvocationID.x * 16u;
+  if (row >= ng_params.rows || first >= ng_params.width) return;
+  vec4 rowOffset = ng_params.stepY * float(row + ng_params.firstRow);
+  ivec4 originCell = ng_in_dimensions(ng_params.originCell);
+  // Rows with y, z or w components set every octave's cell up per pixel.
+  bool alongX = all(equal(ng_in_dimensions(ng_params.stepX).yzw, vec3(0.0)));
+  NgQuads sum = ng_quads_zero();
+  NgQuads dx = ng_quads_zero(), dy = dx, dz = dx, dw = dx;
+  float amplitude = 1.0;
+  float frequency = 1.0;
+  ivec4 power = ivec4(1);
+  for (int k = 0; k < NG_RUN_OCTAVES; ++k) {
+    vec4 shift = float(k) * NG_RUN_SHIFT;
+    float slopeWeight = amplitude * frequency;
+    uint column = first;
+    int lastX = 0;
+    NgFace high;
+    // Segments of the run with the same cells on y, z and w: the whole run
+    // along x, a pixel on oblique rows. Their cells, fractions and the
+    // corners' inner hashes there are set up once per segment.
+    while (column < first + 16u) {
+      ivec4 segmentCell;
+      vec4 segmentFrac;
+      {
+        vec4 p = ng_position(column, rowOffset);
+        vec4 whole = floor(p);
+        ng_octave_cell_of(k, originCell + ivec4(whole), p - whole, frequency, shift, power,
+                          segmentCell, segmentFrac);
+      }
+      ivec4 reduced = ng_periodic(segmentCell);
+      NgInner inner = ng_inner(reduced);
+#if NG_RUN_SCALED_X
+      float segmentKey;
+      ng_octave_x(ng_position(column, rowOffset).x, frequency, shift.x, segmentKey);
+#endif
+      // Cells of the segment: only x changes.
+      do {
+        float x = ng_position(column, rowOffset).x;
+        float wholeOfX = floor(x);
+        int cellX = originCell.x + int(wholeOfX);
+#if NG_RUN_SCALED_X
+        // The octave's cell is L^k originCell.x + key + the shift's whole
+        // cells (ng_octave_x), so it moves with the key from the segment's
+        // first cell: congruent modulo m to ng_octave_cell's, which is all the
+        // hash and the period reduction see. (No division per cell.)
+        float key;
+        float fx = ng_octave_x(x, frequency, shift.x, key);
+        int ckX = segmentCell.x + int(key - segmentKey);
+#else
+        float wholeX, carryX;
+        float fx = ng_octave_frac(k, cellX, x - wholeOfX, frequency, shift.x, wholeX, carryX);
+        int ckX = ng_octave_cell(k, cellX, wholeX, carryX, shift.x, NG_RUN_MODULUS.x, power.x);
+        float key = wholeX + carryX;
+#endif
+#if NG_PERIODIC
+        reduced.x = ng_period_mod(ckX, NG_PERIOD.x);
+#else
+        reduced.x = ckX;
+#endif
+        vec4 fk = vec4(fx, segmentFrac.yzw);
+        // The next cell along x shares this one's face 1: one face to set up.
+        bool sharesFace = alongX && column != first && ckX == lastX + 1;
+        NgFace low = high;
+        for (int side = sharesFace ? 1 : 0; side < 2; ++side) {
+          NgFace face = ng_face(reduced, side, fk, inner);
+          if (side == 0) low = face;
+          high = face;
+        }
+        lastX = ckX;
+        NgRow rowInCell = ng_row_of(low, high);
+        float keyHere = key;
+        int cellHere = cellX;
+        // Pixels of the cell; this loop carries x alone.
+        do {
+          vec4 slope;
+          float term = ng_octave_term(rowInCell, fx, slope);
+          ng_accumulate(sum, amplitude * term);
+#if NG_DERIVATIVES
+          ng_accumulate(dx, slopeWeight * slope.x);
+#if NG_DIM >= 2
+          ng_accumulate(dy, slopeWeight * slope.y);
+#endif
+#if NG_DIM >= 3
+          ng_accumulate(dz, slopeWeight * slope.z);
+#endif
+#if NG_DIM >= 4
+          ng_accumulate(dw, slopeWeight * slope.w);
+#endif
+#endif
+          ++column;
+          x = ng_position(column, rowOffset).x;
+#if NG_RUN_SCALED_X
+          // The octave's whole cells along x change whenever x's own do.
+          fx = ng_octave_x(x, frequency, shift.x, keyHere);
+#else
+          wholeOfX = floor(x);
+          cellHere = originCell.x + int(wholeOfX);
+          float wholeHere, carryHere;
+          fx = ng_octave_frac(k, cellHere, x - wholeOfX, frequency, shift.x, wholeHere, carryHere);
+          keyHere = wholeHere + carryHere;
+#endif
+        } while (alongX && column < first + 16u && cellHere == cellX && keyHere == key);
+      } while (alongX && column < first + 16u);
+    }
+    power = ng_next_power(power);
+#if !defined(NG_FRACTAL_NONE)
+    amplitude *= NG_GAIN;
+    frequency *= NG_LACUNARITY;
+#endif
+  }
+  uint at = ((row * ng_row_pixels() + first) * uint(NG_CHANNELS)) >> 2u;
+#if NG_PATTERN
+  // The pattern of each pixel's sum, by the pixel's position.
+  NgQuads red = ng_quads_zero(), green = red, blue = red;
+  for (uint column = first; column < first + 16u; ++column) {
+    vec4 p = ng_position(column, rowOffset);
+    vec4 whole = floor(p);
+    vec3 colour = ng_pattern(originCell + ivec4(whole), p - whole, sum.a.x / NG_RUN_NORM);
+    ng_push(sum, 0.0);
+    ng_push(red, colour.r);
+    ng_push(green, colour.g);
+    ng_push(blue, colour.b);
+  }
+  ng_store_run(at, red, green, blue, blue, blue);
+#else
+  const float norm = NG_RUN_NORM;
+  sum.a /= norm;
+  sum.b /= norm;
+  sum.c /= norm;
+  sum.d /= norm;
+#if NG_DERIVATIVES
+  dx.a /= norm;
+  dx.b /= norm;
+  dx.c /= norm;
+  dx.d /= norm;
+  dy.a /= norm;
+  dy.b /= norm;
+  dy.c /= norm;
+  dy.d /= norm;
+  dz.a /= norm;
+  dz.b /= norm;
+  dz.c /= norm;
+  dz.d /= norm;
+  dw.a /= norm;
+  dw.b /= norm;
+  dw.c /= norm;
+  dw.d /= norm;
+#endif
+  ng_store_run(at, sum, dx, dy, dz, dw);
+#endif
+}

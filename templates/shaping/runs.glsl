@@ -1,0 +1,349 @@
+// Shaped gradient noise along rows (templates/main/render_shaped_runs.comp):
+// each octave of the fractal sum is an axis-aligned lattice too, so
+// render.comp's row coefficients apply to it. Along a row through a cell only
+// x varies and the noise there is lerp(fade(fx), ax fx + a0, bx (fx - 1) + b0)
+// (lattice.glsl). Its gradient across the row (d/dy, d/dz, d/dw) is a row of
+// the same form: the blends over y, z, w have constant weights along the row,
+// and differentiating a blend a + v (b - a) along its axis adds v' (b - a),
+// a row as well. d/dx is the row polynomial's own derivative.
+// A row is built from the cell's two x faces (ng_face): the next cell along
+// x shares one, and a nested hash's inner levels (y, z, w) are hashed once per
+// octave and run (ng_inner).
+// Octave k's position is fractal.glsl's: with an integer lacunarity L the
+// cell is (L^k C mod m + floor(L^k F)) mod m and the fraction fract(L^k F)
+// (one product, exact for a power-of-two L; the generator uses this form only
+// while L^k stays at or below 2^24, so floor(L^k F) is an exact integer), then
+// the octave shift, k * NG_OCTAVE_SHIFT, its whole cells to the cell and its
+// part to the fraction. Frequency L^k and the gains step as in fractal.glsl's
+// loop (frequency *= L). Pixels share an octave's row while the octave's
+// whole cells along x stay the same.
+// Needs: NG_DIM, NG_DERIVATIVES, NG_FRACTAL_*, NG_OCTAVES, NG_LACUNARITY,
+// NG_LACUNARITY_INT, NG_GAIN, NG_FRACTAL_NORM, NG_CELL_MODULUS,
+// NG_OCTAVE_SHIFT, NG_PERIODIC, NG_RUN_NESTED (then ng_hash_nest,
+// NG_HASH_RANGE, NG_SEED), ng_periodic, ng_periodic_corner, ng_hash,
+// ng_grad_vector, ng_dot, ng_fade, ng_fade_derivative, ng_lerp, ng_cell_mod
+// (fractals).
+
+#if defined(NG_FRACTAL_NONE)
+#define NG_RUN_OCTAVES 1
+#define NG_RUN_SHIFT vec4(0.0)
+#define NG_RUN_MODULUS ivec4(0)
+#else
+#define NG_RUN_OCTAVES NG_OCTAVES
+#define NG_RUN_SHIFT NG_OCTAVE_SHIFT
+#define NG_RUN_MODULUS NG_CELL_MODULUS
+#endif
+
+// A row's value coefficients and, with derivatives, the rows of d/dy, d/dz,
+// d/dw (those past NG_DIM stay 0).
+struct NgRow {
+  vec4 v;
+#if NG_DERIVATIVES
+  vec4 dy, dz, dw;
+#endif
+};
+
+// One x face of a cell: its corners at x offset `side`, blended over y, z,
+// w. A corner term is g.x fx + (the rest of g . (f - c)), so a face is two
+// numbers (g.x and the rest, blended), and a cell's row is (face 0, face 1):
+// lattice.glsl's ng_row_pair split in halves. Face 1 of cell X is face 0 of
+// cell X + 1, so a row moving along x sets up one new face per cell.
+struct NgFace {
+  vec2 v;
+#if NG_DERIVATIVES
+  vec2 dy, dz, dw;
+#endif
+};
+
+// A nested hash's chain (hash/nested.glsl) with the highest dimension
+// innermost, h(X + h(Y + h(Z + h(W + seed)))), leaves x to the last level:
+// along a row the inner part of each y, z, w corner is the same for every
+// cell of an octave, so it is hashed once per octave and run
+// (NG_RUN_NESTED, from the registry's `nested`). Corner c = y + 2 z + 4 w's
+// inner hash is component c % 4 of lo (c < 4) or hi.
+#if NG_RUN_NESTED && defined(NG_HASH_MOD61)
+// mod61's chain runs in float (hash/mod61.glsl): its inner levels stay
+// whole floats, with no conversion per level.
+#define NG_INNER_T float
+#define NG_INNER_VEC vec4
+NG_INNER_T ng_run_nest(int q, NG_INNER_T inner) {
+  return ng_square_mod_exact(ng_reduce_exact(q) + inner);
+}
+NG_INNER_T ng_run_seed() { return float(NG_SEED % NG_HASH_RANGE); }
+#else
+#define NG_INNER_T uint
+#define NG_INNER_VEC uvec4
+#if NG_RUN_NESTED
+NG_INNER_T ng_run_nest(int q, NG_INNER_T inner) { return ng_hash_nest(q, inner); }
+NG_INNER_T ng_run_seed() { return NG_SEED % NG_HASH_RANGE; }
+#endif
+#endif
+
+struct NgInner {
+  NG_INNER_VEC lo, hi;
+};
+
+#if NG_RUN_NESTED
+NG_INNER_T ng_inner_of(ivec4 cell, ivec4 c) {
+  ivec4 q = ng_periodic_corner(cell, c);
+  NG_INNER_T v = ng_run_seed();
+  v = ng_run_nest(q.w, v);
+  v = ng_run_nest(q.z, v);
+  return ng_run_nest(q.y, v);
+}
+#endif
+
+// The inner hashes of a reduced cell's y, z, w corners (zeros without
+// NG_RUN_NESTED: the corners are then hashed whole).
+NgInner ng_inner(ivec4 cell) {
+  NgInner r;
+  r.lo = NG_INNER_VEC(0);
+  r.hi = NG_INNER_VEC(0);
+#if NG_RUN_NESTED
+  r.lo.x = ng_inner_of(cell, ivec4(0, 0, 0, 0));
+#if NG_DIM >= 2
+  r.lo.y = ng_inner_of(cell, ivec4(0, 1, 0, 0));
+#endif
+#if NG_DIM >= 3
+  r.lo.z = ng_inner_of(cell, ivec4(0, 0, 1, 0));
+  r.lo.w = ng_inner_of(cell, ivec4(0, 1, 1, 0));
+#endif
+#if NG_DIM >= 4
+  r.hi.x = ng_inner_of(cell, ivec4(0, 0, 0, 1));
+  r.hi.y = ng_inner_of(cell, ivec4(0, 1, 0, 1));
+  r.hi.z = ng_inner_of(cell, ivec4(0, 0, 1, 1));
+  r.hi.w = ng_inner_of(cell, ivec4(0, 1, 1, 1));
+#endif
+#endif
+  return r;
+}
+
+// Corner c of a reduced cell (f relative to the cell's origin); `inner` its
+// y, z, w corner's inner hash.
+NgFace ng_face_corner(ivec4 cell, ivec4 c, vec4 f, NG_INNER_T inner) {
+  ivec4 q = ng_periodic_corner(cell, c);
+#if NG_RUN_NESTED
+  uint h = uint(ng_run_nest(q.x, inner));
+#else
+  uint h = ng_hash(q);
+#endif
+  vec4 g = ng_grad_vector(h);
+  NgFace r;
+  r.v = vec2(g.x, ng_dot(g * vec4(0.0, 1.0, 1.0, 1.0), f - vec4(c)));
+#if NG_DERIVATIVES
+  r.dy = vec2(0.0, g.y);
+  r.dz = vec2(0.0, g.z);
+  r.dw = vec2(0.0, g.w);
+#endif
+  return r;
+}
+
+// a + u (b - a) along `axis` (1 y, 2 z, 3 w; a constant at every call).
+NgFace ng_face_blend(NgFace a, NgFace b, float u, float du, int axis) {
+  NgFace r;
+  r.v = a.v + u * (b.v - a.v);
+#if NG_DERIVATIVES
+  r.dy = a.dy + u * (b.dy - a.dy);
+  r.dz = a.dz + u * (b.dz - a.dz);
+  r.dw = a.dw + u * (b.dw - a.dw);
+  vec2 across = du * (b.v - a.v);
+  if (axis == 1) {
+    r.dy += across;
+  } else if (axis == 2) {
+    r.dz += across;
+  } else {
+    r.dw += across;
+  }
+#endif
+  return r;
+}
+
+// Face `side` of a reduced cell: blended over y, then z, then w, as
+// noise/noise<N>.glsl blends.
+NgFace ng_face(ivec4 cell, int side, vec4 f, NgInner inner) {
+#if NG_DIM == 1
+  return ng_face_corner(cell, ivec4(side, 0, 0, 0), f, inner.lo.x);
+#else
+  float v = ng_fade(f.y);
+  float dv = ng_fade_derivative(f.y);
+  NgFace r = ng_face_blend(ng_face_corner(cell, ivec4(side, 0, 0, 0), f, inner.lo.x),
+                           ng_face_corner(cell, ivec4(side, 1, 0, 0), f, inner.lo.y), v, dv, 1);
+#if NG_DIM >= 3
+  float w = ng_fade(f.z);
+  float dw = ng_fade_derivative(f.z);
+  NgFace z1 = ng_face_blend(ng_face_corner(cell, ivec4(side, 0, 1, 0), f, inner.lo.z),
+                            ng_face_corner(cell, ivec4(side, 1, 1, 0), f, inner.lo.w), v, dv, 1);
+  r = ng_face_blend(r, z1, w, dw, 2);
+#endif
+#if NG_DIM == 4
+  NgFace w10 = ng_face_blend(ng_face_corner(cell, ivec4(side, 0, 0, 1), f, inner.hi.x),
+                             ng_face_corner(cell, ivec4(side, 1, 0, 1), f, inner.hi.y), v, dv, 1);
+  NgFace w11 = ng_face_blend(ng_face_corner(cell, ivec4(side, 0, 1, 1), f, inner.hi.z),
+                             ng_face_corner(cell, ivec4(side, 1, 1, 1), f, inner.hi.w), v, dv, 1);
+  r = ng_face_blend(r, ng_face_blend(w10, w11, w, dw, 2), ng_fade(f.w), ng_fade_derivative(f.w),
+                    3);
+#endif
+  return r;
+#endif
+}
+
+// A cell's rows from its two faces.
+NgRow ng_row_of(NgFace low, NgFace high) {
+  NgRow r;
+  r.v = vec4(low.v, high.v);
+#if NG_DERIVATIVES
+  r.dy = vec4(low.dy, high.dy);
+  r.dz = vec4(low.dz, high.dz);
+  r.dw = vec4(low.dw, high.dw);
+#endif
+  return r;
+}
+
+// Octave k's fraction on one axis, and the whole cells it adds: `whole`, the
+// floor of the scaled coordinate, and `carry`, the octave shift's carry.
+// frequency is L^k, shift k times the octave shift.
+float ng_octave_frac(int k, int c0, float f0, float frequency, float shift, out float whole,
+                     out float carry) {
+#if NG_LACUNARITY_INT
+  float t = f0 * frequency;
+#else
+  float t = (float(c0) + f0) * frequency;
+#endif
+  whole = floor(t);
+  float s = (t - whole) + (shift - floor(shift));
+  carry = floor(s);
+  // Octave 0 is the sample itself (exactly so for a non-integer L too).
+  whole = k == 0 ? 0.0 : whole;
+  carry = k == 0 ? 0.0 : carry;
+  return k == 0 ? f0 : s - carry;
+}
+
+// With a power-of-two lacunarity (or none), L^k x is exact in float and its
+// fraction is fract(L^k F), so along a row the octave's fraction and whole
+// cells follow from the row's x alone: the inner loop skips the octave-0 cell.
+#if defined(NG_FRACTAL_NONE)
+#define NG_RUN_SCALED_X 1
+#elif NG_LACUNARITY_INT > 0 && (NG_LACUNARITY_INT & (NG_LACUNARITY_INT - 1)) == 0
+#define NG_RUN_SCALED_X 1
+#else
+#define NG_RUN_SCALED_X 0
+#endif
+
+// Octave k's fraction at x (L^k x, shifted; the same value as
+// ng_octave_frac's there), and `key`, its whole cells along x.
+float ng_octave_x(float x, float frequency, float shift, out float key) {
+  float t = x * frequency;
+  float whole = floor(t);
+  float s = (t - whole) + (shift - floor(shift));
+  float carry = floor(s);
+  key = whole + carry;
+  return s - carry;
+}
+
+// Octave k's cell on one axis (m: the axis's cell modulus, 0 for none;
+// power: L^k mod m, or L^k wrapping around when m is 0, ng_next_power()).
+int ng_octave_cell(int k, int c0, float whole, float carry, float shift, int m, int power) {
+#if defined(NG_FRACTAL_NONE)
+  return c0;
+#else
+  int c = ng_cell_mod(c0, m);
+#if NG_LACUNARITY_INT
+  // m is a constant at every call: one branch folds away. c, power < m <=
+  // 65536, so the product fits 32 unsigned bits.
+  if (m == 0) {
+    c = c * power + int(whole);
+  } else {
+    c = ng_cell_mod(int((uint(c) * uint(power)) % uint(m)) + int(whole), m);
+  }
+#else
+  c = k == 0 ? c : int(whole);
+#endif
+  return c + int(carry) + int(floor(shift));
+#endif
+}
+
+// L^(k+1) from L^k, as ng_octave_cell takes it.
+int ng_next_power(int power, int m) {
+#if NG_LACUNARITY_INT
+  if (m == 0) return power * NG_LACUNARITY_INT;
+  return int((uint(power) * uint(NG_LACUNARITY_INT)) % uint(m));
+#else
+  return power;
+#endif
+}
+
+ivec4 ng_next_power(ivec4 power) {
+  return ivec4(ng_next_power(power.x, NG_RUN_MODULUS.x), ng_next_power(power.y, NG_RUN_MODULUS.y),
+               ng_next_power(power.z, NG_RUN_MODULUS.z), ng_next_power(power.w, NG_RUN_MODULUS.w));
+}
+
+// Octave k's cell and fraction around the sample cell0 + f0 on every axis
+// (power: ng_next_power's L^k per axis).
+void ng_octave_cell_of(int k, ivec4 cell0, vec4 f0, float frequency, vec4 shift, ivec4 power,
+                       out ivec4 ck, out vec4 fk) {
+  ck = ivec4(0);
+  fk = vec4(0.0);
+  float whole, carry;
+  fk.x = ng_octave_frac(k, cell0.x, f0.x, frequency, shift.x, whole, carry);
+  ck.x = ng_octave_cell(k, cell0.x, whole, carry, shift.x, NG_RUN_MODULUS.x, power.x);
+#if NG_DIM >= 2
+  fk.y = ng_octave_frac(k, cell0.y, f0.y, frequency, shift.y, whole, carry);
+  ck.y = ng_octave_cell(k, cell0.y, whole, carry, shift.y, NG_RUN_MODULUS.y, power.y);
+#endif
+#if NG_DIM >= 3
+  fk.z = ng_octave_frac(k, cell0.z, f0.z, frequency, shift.z, whole, carry);
+  ck.z = ng_octave_cell(k, cell0.z, whole, carry, shift.z, NG_RUN_MODULUS.z, power.z);
+#endif
+#if NG_DIM >= 4
+  fk.w = ng_octave_frac(k, cell0.w, f0.w, frequency, shift.w, whole, carry);
+  ck.w = ng_octave_cell(k, cell0.w, whole, carry, shift.w, NG_RUN_MODULUS.w, power.w);
+#endif
+}
+
+float ng_row_at(vec4 row, float u, float fx) {
+  return ng_lerp(u, row.x * fx + row.y, row.z * (fx - 1.0) + row.w);
+}
+
+// One octave's term at fraction fx along its row, as fractal.glsl weighs it
+// (|n| for turbulence, (1 - |n|)^2 for ridged), and the term's gradient
+// (zero without NG_DERIVATIVES).
+float ng_octave_term(NgRow row, float fx, out vec4 slope) {
+  vec4 r = row.v;
+  float u = ng_fade(fx);
+  float a = r.x * fx + r.y;
+  float b = r.z * (fx - 1.0) + r.w;
+  float n = ng_lerp(u, a, b);
+  slope = vec4(0.0);
+#if NG_DERIVATIVES
+  slope.x = ng_lerp(u, r.x, r.z) + ng_fade_derivative(fx) * (b - a);
+#if NG_DIM >= 2
+  slope.y = ng_row_at(row.dy, u, fx);
+#endif
+#if NG_DIM >= 3
+  slope.z = ng_row_at(row.dz, u, fx);
+#endif
+#if NG_DIM >= 4
+  slope.w = ng_row_at(row.dw, u, fx);
+#endif
+#endif
+  float value = n;
+#if defined(NG_FRACTAL_TURBULENCE) || defined(NG_FRACTAL_RIDGED)
+  float negative = n < 0.0 ? -1.0 : 1.0;
+#endif
+#if defined(NG_FRACTAL_TURBULENCE)
+  value = abs(n);
+  slope *= negative;
+#elif defined(NG_FRACTAL_RIDGED)
+  float ridge = 1.0 - min(abs(n), 1.0);
+  value = ridge * ridge;
+  slope *= abs(n) < 1.0 ? -2.0 * ridge * negative : 0.0;
+#endif
+  return value;
+}
+
+// The sums' divisor: the sum of the gains (fractal.glsl's normalization).
+#if defined(NG_FRACTAL_NONE)
+#define NG_RUN_NORM 1.0
+#else
+#define NG_RUN_NORM NG_FRACTAL_NORM
+#endif
