@@ -1005,6 +1005,111 @@ void ng_store_run(uint at, NgQuads v, NgQuads x, NgQuads y, NgQuads z, NgQuads w
   ng_store(at + 3u * c, v.d, x.d, y.d, z.d, w.d);
 }
 
+// Octave k of the run: its term added to every pixel's sums; amplitude,
+// frequency and power step to octave k + 1.
+void ng_octave_pass(int k, uint first, vec4 rowOffset, ivec4 originCell, bool alongX,
+                    inout NgQuads sum, inout NgQuads dx, inout NgQuads dy, inout NgQuads dz,
+                    inout NgQuads dw, inout float amplitude, inout float frequency,
+                    inout ivec4 power) {
+  vec4 shift = float(k) * NG_RUN_SHIFT;
+  float slopeWeight = amplitude * frequency;
+  uint column = first;
+  int lastX = 0;
+  NgFace high;
+  // Segments of the run with the same cells on y, z and w: the whole run
+  // along x, a pixel on oblique rows. Their cells, fractions and the
+  // corners' inner hashes there are set up once per segment.
+  while (column < first + 16u) {
+    ivec4 segmentCell;
+    vec4 segmentFrac;
+    {
+      vec4 p = ng_position(column, rowOffset);
+      vec4 whole = floor(p);
+      ng_octave_cell_of(k, originCell + ivec4(whole), p - whole, frequency, shift, power,
+                        segmentCell, segmentFrac);
+    }
+    ivec4 reduced = ng_periodic(segmentCell);
+    NgInner inner = ng_inner(reduced);
+#if NG_RUN_SCALED_X
+    float segmentKey;
+    ng_octave_x(ng_position(column, rowOffset).x, frequency, shift.x, segmentKey);
+#endif
+    // Cells of the segment: only x changes.
+    do {
+      float x = ng_position(column, rowOffset).x;
+      float wholeOfX = floor(x);
+      int cellX = originCell.x + int(wholeOfX);
+#if NG_RUN_SCALED_X
+      // The octave's cell is L^k originCell.x + key + the shift's whole
+      // cells (ng_octave_x), so it moves with the key from the segment's
+      // first cell: congruent modulo m to ng_octave_cell's, which is all the
+      // hash and the period reduction see. (No division per cell.)
+      float key;
+      float fx = ng_octave_x(x, frequency, shift.x, key);
+      int ckX = segmentCell.x + int(key - segmentKey);
+#else
+      float wholeX, carryX;
+      float fx = ng_octave_frac(k, cellX, x - wholeOfX, frequency, shift.x, wholeX, carryX);
+      int ckX = ng_octave_cell(k, cellX, wholeX, carryX, shift.x, NG_RUN_MODULUS.x, power.x);
+      float key = wholeX + carryX;
+#endif
+#if NG_PERIODIC
+      reduced.x = ng_period_mod(ckX, NG_PERIOD.x);
+#else
+      reduced.x = ckX;
+#endif
+      vec4 fk = vec4(fx, segmentFrac.yzw);
+      // The next cell along x shares this one's face 1: one face to set up.
+      bool sharesFace = alongX && column != first && ckX == lastX + 1;
+      NgFace low = high;
+      for (int side = sharesFace ? 1 : 0; side < 2; ++side) {
+        NgFace face = ng_face(reduced, side, fk, inner);
+        if (side == 0) low = face;
+        high = face;
+      }
+      lastX = ckX;
+      NgRow rowInCell = ng_row_of(low, high);
+      float keyHere = key;
+      int cellHere = cellX;
+      // Pixels of the cell; this loop carries x alone.
+      do {
+        vec4 slope;
+        float term = ng_octave_term(rowInCell, fx, slope);
+        ng_accumulate(sum, amplitude * term);
+#if NG_DERIVATIVES
+        ng_accumulate(dx, slopeWeight * slope.x);
+#if NG_DIM >= 2
+        ng_accumulate(dy, slopeWeight * slope.y);
+#endif
+#if NG_DIM >= 3
+        ng_accumulate(dz, slopeWeight * slope.z);
+#endif
+#if NG_DIM >= 4
+        ng_accumulate(dw, slopeWeight * slope.w);
+#endif
+#endif
+        ++column;
+        x = ng_position(column, rowOffset).x;
+#if NG_RUN_SCALED_X
+        // The octave's whole cells along x change whenever x's own do.
+        fx = ng_octave_x(x, frequency, shift.x, keyHere);
+#else
+        wholeOfX = floor(x);
+        cellHere = originCell.x + int(wholeOfX);
+        float wholeHere, carryHere;
+        fx = ng_octave_frac(k, cellHere, x - wholeOfX, frequency, shift.x, wholeHere, carryHere);
+        keyHere = wholeHere + carryHere;
+#endif
+      } while (alongX && column < first + 16u && cellHere == cellX && keyHere == key);
+    } while (alongX && column < first + 16u);
+  }
+  power = ng_next_power(power);
+#if !defined(NG_FRACTAL_NONE)
+  amplitude *= NG_GAIN;
+  frequency *= NG_LACUNARITY;
+#endif
+}
+
 void main() {
   uint row = gl_GlobalInvocationID.y;
   uint first = gl_GlobalInvocationID.x * 16u;
@@ -1018,105 +1123,15 @@ void main() {
   float amplitude = 1.0;
   float frequency = 1.0;
   ivec4 power = ivec4(1);
-  for (int k = 0; k < NG_RUN_OCTAVES; ++k) {
-    vec4 shift = float(k) * NG_RUN_SHIFT;
-    float slopeWeight = amplitude * frequency;
-    uint column = first;
-    int lastX = 0;
-    NgFace high;
-    // Segments of the run with the same cells on y, z and w: the whole run
-    // along x, a pixel on oblique rows. Their cells, fractions and the
-    // corners' inner hashes there are set up once per segment.
-    while (column < first + 16u) {
-      ivec4 segmentCell;
-      vec4 segmentFrac;
-      {
-        vec4 p = ng_position(column, rowOffset);
-        vec4 whole = floor(p);
-        ng_octave_cell_of(k, originCell + ivec4(whole), p - whole, frequency, shift, power,
-                          segmentCell, segmentFrac);
-      }
-      ivec4 reduced = ng_periodic(segmentCell);
-      NgInner inner = ng_inner(reduced);
-#if NG_RUN_SCALED_X
-      float segmentKey;
-      ng_octave_x(ng_position(column, rowOffset).x, frequency, shift.x, segmentKey);
-#endif
-      // Cells of the segment: only x changes.
-      do {
-        float x = ng_position(column, rowOffset).x;
-        float wholeOfX = floor(x);
-        int cellX = originCell.x + int(wholeOfX);
-#if NG_RUN_SCALED_X
-        // The octave's cell is L^k originCell.x + key + the shift's whole
-        // cells (ng_octave_x), so it moves with the key from the segment's
-        // first cell: congruent modulo m to ng_octave_cell's, which is all the
-        // hash and the period reduction see. (No division per cell.)
-        float key;
-        float fx = ng_octave_x(x, frequency, shift.x, key);
-        int ckX = segmentCell.x + int(key - segmentKey);
-#else
-        float wholeX, carryX;
-        float fx = ng_octave_frac(k, cellX, x - wholeOfX, frequency, shift.x, wholeX, carryX);
-        int ckX = ng_octave_cell(k, cellX, wholeX, carryX, shift.x, NG_RUN_MODULUS.x, power.x);
-        float key = wholeX + carryX;
-#endif
-#if NG_PERIODIC
-        reduced.x = ng_period_mod(ckX, NG_PERIOD.x);
-#else
-        reduced.x = ckX;
-#endif
-        vec4 fk = vec4(fx, segmentFrac.yzw);
-        // The next cell along x shares this one's face 1: one face to set up.
-        bool sharesFace = alongX && column != first && ckX == lastX + 1;
-        NgFace low = high;
-        for (int side = sharesFace ? 1 : 0; side < 2; ++side) {
-          NgFace face = ng_face(reduced, side, fk, inner);
-          if (side == 0) low = face;
-          high = face;
-        }
-        lastX = ckX;
-        NgRow rowInCell = ng_row_of(low, high);
-        float keyHere = key;
-        int cellHere = cellX;
-        // Pixels of the cell; this loop carries x alone.
-        do {
-          vec4 slope;
-          float term = ng_octave_term(rowInCell, fx, slope);
-          ng_accumulate(sum, amplitude * term);
-#if NG_DERIVATIVES
-          ng_accumulate(dx, slopeWeight * slope.x);
-#if NG_DIM >= 2
-          ng_accumulate(dy, slopeWeight * slope.y);
-#endif
-#if NG_DIM >= 3
-          ng_accumulate(dz, slopeWeight * slope.z);
-#endif
-#if NG_DIM >= 4
-          ng_accumulate(dw, slopeWeight * slope.w);
-#endif
-#endif
-          ++column;
-          x = ng_position(column, rowOffset).x;
-#if NG_RUN_SCALED_X
-          // The octave's whole cells along x change whenever x's own do.
-          fx = ng_octave_x(x, frequency, shift.x, keyHere);
-#else
-          wholeOfX = floor(x);
-          cellHere = originCell.x + int(wholeOfX);
-          float wholeHere, carryHere;
-          fx = ng_octave_frac(k, cellHere, x - wholeOfX, frequency, shift.x, wholeHere, carryHere);
-          keyHere = wholeHere + carryHere;
-#endif
-        } while (alongX && column < first + 16u && cellHere == cellX && keyHere == key);
-      } while (alongX && column < first + 16u);
-    }
-    power = ng_next_power(power);
-#if !defined(NG_FRACTAL_NONE)
-    amplitude *= NG_GAIN;
-    frequency *= NG_LACUNARITY;
-#endif
+  // Octave 0 on its own: its shift, frequency and powers are constants.
+  ng_octave_pass(0, first, rowOffset, originCell, alongX, sum, dx, dy, dz, dw, amplitude,
+                 frequency, power);
+#if NG_RUN_OCTAVES > 1
+  for (int k = 1; k < NG_RUN_OCTAVES; ++k) {
+    ng_octave_pass(k, first, rowOffset, originCell, alongX, sum, dx, dy, dz, dw, amplitude,
+                   frequency, power);
   }
+#endif
   uint at = ((row * ng_row_pixels() + first) * uint(NG_CHANNELS)) >> 2u;
 #if NG_PATTERN
   // The pattern of each pixel's sum, by the pixel's position.
