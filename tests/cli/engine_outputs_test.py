@@ -454,11 +454,16 @@ def test_tiling():
                         ["--pattern", "marble"]]:
             check_seamless(["--hash", hash_name, "--size", "1000x1000"] + shaping)
     # The other families that tile, the same way (value noise: its lattice
-    # values wrap like the gradients do).
+    # values wrap like the gradients do; cellular: the feature points of
+    # cells reduced mod the period).
     for hash_name in ["mod61", "pcg"]:
         for shaping in [[], ["--fractal", "fbm", "--octaves", "4"]]:
             check_seamless(["--family", "value", "--hash", hash_name, "--size", "512x512"] +
                            shaping)
+    for feature in ["f1", "f2f1", "cell"]:
+        check_seamless(["--family", "cellular", "--feature", feature, "--size", "512x512"])
+    check_seamless(["--family", "cellular", "--hash", "mod61", "--fractal", "fbm", "--octaves",
+                    "3", "--size", "512x512"])
     cwd = folder()
     render(["--period", "4", "--size", "256x256", "--tile", "--normal-map", "1", "-o", "n.exr"],
            cwd)
