@@ -2,36 +2,8 @@
 // with the offset from that corner. The dot product runs over the variant's
 // NG_DIM components only, summed in axis order, so an n-dimensional variant
 // never reads the unused components of its vec4 arguments.
-// Needs: NG_DIM, ng_hash, ng_grad_vector, ng_fade, ng_lerp.
-
-// Every caller passes 0 in the components past NG_DIM (render's plane, eval's
-// points, the library's entry points). Writing the zeros as constants lets
-// the compiler fold the nested hash's levels for the missing dimensions.
-ivec4 ng_in_dimensions(ivec4 q) {
-#if NG_DIM < 4
-  q.w = 0;
-#endif
-#if NG_DIM < 3
-  q.z = 0;
-#endif
-#if NG_DIM < 2
-  q.y = 0;
-#endif
-  return q;
-}
-
-vec4 ng_in_dimensions(vec4 p) {
-#if NG_DIM < 4
-  p.w = 0.0;
-#endif
-#if NG_DIM < 3
-  p.z = 0.0;
-#endif
-#if NG_DIM < 2
-  p.y = 0.0;
-#endif
-  return p;
-}
+// Needs: NG_DIM, ng_in_dimensions (templates/dimensions.glsl), ng_hash,
+// ng_grad_vector, ng_fade, ng_lerp.
 
 // Split table reads the corners' gradients from textures instead
 // (templates/split/table.glsl, included before this file).

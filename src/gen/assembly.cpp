@@ -14,6 +14,7 @@ bool shapedForm(const Variant& variant, ShaderForm form) {
 std::string fixed(std::string_view file) { return std::string(file); }
 
 std::string fadeFile(const Variant&, ShaderForm) { return "templates/fade.glsl"; }
+std::string dimensionsFile(const Variant&, ShaderForm) { return "templates/dimensions.glsl"; }
 std::string tablesFile(const Variant&, ShaderForm) { return "templates/tables.glsl"; }
 std::string hashFile(const Variant& v, ShaderForm) { return fixed(info(v.hash).templateFile); }
 std::string hashSkeletonFile(const Variant& v, ShaderForm) {
@@ -43,7 +44,11 @@ std::string noiseFile(const Variant& v, ShaderForm form) {
   return split.noiseTemplate.empty() ? latticeNoiseFile(v) : fixed(split.noiseTemplate);
 }
 
+// The shared chain (gradient and value noise), then the family's own part.
 std::string shapingLatticeFile(const Variant& v, ShaderForm form) {
+  return shapedForm(v, form) ? fixed(info(v.family).shapedChainTemplate) : "";
+}
+std::string shapingCornerFile(const Variant& v, ShaderForm form) {
   return shapedForm(v, form) ? fixed(info(v.family).shapedTemplate) : "";
 }
 std::string fractalFile(const Variant& v, ShaderForm form) {
@@ -75,6 +80,7 @@ std::string mainFile(const Variant& v, ShaderForm form) {
 
 constexpr std::array kSlots{
     AssemblySlot{"fade", fadeFile},
+    AssemblySlot{"dimensions", dimensionsFile},
     AssemblySlot{"tables", tablesFile},
     AssemblySlot{"hash", hashFile},
     AssemblySlot{"hash skeleton", hashSkeletonFile},
@@ -83,6 +89,7 @@ constexpr std::array kSlots{
     AssemblySlot{"lattice", latticeFile},
     AssemblySlot{"noise", noiseFile},
     AssemblySlot{"shaping lattice", shapingLatticeFile},
+    AssemblySlot{"shaping corner", shapingCornerFile},
     AssemblySlot{"fractal", fractalFile},
     AssemblySlot{"pattern", patternFile},
     AssemblySlot{"bake texels", bakeTexelFile},

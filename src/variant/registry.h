@@ -201,6 +201,11 @@ struct FamilyInfo {
   std::string_view noiseTemplate;
   std::string_view renderTemplate;
   std::string_view shapedTemplate;
+  // The shared shaped chain assembled before shapedTemplate, which then only
+  // defines the corner term ng_vg_corner (templates/shaping/lattice.glsl for
+  // the families that blend corner terms with the fade); "" where
+  // shapedTemplate is the whole shaped noise.
+  std::string_view shapedChainTemplate = "";
   // Its templates read the hash's range from the preamble: NG_HASH_WORD (a
   // full-word hash) or NG_HASH_MODULUS (M); the gradient family's templates
   // predate it and read their hash's own constants.

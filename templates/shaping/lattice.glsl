@@ -1,12 +1,14 @@
-// Lattice noise for the shaped variants (docs/shaping.md): the noise of
-// templates/noise/, with each corner coordinate reduced mod the tiling period
-// (NG_PERIODIC) before hashing, and its analytic gradient (NG_DERIVATIVES).
-// The cell is reduced once; a corner then only wraps P to 0.
-// The value is computed in the same order as templates/noise/noise<N>.glsl.
-// Gradient: a corner term dot(g, f - c) has gradient g, the gradient
-// template's vector (ng_grad_vector); a blend
+// Lattice noise for the shaped variants (docs/shaping.md), shared by the
+// families that blend 2^NG_DIM corner terms with the fade (gradient and value
+// noise; FamilyInfo::shapedChainTemplate): each corner coordinate reduced mod
+// the tiling period (NG_PERIODIC) before hashing, and the analytic gradient
+// (NG_DERIVATIVES). The cell is reduced once; a corner then only wraps P to
+// 0. The family's own file, assembled after this one, defines the corner
+// term ng_vg_corner (templates/shaping/gradient_corner.glsl,
+// templates/value/shaped.glsl); the value is blended in the same order as
+// the family's noise template: along x, then y, z, w. A blend
 // a + u (b - a) along axis i has gradient ga + u (gb - ga) + u' (b - a) e_i.
-// Needs: NG_DIM, NG_PERIODIC, NG_PERIOD, NG_DERIVATIVES, ng_hash, ng_grad_vector, ng_dot,
+// Needs: NG_DIM, NG_PERIODIC, NG_PERIOD, NG_DERIVATIVES, ng_in_dimensions,
 // ng_fade, ng_lerp, and NG_FADE_QUINTIC or NG_FADE_CUBIC.
 
 struct NgValueGradient {
@@ -51,25 +53,16 @@ ivec4 ng_periodic(ivec4 q) {
 // A corner of a reduced cell: cell + c is at most P on each axis, and P
 // wraps to 0.
 ivec4 ng_periodic_corner(ivec4 cell, ivec4 c) {
-  ivec4 q = cell + c;
+  ivec4 q = ng_in_dimensions(cell + c);
 #if NG_PERIODIC
   q = mix(q, ivec4(0), equal(q, NG_PERIOD));
 #endif
   return q;
 }
 
-NgValueGradient ng_vg_corner(ivec4 cell, ivec4 c, vec4 f) {
-  uint h = ng_hash(ng_periodic_corner(cell, c));
-  NgValueGradient r;
-  vec4 g = ng_grad_vector(h);
-  r.v = ng_dot(g, f - vec4(c));
-#if NG_DERIVATIVES
-  r.g = g;  // components past NG_DIM are cleared by ng_lattice_vg
-#else
-  r.g = vec4(0.0);
-#endif
-  return r;
-}
+// The corner c of the reduced cell, with f relative to the cell
+// (defined by the family's corner template).
+NgValueGradient ng_vg_corner(ivec4 cell, ivec4 c, vec4 f);
 
 NgValueGradient ng_vg_blend(NgValueGradient a, NgValueGradient b, float u, float du, int axis) {
   NgValueGradient r;

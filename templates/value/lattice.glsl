@@ -1,36 +1,10 @@
 // What value noise's templates share: the value a hash gives a lattice
 // point, in (-1, 1), and the row blend render.comp reads. Written on its own
-// (not templates/lattice.glsl) because value noise has no gradients.
-// Needs: NG_DIM, ng_hash, ng_fade, ng_lerp, and NG_HASH_WORD (a full-word
-// hash) or NG_HASH_MODULUS (the range M of the hash, a uint literal).
-
-// Every caller passes 0 in the components past NG_DIM; writing the zeros as
-// constants lets the compiler fold the hash's levels for the missing axes.
-ivec4 ng_in_dimensions(ivec4 q) {
-#if NG_DIM < 4
-  q.w = 0;
-#endif
-#if NG_DIM < 3
-  q.z = 0;
-#endif
-#if NG_DIM < 2
-  q.y = 0;
-#endif
-  return q;
-}
-
-vec4 ng_in_dimensions(vec4 p) {
-#if NG_DIM < 4
-  p.w = 0.0;
-#endif
-#if NG_DIM < 3
-  p.z = 0.0;
-#endif
-#if NG_DIM < 2
-  p.y = 0.0;
-#endif
-  return p;
-}
+// (not templates/lattice.glsl) because value noise has no gradients; the
+// dimensions come from templates/dimensions.glsl, as every family's do.
+// Needs: NG_DIM, ng_in_dimensions, ng_hash, ng_fade, ng_lerp, and
+// NG_HASH_WORD (a full-word hash) or NG_HASH_MODULUS (the range M of the
+// hash, a uint literal).
 
 // The value of hash value v: (2v + 1) / M - 1, the centres of M equal
 // steps of (-1, 1); a full-word hash gives its 23 leading bits, which float

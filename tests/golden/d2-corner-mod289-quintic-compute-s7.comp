@@ -33,6 +33,38 @@ float ng_fade(float t) { return t * t * (3.0 - 2.0 * t); }
 // lerp(t, a, b) = a + t (b - a), Perlin's form, so that t = 0 returns a exactly.
 float ng_lerp(float t, float a, float b) { return a + t * (b - a); }
 vec4 ng_lerp(float t, vec4 a, vec4 b) { return a + t * (b - a); }
+#line 1 "templates/dimensions.glsl"
+// The variant's dimensions: every family's templates read vec4 / ivec4
+// points whose components past NG_DIM are 0 (render's plane, eval's points,
+// the library's entry points). Writing the zeros as constants lets the
+// compiler fold the nested hash's levels for the missing dimensions.
+// Needs: NG_DIM.
+
+ivec4 ng_in_dimensions(ivec4 q) {
+#if NG_DIM < 4
+  q.w = 0;
+#endif
+#if NG_DIM < 3
+  q.z = 0;
+#endif
+#if NG_DIM < 2
+  q.y = 0;
+#endif
+  return q;
+}
+
+vec4 ng_in_dimensions(vec4 p) {
+#if NG_DIM < 4
+  p.w = 0.0;
+#endif
+#if NG_DIM < 3
+  p.z = 0.0;
+#endif
+#if NG_DIM < 2
+  p.y = 0.0;
+#endif
+  return p;
+}
 #line 1 "templates/tables.glsl"
 // Constant tables (Perlin's permutation, the sphere gradients) in a uniform
 // buffer the host fills once per pipeline.
@@ -136,36 +168,8 @@ vec4 ng_grad_vector(uint v) {
 // with the offset from that corner. The dot product runs over the variant's
 // NG_DIM components only, summed in axis order, so an n-dimensional variant
 // never reads the unused components of its vec4 arguments.
-// Needs: NG_DIM, ng_hash, ng_grad_vector, ng_fade, ng_lerp.
-
-// Every caller passes 0 in the components past NG_DIM (render's plane, eval's
-// points, the library's entry points). Writing the zeros as constants lets
-// the compiler fold the nested hash's levels for the missing dimensions.
-ivec4 ng_in_dimensions(ivec4 q) {
-#if NG_DIM < 4
-  q.w = 0;
-#endif
-#if NG_DIM < 3
-  q.z = 0;
-#endif
-#if NG_DIM < 2
-  q.y = 0;
-#endif
-  return q;
-}
-
-vec4 ng_in_dimensions(vec4 p) {
-#if NG_DIM < 4
-  p.w = 0.0;
-#endif
-#if NG_DIM < 3
-  p.z = 0.0;
-#endif
-#if NG_DIM < 2
-  p.y = 0.0;
-#endif
-  return p;
-}
+// Needs: NG_DIM, ng_in_dimensions (templates/dimensions.glsl), ng_hash,
+// ng_grad_vector, ng_fade, ng_lerp.
 
 // Split table reads the corners' gradients from textures instead
 // (templates/split/table.glsl, included before this file).

@@ -37,6 +37,38 @@ float ng_fade(float t) { return t * t * (3.0 - 2.0 * t); }
 // lerp(t, a, b) = a + t (b - a), Perlin's form, so that t = 0 returns a exactly.
 float ng_lerp(float t, float a, float b) { return a + t * (b - a); }
 vec4 ng_lerp(float t, vec4 a, vec4 b) { return a + t * (b - a); }
+// ---- templates/dimensions.glsl
+// The variant's dimensions: every family's templates read vec4 / ivec4
+// points whose components past NG_DIM are 0 (render's plane, eval's points,
+// the library's entry points). Writing the zeros as constants lets the
+// compiler fold the nested hash's levels for the missing dimensions.
+// Needs: NG_DIM.
+
+ivec4 ng_in_dimensions(ivec4 q) {
+#if NG_DIM < 4
+  q.w = 0;
+#endif
+#if NG_DIM < 3
+  q.z = 0;
+#endif
+#if NG_DIM < 2
+  q.y = 0;
+#endif
+  return q;
+}
+
+vec4 ng_in_dimensions(vec4 p) {
+#if NG_DIM < 4
+  p.w = 0.0;
+#endif
+#if NG_DIM < 3
+  p.z = 0.0;
+#endif
+#if NG_DIM < 2
+  p.y = 0.0;
+#endif
+  return p;
+}
 // ---- templates/tables.glsl
 // Constant tables (Perlin's permutation, the sphere gradients) in a uniform
 // buffer the host fills once per pipeline.
@@ -106,37 +138,11 @@ uint ng_hash_index(uint v, uint k) { return ng_hash_top(v, k); }
 // ---- templates/value/lattice.glsl
 // What value noise's templates share: the value a hash gives a lattice
 // point, in (-1, 1), and the row blend render.comp reads. Written on its own
-// (not templates/lattice.glsl) because value noise has no gradients.
-// Needs: NG_DIM, ng_hash, ng_fade, ng_lerp, and NG_HASH_WORD (a full-word
-// hash) or NG_HASH_MODULUS (the range M of the hash, a uint literal).
-
-// Every caller passes 0 in the components past NG_DIM; writing the zeros as
-// constants lets the compiler fold the hash's levels for the missing axes.
-ivec4 ng_in_dimensions(ivec4 q) {
-#if NG_DIM < 4
-  q.w = 0;
-#endif
-#if NG_DIM < 3
-  q.z = 0;
-#endif
-#if NG_DIM < 2
-  q.y = 0;
-#endif
-  return q;
-}
-
-vec4 ng_in_dimensions(vec4 p) {
-#if NG_DIM < 4
-  p.w = 0.0;
-#endif
-#if NG_DIM < 3
-  p.z = 0.0;
-#endif
-#if NG_DIM < 2
-  p.y = 0.0;
-#endif
-  return p;
-}
+// (not templates/lattice.glsl) because value noise has no gradients; the
+// dimensions come from templates/dimensions.glsl, as every family's do.
+// Needs: NG_DIM, ng_in_dimensions, ng_hash, ng_fade, ng_lerp, and
+// NG_HASH_WORD (a full-word hash) or NG_HASH_MODULUS (the range M of the
+// hash, a uint literal).
 
 // The value of hash value v: (2v + 1) / M - 1, the centres of M equal
 // steps of (-1, 1); a full-word hash gives its 23 leading bits, which float

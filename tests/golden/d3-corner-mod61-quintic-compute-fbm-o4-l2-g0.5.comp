@@ -47,6 +47,38 @@ float ng_fade(float t) { return t * t * (3.0 - 2.0 * t); }
 // lerp(t, a, b) = a + t (b - a), Perlin's form, so that t = 0 returns a exactly.
 float ng_lerp(float t, float a, float b) { return a + t * (b - a); }
 vec4 ng_lerp(float t, vec4 a, vec4 b) { return a + t * (b - a); }
+#line 1 "templates/dimensions.glsl"
+// The variant's dimensions: every family's templates read vec4 / ivec4
+// points whose components past NG_DIM are 0 (render's plane, eval's points,
+// the library's entry points). Writing the zeros as constants lets the
+// compiler fold the nested hash's levels for the missing dimensions.
+// Needs: NG_DIM.
+
+ivec4 ng_in_dimensions(ivec4 q) {
+#if NG_DIM < 4
+  q.w = 0;
+#endif
+#if NG_DIM < 3
+  q.z = 0;
+#endif
+#if NG_DIM < 2
+  q.y = 0;
+#endif
+  return q;
+}
+
+vec4 ng_in_dimensions(vec4 p) {
+#if NG_DIM < 4
+  p.w = 0.0;
+#endif
+#if NG_DIM < 3
+  p.z = 0.0;
+#endif
+#if NG_DIM < 2
+  p.y = 0.0;
+#endif
+  return p;
+}
 #line 1 "templates/tables.glsl"
 // Constant tables (Perlin's permutation, the sphere gradients) in a uniform
 // buffer the host fills once per pipeline.
@@ -169,36 +201,8 @@ vec4 ng_grad_vector(uint v) {
 // with the offset from that corner. The dot product runs over the variant's
 // NG_DIM components only, summed in axis order, so an n-dimensional variant
 // never reads the unused components of its vec4 arguments.
-// Needs: NG_DIM, ng_hash, ng_grad_vector, ng_fade, ng_lerp.
-
-// Every caller passes 0 in the components past NG_DIM (render's plane, eval's
-// points, the library's entry points). Writing the zeros as constants lets
-// the compiler fold the nested hash's levels for the missing dimensions.
-ivec4 ng_in_dimensions(ivec4 q) {
-#if NG_DIM < 4
-  q.w = 0;
-#endif
-#if NG_DIM < 3
-  q.z = 0;
-#endif
-#if NG_DIM < 2
-  q.y = 0;
-#endif
-  return q;
-}
-
-vec4 ng_in_dimensions(vec4 p) {
-#if NG_DIM < 4
-  p.w = 0.0;
-#endif
-#if NG_DIM < 3
-  p.z = 0.0;
-#endif
-#if NG_DIM < 2
-  p.y = 0.0;
-#endif
-  return p;
-}
+// Needs: NG_DIM, ng_in_dimensions (templates/dimensions.glsl), ng_hash,
+// ng_grad_vector, ng_fade, ng_lerp.
 
 // Split table reads the corners' gradients from textures instead
 // (templates/split/table.glsl, included before this file).
@@ -290,15 +294,17 @@ vec4 ng_cell_row(NgCell c, vec4 f) {
 
 float ng_noise_lattice(ivec4 cell, vec4 f) { return ng_cell_eval(ng_cell_setup(cell), f); }
 #line 1 "templates/shaping/lattice.glsl"
-// Lattice noise for the shaped variants (docs/shaping.md): the noise of
-// templates/noise/, with each corner coordinate reduced mod the tiling period
-// (NG_PERIODIC) before hashing, and its analytic gradient (NG_DERIVATIVES).
-// The cell is reduced once; a corner then only wraps P to 0.
-// The value is computed in the same order as templates/noise/noise<N>.glsl.
-// Gradient: a corner term dot(g, f - c) has gradient g, the gradient
-// template's vector (ng_grad_vector); a blend
+// Lattice noise for the shaped variants (docs/shaping.md), shared by the
+// families that blend 2^NG_DIM corner terms with the fade (gradient and value
+// noise; FamilyInfo::shapedChainTemplate): each corner coordinate reduced mod
+// the tiling period (NG_PERIODIC) before hashing, and the analytic gradient
+// (NG_DERIVATIVES). The cell is reduced once; a corner then only wraps P to
+// 0. The family's own file, assembled after this one, defines the corner
+// term ng_vg_corner (templates/shaping/gradient_corner.glsl,
+// templates/value/shaped.glsl); the value is blended in the same order as
+// the family's noise template: along x, then y, z, w. A blend
 // a + u (b - a) along axis i has gradient ga + u (gb - ga) + u' (b - a) e_i.
-// Needs: NG_DIM, NG_PERIODIC, NG_PERIOD, NG_DERIVATIVES, ng_hash, ng_grad_vector, ng_dot,
+// Needs: NG_DIM, NG_PERIODIC, NG_PERIOD, NG_DERIVATIVES, ng_in_dimensions,
 // ng_fade, ng_lerp, and NG_FADE_QUINTIC or NG_FADE_CUBIC.
 
 struct NgValueGradient {
@@ -343,25 +349,16 @@ ivec4 ng_periodic(ivec4 q) {
 // A corner of a reduced cell: cell + c is at most P on each axis, and P
 // wraps to 0.
 ivec4 ng_periodic_corner(ivec4 cell, ivec4 c) {
-  ivec4 q = cell + c;
+  ivec4 q = ng_in_dimensions(cell + c);
 #if NG_PERIODIC
   q = mix(q, ivec4(0), equal(q, NG_PERIOD));
 #endif
   return q;
 }
 
-NgValueGradient ng_vg_corner(ivec4 cell, ivec4 c, vec4 f) {
-  uint h = ng_hash(ng_periodic_corner(cell, c));
-  NgValueGradient r;
-  vec4 g = ng_grad_vector(h);
-  r.v = ng_dot(g, f - vec4(c));
-#if NG_DERIVATIVES
-  r.g = g;  // components past NG_DIM are cleared by ng_lattice_vg
-#else
-  r.g = vec4(0.0);
-#endif
-  return r;
-}
+// The corner c of the reduced cell, with f relative to the cell
+// (defined by the family's corner template).
+NgValueGradient ng_vg_corner(ivec4 cell, ivec4 c, vec4 f);
 
 NgValueGradient ng_vg_blend(NgValueGradient a, NgValueGradient b, float u, float du, int axis) {
   NgValueGradient r;
@@ -409,6 +406,24 @@ NgValueGradient ng_lattice_vg(ivec4 cell, vec4 f) {
 #else
   NgValueGradient r = ng_vg_blend(ng_vg_xyz(cell, f, origin, u, du),
                                   ng_vg_xyz(cell, f, ivec4(0, 0, 0, 1), u, du), u.w, du.w, 3);
+#endif
+  return r;
+}
+#line 1 "templates/shaping/gradient_corner.glsl"
+// Gradient noise's corner term for the shared shaped chain
+// (templates/shaping/lattice.glsl): dot(g, f - c) with the gradient
+// template's vector g (ng_grad_vector), whose gradient is g itself.
+// Needs: ng_periodic_corner, ng_hash, ng_grad_vector, ng_dot, NG_DERIVATIVES.
+
+NgValueGradient ng_vg_corner(ivec4 cell, ivec4 c, vec4 f) {
+  uint h = ng_hash(ng_periodic_corner(cell, c));
+  NgValueGradient r;
+  vec4 g = ng_grad_vector(h);
+  r.v = ng_dot(g, f - vec4(c));
+#if NG_DERIVATIVES
+  r.g = g;  // components past NG_DIM are cleared by ng_lattice_vg
+#else
+  r.g = vec4(0.0);
 #endif
   return r;
 }

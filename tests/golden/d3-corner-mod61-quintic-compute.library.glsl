@@ -36,6 +36,38 @@ float my_fade(float t) { return t * t * (3.0 - 2.0 * t); }
 // lerp(t, a, b) = a + t (b - a), Perlin's form, so that t = 0 returns a exactly.
 float my_lerp(float t, float a, float b) { return a + t * (b - a); }
 vec4 my_lerp(float t, vec4 a, vec4 b) { return a + t * (b - a); }
+// ---- templates/dimensions.glsl
+// The variant's dimensions: every family's templates read vec4 / ivec4
+// points whose components past MY_DIM are 0 (render's plane, eval's points,
+// the library's entry points). Writing the zeros as constants lets the
+// compiler fold the nested hash's levels for the missing dimensions.
+// Needs: MY_DIM.
+
+ivec4 my_in_dimensions(ivec4 q) {
+#if MY_DIM < 4
+  q.w = 0;
+#endif
+#if MY_DIM < 3
+  q.z = 0;
+#endif
+#if MY_DIM < 2
+  q.y = 0;
+#endif
+  return q;
+}
+
+vec4 my_in_dimensions(vec4 p) {
+#if MY_DIM < 4
+  p.w = 0.0;
+#endif
+#if MY_DIM < 3
+  p.z = 0.0;
+#endif
+#if MY_DIM < 2
+  p.y = 0.0;
+#endif
+  return p;
+}
 // ---- templates/tables.glsl
 // Constant tables (Perlin's permutation, the sphere gradients) in a uniform
 // buffer the host fills once per pipeline.
@@ -158,36 +190,8 @@ vec4 my_grad_vector(uint v) {
 // with the offset from that corner. The dot product runs over the variant's
 // MY_DIM components only, summed in axis order, so an n-dimensional variant
 // never reads the unused components of its vec4 arguments.
-// Needs: MY_DIM, my_hash, my_grad_vector, my_fade, my_lerp.
-
-// Every caller passes 0 in the components past MY_DIM (render's plane, eval's
-// points, the library's entry points). Writing the zeros as constants lets
-// the compiler fold the nested hash's levels for the missing dimensions.
-ivec4 my_in_dimensions(ivec4 q) {
-#if MY_DIM < 4
-  q.w = 0;
-#endif
-#if MY_DIM < 3
-  q.z = 0;
-#endif
-#if MY_DIM < 2
-  q.y = 0;
-#endif
-  return q;
-}
-
-vec4 my_in_dimensions(vec4 p) {
-#if MY_DIM < 4
-  p.w = 0.0;
-#endif
-#if MY_DIM < 3
-  p.z = 0.0;
-#endif
-#if MY_DIM < 2
-  p.y = 0.0;
-#endif
-  return p;
-}
+// Needs: MY_DIM, my_in_dimensions (templates/dimensions.glsl), my_hash,
+// my_grad_vector, my_fade, my_lerp.
 
 // Split table reads the corners' gradients from textures instead
 // (templates/split/table.glsl, included before this file).

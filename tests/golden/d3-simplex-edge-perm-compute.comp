@@ -41,6 +41,38 @@ float ng_fade(float t) { return t * t * (3.0 - 2.0 * t); }
 // lerp(t, a, b) = a + t (b - a), Perlin's form, so that t = 0 returns a exactly.
 float ng_lerp(float t, float a, float b) { return a + t * (b - a); }
 vec4 ng_lerp(float t, vec4 a, vec4 b) { return a + t * (b - a); }
+#line 1 "templates/dimensions.glsl"
+// The variant's dimensions: every family's templates read vec4 / ivec4
+// points whose components past NG_DIM are 0 (render's plane, eval's points,
+// the library's entry points). Writing the zeros as constants lets the
+// compiler fold the nested hash's levels for the missing dimensions.
+// Needs: NG_DIM.
+
+ivec4 ng_in_dimensions(ivec4 q) {
+#if NG_DIM < 4
+  q.w = 0;
+#endif
+#if NG_DIM < 3
+  q.z = 0;
+#endif
+#if NG_DIM < 2
+  q.y = 0;
+#endif
+  return q;
+}
+
+vec4 ng_in_dimensions(vec4 p) {
+#if NG_DIM < 4
+  p.w = 0.0;
+#endif
+#if NG_DIM < 3
+  p.z = 0.0;
+#endif
+#if NG_DIM < 2
+  p.y = 0.0;
+#endif
+  return p;
+}
 #line 1 "templates/tables.glsl"
 // Constant tables (Perlin's permutation, the sphere gradients) in a uniform
 // buffer the host fills once per pipeline.
@@ -162,36 +194,8 @@ vec4 ng_grad_vector(uint v) {
 // with the offset from that corner. The dot product runs over the variant's
 // NG_DIM components only, summed in axis order, so an n-dimensional variant
 // never reads the unused components of its vec4 arguments.
-// Needs: NG_DIM, ng_hash, ng_grad_vector, ng_fade, ng_lerp.
-
-// Every caller passes 0 in the components past NG_DIM (render's plane, eval's
-// points, the library's entry points). Writing the zeros as constants lets
-// the compiler fold the nested hash's levels for the missing dimensions.
-ivec4 ng_in_dimensions(ivec4 q) {
-#if NG_DIM < 4
-  q.w = 0;
-#endif
-#if NG_DIM < 3
-  q.z = 0;
-#endif
-#if NG_DIM < 2
-  q.y = 0;
-#endif
-  return q;
-}
-
-vec4 ng_in_dimensions(vec4 p) {
-#if NG_DIM < 4
-  p.w = 0.0;
-#endif
-#if NG_DIM < 3
-  p.z = 0.0;
-#endif
-#if NG_DIM < 2
-  p.y = 0.0;
-#endif
-  return p;
-}
+// Needs: NG_DIM, ng_in_dimensions (templates/dimensions.glsl), ng_hash,
+// ng_grad_vector, ng_fade, ng_lerp.
 
 // Split table reads the corners' gradients from textures instead
 // (templates/split/table.glsl, included before this file).
@@ -435,18 +439,25 @@ NgSimplex ng_simplex(ivec4 cell, vec4 f) {
 float ng_noise_lattice(ivec4 cell, vec4 f) { return ng_simplex(cell, f).v; }
 #line 1 "templates/simplex/render.comp"
 // Render, simplex noise: render.comp's plane, its runs of 16 pixels per
-// invocation and its four vec4 stores, with simplex noise's own reuse. Rows
-// cross simplices at irregular points, so there are no row coefficients;
-// instead the corners' gradients are hashed once for the pixels of the run
-// that lie in the same simplex (same first corner and axis ranks), and only
-// the kernels are summed per pixel. As in render.comp, the inner loop leaves
-// as soon as a pixel enters another simplex (lavapipe skips work only by
-// leaving loops), and the outer loop runs once per simplex the run crosses.
-// The skew of the integer cell is exact once per run and then carried in
-// float (the cell moves by a few units within a run); the rest is
-// ng_simplex()'s arithmetic.
+// invocation and its four vec4 stores, with row coefficients of its own.
+// Along a row the point moves by the constant step D, so while it stays in
+// one simplex each corner's offset is d + j D (j pixels on), its kernel
+// factor r^2 - |d + j D|^2 = A + j (B + j C) and its g . (d + j D) = E + j H:
+// per pixel only the polynomials are left, no locating and no hashing.
+// Rows cross simplices at irregular points, so a run is cut into segments:
+// each segment locates its first pixel exactly (ng_simplex_locate_skewed, as
+// for a single point), hashes that simplex's corners, and computes from the
+// row's affine skewed coordinates how many pixels stay inside it
+// (ng_segment_length); then all 16 pixels get the segment's polynomials,
+// kept from the segment's first pixel on (a later segment overwrites the
+// pixels past its start). lavapipe runs every instruction for all lanes and
+// leaves a loop only when every lane is done, so this fixed-shape body
+// (four vec4s of pixels per segment, no per-pixel branch) costs segments x
+// 16 kernel evaluations; at 64 pixels per lattice unit a run of 16 meets
+// about two simplices. The skew of the integer cell is exact once per run and
+// then carried in float (the cell moves by a few units within a run).
 // Needs: NG_LOCAL_SIZE_X, NG_LOCAL_SIZE_Y, NG_COLUMNS_PER_INVOCATION,
-// ng_in_dimensions(), ng_simplex_locate(), ng_simplex_corners(), ng_simplex_sum().
+// ng_in_dimensions(), ng_dot(), ng_simplex_locate_skewed(), ng_simplex_corners().
 
 #if NG_COLUMNS_PER_INVOCATION != 16
 #error "render.comp passes each run through four vec4s"
@@ -489,34 +500,180 @@ NgSimplexPoint ng_pixel_point(uint column, vec4 rowOffset, ivec4 originCell, NgR
   return ng_simplex_locate_skewed(cell, p - whole, run.whole + int(carry), t - carry);
 }
 
+// A point is kept in a segment only if it lies this far (in lattice units of
+// the skewed coordinates) inside every face of the simplex: float rounding of
+// d0 is about 1e-7, so a pixel the row-coefficient count keeps is in the
+// simplex that locating it alone would find. A pixel nearer a face than this
+// starts a segment of its own.
+const float NG_SEGMENT_MARGIN = 1e-5;
+const float NG_NEVER = 1e30;
+
+// How the row's step moves the simplex's faces, the same for every pixel:
+// the skewed offset u = d0 + F sum(d0) changes by w = D + F sum(D) per pixel
+// (it leaves the simplex when a component reaches 0 or 1), and the difference
+// d0_i - d0_k of two axes by D_i - D_k (the ranks swap when it changes sign).
+struct NgRowRates {
+  vec4 w;         // per-pixel change of u
+  vec4 wInverse;  // 1 / |w|, 0 where w = 0
+  vec4 wNever;    // NG_NEVER where w = 0: that component never leaves
+  vec4 pairRate;     // D_x - D_y, D_x - D_z, D_y - D_z, D_x - D_w
+  vec4 pairInverse;  // 1 / |rate|, 0 where the rate is 0
+  vec4 pairNever;
+  vec2 pairRateW;  // D_y - D_w, D_z - D_w (4D)
+  vec2 pairInverseW;
+  vec2 pairNeverW;
+};
+
+// 1 / |r| and 0 where r = 0; NG_NEVER where r = 0 and 0 elsewhere.
+vec4 ng_inverse_or_zero(vec4 r) {
+  return mix(vec4(0.0), 1.0 / abs(r), greaterThan(abs(r), vec4(1e-30)));
+}
+vec4 ng_never_if_zero(vec4 r) {
+  return mix(vec4(NG_NEVER), vec4(0.0), greaterThan(abs(r), vec4(1e-30)));
+}
+
+NgRowRates ng_row_rates(vec4 stepX) {
+  vec4 step = ng_in_dimensions(stepX);
+  NgRowRates r;
+  r.w = ng_in_dimensions(step + NG_SIMPLEX_F * (((step.x + step.y) + step.z) + step.w));
+  r.pairRate = vec4(step.x - step.y, step.x - step.z, step.y - step.z, step.x - step.w);
+  vec4 rateW = vec4(step.y - step.w, step.z - step.w, 0.0, 0.0);
+  r.pairRateW = rateW.xy;
+  r.wInverse = ng_inverse_or_zero(r.w);
+  r.wNever = ng_never_if_zero(r.w);
+  r.pairInverse = ng_inverse_or_zero(r.pairRate);
+  r.pairNever = ng_never_if_zero(r.pairRate);
+  r.pairInverseW = ng_inverse_or_zero(rateW).xy;
+  r.pairNeverW = ng_never_if_zero(rateW).xy;
+  return r;
+}
+
+// Pixels (fractional) until the difference of two axes' offsets, now diff,
+// reaches 0 moving at rate per pixel; never if it moves away from 0.
+float ng_pair_exit(float diff, float rate, float inverse, float never) {
+  // i < k ranks i above k while d0_i >= d0_k: a falling difference crosses
+  // from >= 0, a rising one from < 0.
+  float distance = rate < 0.0 ? diff : -diff;
+  return distance < 0.0 ? NG_NEVER : (distance - NG_SEGMENT_MARGIN) * inverse + never;
+}
+
+// How many pixels, from the one located as s (>= 1: the located pixel
+// itself), stay inside s's simplex by the margin.
+float ng_segment_length(NgSimplexPoint s, NgRowRates r) {
+  vec4 d0 = s.d0;
+  vec4 u = ng_in_dimensions(d0 + NG_SIMPLEX_F * (((d0.x + d0.y) + d0.z) + d0.w));
+  // A rising component leaves through 1, a falling one through 0.
+  vec4 distance = mix(u, 1.0 - u, greaterThanEqual(r.w, vec4(0.0)));
+  vec4 exits = (distance - NG_SEGMENT_MARGIN) * r.wInverse + r.wNever;
+  float first = exits.x;
+#if NG_DIM >= 2
+  first = min(first, exits.y);
+  first = min(first, ng_pair_exit(d0.x - d0.y, r.pairRate.x, r.pairInverse.x, r.pairNever.x));
+#endif
+#if NG_DIM >= 3
+  first = min(first, exits.z);
+  first = min(first, ng_pair_exit(d0.x - d0.z, r.pairRate.y, r.pairInverse.y, r.pairNever.y));
+  first = min(first, ng_pair_exit(d0.y - d0.z, r.pairRate.z, r.pairInverse.z, r.pairNever.z));
+#endif
+#if NG_DIM >= 4
+  first = min(first, exits.w);
+  first = min(first, ng_pair_exit(d0.x - d0.w, r.pairRate.w, r.pairInverse.w, r.pairNever.w));
+  first = min(first, ng_pair_exit(d0.y - d0.w, r.pairRateW.x, r.pairInverseW.x, r.pairNeverW.x));
+  first = min(first, ng_pair_exit(d0.z - d0.w, r.pairRateW.y, r.pairInverseW.y, r.pairNeverW.y));
+#endif
+  // Pixels j < first are inside; j = 0 is, by locating it.
+  return max(ceil(min(first, 16.0)), 1.0);
+}
+
+// One corner along the segment: t = r^2 - |d + j D|^2 = a + j (b + j c) and
+// g . (d + j D) = e + j h, for four pixels j at once.
+struct NgCornerRow {
+  float a, b, e, h;
+};
+
+NgCornerRow ng_corner_row(vec4 g, vec4 d, vec4 step) {
+  NgCornerRow c;
+  c.a = NG_SIMPLEX_R2 - ng_dot(d, d);
+  c.b = -2.0 * ng_dot(d, step);
+  c.e = ng_dot(g, d);
+  c.h = ng_dot(g, step);
+  return c;
+}
+
+vec4 ng_corner_kernel(NgCornerRow c, float stepSquared, vec4 j) {
+  vec4 t = max(fma(fma(vec4(-stepSquared), j, vec4(c.b)), j, vec4(c.a)), 0.0);
+  vec4 t2 = t * t;
+  return t2 * t2 * fma(vec4(c.h), j, vec4(c.e));
+}
+
+struct NgSegment {
+  NgCornerRow c0, c1, c2, c3, c4;
+};
+
+NgSegment ng_segment(NgSimplexPoint s, vec4 step) {
+  NgSimplexCorners corners = ng_simplex_corners(s);
+  NgSegment seg;
+  seg.c0 = ng_corner_row(corners.g0, s.d0, step);
+  seg.c1 = ng_corner_row(corners.g1, s.d0 + corners.o1, step);
+  seg.c2 = seg.c3 = seg.c4 = seg.c1;
+#if NG_DIM >= 2
+  seg.c2 = ng_corner_row(corners.g2, s.d0 + corners.o2, step);
+#endif
+#if NG_DIM >= 3
+  seg.c3 = ng_corner_row(corners.g3, s.d0 + corners.o3, step);
+#endif
+#if NG_DIM >= 4
+  seg.c4 = ng_corner_row(corners.g4, s.d0 + corners.o4, step);
+#endif
+  return seg;
+}
+
+// The noise at four pixels j of the segment (j >= 0 from its first pixel).
+vec4 ng_segment_values(NgSegment seg, float stepSquared, vec4 j) {
+  vec4 sum = ng_corner_kernel(seg.c0, stepSquared, j) + ng_corner_kernel(seg.c1, stepSquared, j);
+#if NG_DIM >= 2
+  sum += ng_corner_kernel(seg.c2, stepSquared, j);
+#endif
+#if NG_DIM >= 3
+  sum += ng_corner_kernel(seg.c3, stepSquared, j);
+#endif
+#if NG_DIM >= 4
+  sum += ng_corner_kernel(seg.c4, stepSquared, j);
+#endif
+  return sum * NG_SIMPLEX_SCALE;
+}
+
+// Pixels from the segment's first one on take its values.
+vec4 ng_from_segment(vec4 kept, NgSegment seg, float stepSquared, vec4 j) {
+  return mix(kept, ng_segment_values(seg, stepSquared, j), greaterThanEqual(j, vec4(0.0)));
+}
+
 void main() {
   uint row = gl_GlobalInvocationID.y;
   uint first = gl_GlobalInvocationID.x * 16u;
   if (row >= ng_params.rows || first >= ng_params.width) return;
   vec4 rowOffset = ng_params.stepY * float(row + ng_params.firstRow);
   ivec4 originCell = ng_in_dimensions(ng_params.originCell);
-  // The run's values pass through q0..q3 as a shift register (render.comp).
-  vec4 q0 = vec4(0.0), q1 = vec4(0.0), q2 = vec4(0.0), q3 = vec4(0.0);
-  uint column = first;
+  vec4 step = ng_in_dimensions(ng_params.stepX);
+  float stepSquared = ng_dot(step, step);
+  NgRowRates rates = ng_row_rates(step);
   vec4 p0 = ng_in_dimensions(ng_params.originFrac +
-                             ng_params.stepX * float(column + ng_params.firstColumn) + rowOffset);
+                             ng_params.stepX * float(first + ng_params.firstColumn) + rowOffset);
   NgRunSkew run;
   run.sum = ng_cell_sum(originCell + ivec4(floor(p0)));
   ng_skew_cell(run.sum, run.whole, run.a);
-  NgSimplexPoint s = ng_pixel_point(column, rowOffset, originCell, run);
-  while (column < first + 16u) {
-    NgSimplexCorners corners = ng_simplex_corners(s);
-    ivec4 base = s.base;
-    ivec4 rank = s.rank;
-    do {
-      float value = ng_simplex_sum(s, corners).v;
-      q0 = vec4(q0.yzw, q1.x);
-      q1 = vec4(q1.yzw, q2.x);
-      q2 = vec4(q2.yzw, q3.x);
-      q3 = vec4(q3.yzw, value);
-      ++column;
-      s = ng_pixel_point(column, rowOffset, originCell, run);
-    } while (column < first + 16u && all(equal(s.base, base)) && all(equal(s.rank, rank)));
+  vec4 q0 = vec4(0.0), q1 = vec4(0.0), q2 = vec4(0.0), q3 = vec4(0.0);
+  // The run's pixel indices, 0 to 15.
+  const vec4 k0 = vec4(0.0, 1.0, 2.0, 3.0);
+  float start = 0.0;
+  while (start < 16.0) {
+    NgSimplexPoint s = ng_pixel_point(first + uint(start), rowOffset, originCell, run);
+    NgSegment seg = ng_segment(s, step);
+    q0 = ng_from_segment(q0, seg, stepSquared, k0 - start);
+    q1 = ng_from_segment(q1, seg, stepSquared, k0 + (4.0 - start));
+    q2 = ng_from_segment(q2, seg, stepSquared, k0 + (8.0 - start));
+    q3 = ng_from_segment(q3, seg, stepSquared, k0 + (12.0 - start));
+    start += ng_segment_length(s, rates);
   }
   uint quad = (row * ng_row_stride() + first) >> 2u;
   ng_quads[quad] = q0;

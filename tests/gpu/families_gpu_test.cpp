@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include "bench/gpu_bench.h"
 #include "compile/compile.h"
@@ -120,6 +121,74 @@ TEST(FamiliesGpu, RendersFarFromTheOriginMatchTheReference) {
     }
     EXPECT_LE(worst, testing::toleranceFor(variant->dim)) << name;
   }
+}
+
+// templates/simplex/render.comp cuts each run of 16 pixels into segments,
+// one per simplex it crosses, counted from the row's affine skewed
+// coordinates. Rows along each axis and along the diagonal (where the
+// axes' offsets move together, so only the cell faces end a segment), at
+// scales from a segment per run to several per pixel, widths that end
+// mid-run, a region, and the kernels that end past their simplices' faces
+// (Gustavson's r^2 = 0.6 in 3D and 4D, where a pixel given the wrong
+// simplex would be off by up to about 3e-3). Within a segment a pixel's
+// point is the segment's first point plus j steps, which differs from the
+// pixel's own float position (what the reference evaluates) by a few ulp of
+// |p|; the planes keep |p| below 32, where that stays within the tolerance
+// (docs/performance.md, "The families").
+TEST(FamiliesGpu, SimplexRunSegmentsMatchTheReference) {
+  struct Row {
+    const char* name;
+    glm::vec4 stepX;
+    glm::vec4 stepY;
+  };
+  const Row rows[] = {
+      {"along x", {1.0f / 64.0f, 0.0f, 0.0f, 0.0f}, {0.0f, 1.0f / 61.0f, 0.0f, 0.0f}},
+      {"along y", {0.0f, 1.0f / 27.0f, 0.0f, 0.0f}, {0.013f, 0.0f, 0.031f, 0.0f}},
+      {"along the last axis", {0.0f, 0.0f, 0.0f, 0.051f}, {0.021f, 0.017f, 0.0f, 0.0f}},
+      {"along the diagonal", {0.03f, 0.03f, 0.03f, 0.03f}, {0.07f, -0.05f, 0.0f, 0.0f}},
+      {"long steps", {0.45f, -0.2f, 0.15f, 0.1f}, {0.1f, 0.6f, -0.2f, 0.0f}},
+  };
+  double worst = 0.0;
+  for (const char* name : {"d2-simplex-edge-perm-compute", "d3-simplex-edge-perm-compute",
+                           "d4-simplex-edge-perm-compute", "d3-simplex-ashima-mod289-compute",
+                           "d1-simplex-corner-pcg-compute", "d3-simplex-corner-xxhash32-compute"}) {
+    auto variant = parseVariant(name);
+    ASSERT_TRUE(variant.ok()) << name;
+    auto renderer = Renderer::create(vulkan(), *variant);
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    for (const Row& row : rows) {
+      Plane plane;
+      plane.width = std::string_view(row.name) == "long steps" ? 37 : 203;
+      plane.height = 4;
+      plane.regionX = 5;
+      plane.regionY = 1;
+      plane.origin = {-3.4121, 1.7733, 0.5317, -2.0919};
+      PlaneParams params = planeParams(plane, variant->dim);
+      for (int axis = 0; axis < 4; ++axis) {
+        const bool used = axis < variant->dim;
+        params.stepX[axis] = used ? row.stepX[axis] : 0.0f;
+        params.stepY[axis] = used ? row.stepY[axis] : 0.0f;
+      }
+      const int lastAxis = variant->dim - 1;
+      if (std::string_view(row.name) == "along the last axis") params.stepX[lastAxis] = 0.051f;
+      double error = 0.0;
+      const Status status = renderer->render(
+          params, plane.height, [&](int y, int count, std::span<const float> values) {
+            for (int j = 0; j < count; ++j) {
+              for (int i = 0; i < plane.width; ++i) {
+                const double expected = ref::noise(*variant, samplePoint(params, i, y + j));
+                const double actual = values[std::size_t(j * plane.width + i)];
+                error = std::max(error, std::abs(actual - expected));
+              }
+            }
+            return okStatus();
+          });
+      ASSERT_TRUE(status.ok()) << status.error().message;
+      EXPECT_LE(error, testing::toleranceFor(variant->dim)) << name << ", " << row.name;
+      worst = std::max(worst, error);
+    }
+  }
+  std::printf("simplex run segments: max |gpu - cpu| = %.3g\n", worst);
 }
 
 }  // namespace
