@@ -14,6 +14,10 @@
 # lines per hash) and OUT_DIR/hash-battery-dDIM.md (passed / weak / failed
 # per hash), and OUT_DIR/hash-measures.txt (`noisegen analyze --hashes` for
 # dims 1-4). BUILD_DIR defaults to build, OUT_DIR to bench, DIM to 3.
+# HASHES="xxhash32 pcg4d" runs only those hashes: their sections of an
+# existing OUT_DIR/hash-battery-dDIM.txt are replaced (the other hashes'
+# kept, so a new registry hash costs its own battery, not every hash's) and
+# the summary is rewritten from the whole file.
 set -eu
 build=${1:-build}
 out=${2:-bench}
@@ -23,7 +27,7 @@ noisegen=$build/cli/noisegen
 [ -n "$(command -v dieharder)" ] || { echo "hash_battery.sh: dieharder is not installed" >&2; exit 1; }
 raw=$out/hash-battery-d$dim.txt
 summary=$out/hash-battery-d$dim.md
-hashes=$("$noisegen" analyze --hashes --dim 1 | awk 'NR > 1 { print $1 }')
+hashes=${HASHES:-$("$noisegen" analyze --hashes --dim 1 | awk 'NR > 1 { print $1 }')}
 
 : >"$out/hash-measures.txt"
 for d in 1 2 3 4; do
@@ -31,10 +35,16 @@ for d in 1 2 3 4; do
   "$noisegen" analyze --hashes --dim "$d" >>"$out/hash-measures.txt"
 done
 
-{
-  echo "# dieharder $(dieharder -l 2>&1 | sed -n 's/.*dieharder version \([^ ]*\).*/\1/p' | head -1)," \
-    "$dim-D lattice streams of noisegen $("$noisegen" --version | cut -d' ' -f2), tests: $tests"
-} >"$raw"
+if [ -n "${HASHES:-}" ] && [ -f "$raw" ]; then
+  # Keep the header and every section but those about to be rerun.
+  kept=$(awk -v drop=" $HASHES " '/^== / { skip = index(drop, " " $2 " ") > 0 } !skip' "$raw")
+  printf '%s\n' "$kept" >"$raw"
+else
+  {
+    echo "# dieharder $(dieharder -l 2>&1 | sed -n 's/.*dieharder version \([^ ]*\).*/\1/p' | head -1)," \
+      "$dim-D lattice streams of noisegen $("$noisegen" --version | cut -d' ' -f2), tests: $tests"
+  } >"$raw"
+fi
 for hash in $hashes; do
   echo "== $hash" >>"$raw"
   if [ "$tests" = all ]; then

@@ -3,8 +3,9 @@
 # bench/hash_battery.sh, results in bench/): each hash's 3D lattice stream
 # from `noisegen analyze --hash-stream` through two dieharder tests,
 # diehard_birthdays (-d 0) and sts_monobit (-d 100), 30 p-samples each.
-# pcg must pass both; the hashes with a short period (perm 256, mod61 61)
-# must fail at least one (the first already does: each stops there). Usage: hash_battery_test.sh NOISEGEN_BINARY
+# pcg must pass both, and the full-word hashes of issue 13 (xxhash32, pcg4d)
+# diehard_birthdays (their whole battery: bench/hash-battery-d3.md); the
+# hashes with a short period (perm 256, mod61 61) must fail at least one (the first already does: each stops there). Usage: hash_battery_test.sh NOISEGEN_BINARY
 set -euo pipefail
 noisegen=$1
 fail() { echo "hash battery test: FAIL: $*" >&2; exit 1; }
@@ -19,9 +20,9 @@ verdict() {  # HASH TEST -> PASSED, WEAK or FAILED
   echo "$line" | grep -oE 'PASSED|WEAK|FAILED'
 }
 
-for test in 0 100; do
-  result=$(verdict pcg "$test")
-  [ "$result" != FAILED ] || fail "pcg failed dieharder -d $test"
+for hash_test in pcg:0 pcg:100 xxhash32:0 pcg4d:0; do
+  hash=${hash_test%:*} test=${hash_test#*:}
+  [ "$(verdict "$hash" "$test")" != FAILED ] || fail "$hash failed dieharder -d $test"
 done
 # A short-period hash fails the subset: stop at its first failure.
 for hash in perm mod61; do
