@@ -649,8 +649,15 @@ vec4 ng_from_segment(vec4 kept, NgSegment seg, float stepSquared, vec4 j) {
 }
 
 void main() {
-  uint row = gl_GlobalInvocationID.y;
-  uint first = gl_GlobalInvocationID.x * 16u;
+  // The workgroup's runs and rows as the dispatch lays them out, but its
+  // invocations in order of rows first: lavapipe packs consecutive
+  // invocations into one SIMD vector, and the runs of neighbouring rows
+  // cross simplex faces at nearly the same pixels, so the lanes of a vector
+  // need fewer segments than neighbouring runs of one row would.
+  uint localRun = gl_LocalInvocationIndex / uint(NG_LOCAL_SIZE_Y);
+  uint localRow = gl_LocalInvocationIndex % uint(NG_LOCAL_SIZE_Y);
+  uint row = gl_WorkGroupID.y * uint(NG_LOCAL_SIZE_Y) + localRow;
+  uint first = (gl_WorkGroupID.x * uint(NG_LOCAL_SIZE_X) + localRun) * 16u;
   if (row >= ng_params.rows || first >= ng_params.width) return;
   vec4 rowOffset = ng_params.stepY * float(row + ng_params.firstRow);
   ivec4 originCell = ng_in_dimensions(ng_params.originCell);
