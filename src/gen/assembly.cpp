@@ -44,15 +44,33 @@ std::string noiseFile(const Variant& v, ShaderForm form) {
   return split.noiseTemplate.empty() ? latticeNoiseFile(v) : fixed(split.noiseTemplate);
 }
 
-// The shared chain (gradient and value noise), then the family's own part.
+// A split that pre-bakes a fractal sum (texture) reads the whole sum from
+// its texture; its bake evaluates the sum with the family's own lattice.
+bool prebakedFractal(const Variant& v) {
+  return v.shaping.fractal != Fractal::none && !info(v.split).prebakedFractalTemplate.empty();
+}
+bool bakesFractal(const Variant& v, ShaderForm form) {
+  return form == ShaderForm::bake && prebakedFractal(v);
+}
+
+// The family's own shaped lattice (a split's shaped template, split/shaped.glsl,
+// replaces it whole): the shared chain (gradient and value noise), then the
+// family's own part.
+bool familyShapedLattice(const Variant& v, ShaderForm form) {
+  return bakesFractal(v, form) || (shapedForm(v, form) && info(v.split).shapedTemplate.empty());
+}
 std::string shapingLatticeFile(const Variant& v, ShaderForm form) {
-  return shapedForm(v, form) ? fixed(info(v.family).shapedChainTemplate) : "";
+  if (familyShapedLattice(v, form)) return fixed(info(v.family).shapedChainTemplate);
+  return shapedForm(v, form) ? fixed(info(v.split).shapedTemplate) : "";
 }
 std::string shapingCornerFile(const Variant& v, ShaderForm form) {
-  return shapedForm(v, form) ? fixed(info(v.family).shapedTemplate) : "";
+  return familyShapedLattice(v, form) ? fixed(info(v.family).shapedTemplate) : "";
 }
 std::string fractalFile(const Variant& v, ShaderForm form) {
-  return shapedForm(v, form) ? "templates/shaping/fractal.glsl" : "";
+  if (bakesFractal(v, form)) return "templates/shaping/fractal.glsl";
+  if (!shapedForm(v, form)) return "";
+  return prebakedFractal(v) ? fixed(info(v.split).prebakedFractalTemplate)
+                            : "templates/shaping/fractal.glsl";
 }
 std::string patternFile(const Variant& v, ShaderForm form) {
   return shapedForm(v, form) ? "templates/shaping/pattern.glsl" : "";
@@ -61,6 +79,7 @@ std::string patternFile(const Variant& v, ShaderForm form) {
 // factorized texture), else the split's.
 std::string bakeTexelFile(const Variant& v, ShaderForm form) {
   if (form != ShaderForm::bake) return "";
+  if (bakesFractal(v, form)) return fixed(info(v.split).prebakedFractalBakeTemplate);
   for (const FamilySplit& split : info(v.family).splits) {
     if (split.split == v.split && !split.bakeTemplate.empty()) return fixed(split.bakeTemplate);
   }
