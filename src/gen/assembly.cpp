@@ -18,6 +18,7 @@ bool shapedRunsForm(const Variant& variant, ShaderForm form) {
 }
 
 std::string fadeFile(const Variant&, ShaderForm) { return "templates/fade.glsl"; }
+std::string dimensionsFile(const Variant&, ShaderForm) { return "templates/dimensions.glsl"; }
 std::string tablesFile(const Variant&, ShaderForm) { return "templates/tables.glsl"; }
 std::string hashFile(const Variant& v, ShaderForm) { return fixed(info(v.hash).templateFile); }
 std::string hashSkeletonFile(const Variant& v, ShaderForm) {
@@ -56,11 +57,18 @@ bool bakesFractal(const Variant& v, ShaderForm form) {
   return form == ShaderForm::bake && prebakedFractal(v);
 }
 
+// The family's own shaped lattice (a split's shaped template, split/shaped.glsl,
+// replaces it whole): the shared chain (gradient and value noise), then the
+// family's own part.
+bool familyShapedLattice(const Variant& v, ShaderForm form) {
+  return bakesFractal(v, form) || (shapedForm(v, form) && info(v.split).shapedTemplate.empty());
+}
 std::string shapingLatticeFile(const Variant& v, ShaderForm form) {
-  if (bakesFractal(v, form)) return fixed(info(v.family).shapedTemplate);
-  if (!shapedForm(v, form)) return "";
-  const std::string_view split = info(v.split).shapedTemplate;
-  return fixed(split.empty() ? info(v.family).shapedTemplate : split);
+  if (familyShapedLattice(v, form)) return fixed(info(v.family).shapedChainTemplate);
+  return shapedForm(v, form) ? fixed(info(v.split).shapedTemplate) : "";
+}
+std::string shapingCornerFile(const Variant& v, ShaderForm form) {
+  return familyShapedLattice(v, form) ? fixed(info(v.family).shapedTemplate) : "";
 }
 std::string fractalFile(const Variant& v, ShaderForm form) {
   if (bakesFractal(v, form)) return "templates/shaping/fractal.glsl";
@@ -99,6 +107,7 @@ std::string mainFile(const Variant& v, ShaderForm form) {
 
 constexpr std::array kSlots{
     AssemblySlot{"fade", fadeFile},
+    AssemblySlot{"dimensions", dimensionsFile},
     AssemblySlot{"tables", tablesFile},
     AssemblySlot{"hash", hashFile},
     AssemblySlot{"hash skeleton", hashSkeletonFile},
@@ -107,6 +116,7 @@ constexpr std::array kSlots{
     AssemblySlot{"lattice", latticeFile},
     AssemblySlot{"noise", noiseFile},
     AssemblySlot{"shaping lattice", shapingLatticeFile},
+    AssemblySlot{"shaping corner", shapingCornerFile},
     AssemblySlot{"fractal", fractalFile},
     AssemblySlot{"pattern", patternFile},
     AssemblySlot{"shaping runs", shapedRunsFile},

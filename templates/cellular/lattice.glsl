@@ -1,28 +1,8 @@
-// What cellular noise's templates share: the zeros past NG_DIM and the
-// distance metric. The search compares keys: the squared distance for the
-// euclidean metric (its square root is taken once, at the end), the
-// distance itself for the others.
+// What cellular noise's templates share: the distance metric (the zeros
+// past NG_DIM are templates/dimensions.glsl's). The search compares keys:
+// the squared distance for the euclidean metric (its square root is taken
+// once, at the end), the distance itself for the others.
 // Needs: NG_DIM, NG_METRIC_*.
-
-ivec4 ng_in_dimensions(ivec4 q) {
-#if NG_DIM < 4
-  q.w = 0;
-#endif
-#if NG_DIM < 3
-  q.z = 0;
-#endif
-  return q;
-}
-
-vec4 ng_in_dimensions(vec4 p) {
-#if NG_DIM < 4
-  p.w = 0.0;
-#endif
-#if NG_DIM < 3
-  p.z = 0.0;
-#endif
-  return p;
-}
 
 // The key of displacement d (components past NG_DIM are 0).
 float ng_metric_key(vec4 d) {
