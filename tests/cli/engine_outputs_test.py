@@ -487,6 +487,8 @@ def test_tiling():
     refused(["--pattern", "wood", "--period", "8", "-o", "a.png"], ["--period", "wood"])
     refused(["--pattern", "marble", "--pattern-frequency", "0.3", "--period", "5", "-o",
              "a.png"], ["--period", "marble"])
+    # The family that does not tile says why (docs/variants.md "simplex").
+    refused(["--family", "simplex", "--period", "8", "-o", "a.npy"], ["--period", "simplex"])
     refused(["--tile", "-o", "a.npy"], ["--tile", "--period"])
     refused(["--tile", "--period", "8", "--scale", "0.5", "-o", "a.npy"], ["--scale", "--tile"])
     refused(["--tile", "--period", "8,4", "--dim", "2", "--size", "64x64", "-o", "a.npy"],

@@ -40,6 +40,38 @@ float ng_fade(float t) { return t * t * (3.0 - 2.0 * t); }
 // lerp(t, a, b) = a + t (b - a), Perlin's form, so that t = 0 returns a exactly.
 float ng_lerp(float t, float a, float b) { return a + t * (b - a); }
 vec4 ng_lerp(float t, vec4 a, vec4 b) { return a + t * (b - a); }
+#line 1 "templates/dimensions.glsl"
+// The variant's dimensions: every family's templates read vec4 / ivec4
+// points whose components past NG_DIM are 0 (render's plane, eval's points,
+// the library's entry points). Writing the zeros as constants lets the
+// compiler fold the nested hash's levels for the missing dimensions.
+// Needs: NG_DIM.
+
+ivec4 ng_in_dimensions(ivec4 q) {
+#if NG_DIM < 4
+  q.w = 0;
+#endif
+#if NG_DIM < 3
+  q.z = 0;
+#endif
+#if NG_DIM < 2
+  q.y = 0;
+#endif
+  return q;
+}
+
+vec4 ng_in_dimensions(vec4 p) {
+#if NG_DIM < 4
+  p.w = 0.0;
+#endif
+#if NG_DIM < 3
+  p.z = 0.0;
+#endif
+#if NG_DIM < 2
+  p.y = 0.0;
+#endif
+  return p;
+}
 #line 1 "templates/tables.glsl"
 // Constant tables (Perlin's permutation, the sphere gradients) in a uniform
 // buffer the host fills once per pipeline.
@@ -197,31 +229,11 @@ NgFeature ng_feature(ivec4 q) {
 }
 #endif
 #line 1 "templates/cellular/lattice.glsl"
-// What cellular noise's templates share: the zeros past NG_DIM and the
-// distance metric. The search compares keys: the squared distance for the
-// euclidean metric (its square root is taken once, at the end), the
-// distance itself for the others.
+// What cellular noise's templates share: the distance metric (the zeros
+// past NG_DIM are templates/dimensions.glsl's). The search compares keys:
+// the squared distance for the euclidean metric (its square root is taken
+// once, at the end), the distance itself for the others.
 // Needs: NG_DIM, NG_METRIC_*.
-
-ivec4 ng_in_dimensions(ivec4 q) {
-#if NG_DIM < 4
-  q.w = 0;
-#endif
-#if NG_DIM < 3
-  q.z = 0;
-#endif
-  return q;
-}
-
-vec4 ng_in_dimensions(vec4 p) {
-#if NG_DIM < 4
-  p.w = 0.0;
-#endif
-#if NG_DIM < 3
-  p.z = 0.0;
-#endif
-  return p;
-}
 
 // The key of displacement d (components past NG_DIM are 0).
 float ng_metric_key(vec4 d) {
