@@ -9,8 +9,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <random>
 
+#include "gpu/split_points.h"
 #include "gpu/vulkan_fixture.h"
 #include "ref/shaped.h"
 #include "run/evaluator.h"
@@ -22,44 +22,19 @@ namespace {
 
 using testing::vulkan;
 
-Variant parsed(const char* name) {
-  auto variant = parseVariant(name);
-  EXPECT_TRUE(variant.ok()) << name << ": " << (variant.ok() ? "" : variant.error().message);
-  return variant.ok() ? *variant : Variant{};
-}
+using testing::maxDifference;
+using testing::parsed;
 
+// Points with cells in +-100000, the range the plain splits' error is measured over.
 std::vector<ref::LatticePoint> randomPoints(int dim, int count, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<int> cell(-100000, 100000);
-  std::uniform_real_distribution<float> frac(0.0f, 1.0f);
-  std::vector<ref::LatticePoint> points(static_cast<std::size_t>(count));
-  for (auto& point : points) {
-    for (int axis = 0; axis < dim; ++axis) {
-      point.cell[axis] = cell(rng);
-      point.frac[axis] = double(std::min(frac(rng), std::nextafter(1.0f, 0.0f)));
-    }
-  }
-  return points;
+  return testing::randomPoints(dim, count, 100000, seed);
 }
 
 std::vector<float> evaluate(const Variant& variant, int texelsPerUnit,
                             const std::vector<ref::LatticePoint>& points) {
   SplitOptions options;
   options.texelsPerUnit = texelsPerUnit;
-  auto evaluator = Evaluator::create(vulkan(), variant, ShaderForm::evaluator, options);
-  EXPECT_TRUE(evaluator.ok()) << canonicalName(variant) << ": " << evaluator.error().message;
-  if (!evaluator) return {};
-  auto values = evaluator->evaluate(points);
-  EXPECT_TRUE(values.ok()) << values.error().message;
-  return values.ok() ? *values : std::vector<float>{};
-}
-
-double maxDifference(const std::vector<float>& a, const std::vector<float>& b) {
-  double worst = 0;
-  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
-    worst = std::max(worst, std::abs(double(a[i]) - double(b[i])));
-  }
-  return a.size() == b.size() && !a.empty() ? worst : 1e9;
+  return testing::evaluate(variant, options, points);
 }
 
 // sum_k w_k s^k / sum_k w_k with w_k = gain^k: how much a per-octave error
