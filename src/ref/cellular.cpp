@@ -8,20 +8,12 @@
 #include <cstdint>
 #include <limits>
 
+#include "ref/cell_arithmetic.h"
 #include "ref/lattice_functions.h"
 #include "variant/registry.h"
 
 namespace noisegen::ref {
 namespace {
-
-std::uint32_t asUnsigned(int value) { return static_cast<std::uint32_t>(value); }
-
-int wrappingAdd(int a, int b) { return static_cast<int>(asUnsigned(a) + asUnsigned(b)); }
-
-int nonNegativeMod(int value, int modulus) {
-  const int remainder = value % modulus;
-  return remainder < 0 ? remainder + modulus : remainder;
-}
 
 // The lower edge of a jittered box, a = (1 - jitter) / 2; its upper edge is 1 - a.
 double boxLow(const Variant& variant) { return 0.5 * (1.0 - variant.cellular.jitter); }

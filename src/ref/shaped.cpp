@@ -10,19 +10,11 @@
 
 #include <glm/geometric.hpp>
 
+#include "ref/cell_arithmetic.h"
 #include "variant/registry.h"
 
 namespace noisegen::ref {
 namespace {
-
-std::uint32_t asUnsigned(int value) { return static_cast<std::uint32_t>(value); }
-
-int wrappingAdd(int a, int b) { return static_cast<int>(asUnsigned(a) + asUnsigned(b)); }
-
-int nonNegativeMod(int value, int modulus) {
-  const int remainder = value % modulus;
-  return remainder < 0 ? remainder + modulus : remainder;
-}
 
 // Corner coordinate as hashed: reduced mod the period when there is one.
 glm::ivec4 periodic(const Variant& variant, glm::ivec4 q) {

@@ -3,19 +3,11 @@
 #include <array>
 #include <cstddef>
 
+#include "ref/cell_arithmetic.h"
 #include "variant/registry.h"
 
 namespace noisegen::ref {
 namespace {
-
-std::uint32_t asUnsigned(int value) { return static_cast<std::uint32_t>(value); }
-
-int wrappingAdd(int a, int b) { return static_cast<int>(asUnsigned(a) + asUnsigned(b)); }
-
-int nonNegativeMod(int value, int modulus) {
-  const int remainder = value % modulus;
-  return remainder < 0 ? remainder + modulus : remainder;
-}
 
 // The 2^dim corner values around `point` with their (zero) gradients, bit i
 // of the index being c_i, the corners reduced mod the period when there is one.
