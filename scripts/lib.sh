@@ -10,7 +10,7 @@ NOISEGEN_PACKAGES=(
   glslang-dev glslang-tools spirv-tools
   libglm-dev libopenexr-dev libcli11-dev nlohmann-json3-dev libpng-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev libnoise-dev time bsdutils clang-format
-  libfftw3-dev dieharder python3-numpy python3-openimageio
+  libfftw3-dev dieharder python3-numpy python3-openimageio openimageio-tools
 )
 
 # ng_install_missing [PACKAGE...]: those (default: NOISEGEN_PACKAGES) not yet

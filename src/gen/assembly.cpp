@@ -138,6 +138,10 @@ bool shapedRuns(const Variant& variant) {
 
 std::span<const AssemblySlot> assemblySlots() { return kSlots; }
 
+bool hasObliqueRowsConstant(const Variant& variant, ShaderForm form) {
+  return form == ShaderForm::shader && mainFile(variant, form) == "templates/main/render.comp";
+}
+
 std::vector<std::string> templatesFor(const Variant& variant, ShaderForm form) {
   std::vector<std::string> out;
   for (const AssemblySlot& slot : kSlots) {

@@ -124,6 +124,16 @@ std::string bindingMetadata(const Variant& variant, const GlslOptions& options, 
         std::to_string(columns) + (columns == 1 ? " pixel" : " neighbouring pixels of a row") +
         "); pixel (i, j) samples "
         "originCell + originFrac + (i + firstColumn) * stepX + (j + firstRow) * stepY";
+    if (hasObliqueRowsConstant(variant, options.form)) {
+      out["specialization_constants"] = Json::array(
+          {Json{{"id", 0},
+                {"name", "NG_OBLIQUE_ROWS"},
+                {"type", "bool"},
+                {"default", false},
+                {"content",
+                 "false: rows along x only (stepX with zero y, z, w; an oblique row is written as "
+                 "NaN); true: any rows, pixel by pixel (slower)"}}});
+    }
   }
   const auto lookups = lookupTextureNames(variant, options.tableLayout);
   if (options.form == ShaderForm::library) {

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <vector>
 
+#include "gen/assembly.h"
 #include "gen/generate.h"
 #include "run/descriptors.h"
 #include "run/tables.h"
@@ -66,6 +67,7 @@ Result<Renderer> Renderer::create(const vk::Context& context, const Variant& var
   out->spec_ = variant;
   out->timings_.generateMs = generateMs;
   out->timings_.compileMs = compileMs;
+  if (hasObliqueRowsConstant(variant, shaderFormOf(resolved))) out->obliqueSpirv_ = *spirv;
   return out;
 }
 
@@ -89,17 +91,20 @@ Result<Renderer> Renderer::createFromSpirv(const vk::Context& context, const Spi
   auto tables = createTablesBuffer(context, variant);
   if (!tables) return tables.error();
   out.tables_ = std::make_unique<vk::Buffer>(std::move(*tables));
-  out.kernel_->bindBuffer(static_cast<std::uint32_t>(tablesBinding(ShaderForm::shader)),
-                          *out.tables_);
-  if (lookups) {
-    lookups->bind(*out.kernel_, static_cast<std::uint32_t>(lookupBinding(GlslOptions{})));
-    out.lookups_ = std::move(lookups);
-  }
+  out.lookups_ = std::move(lookups);
+  out.bindResources(*out.kernel_);
   auto dispatcher = vk::Dispatcher::create(context);
   if (!dispatcher) return dispatcher.error();
   out.dispatcher_ = std::make_unique<vk::Dispatcher>(std::move(*dispatcher));
   out.timings_.pipelineMs = millisecondsSince(start);
   return out;
+}
+
+// The tables, the lookup textures and (once it exists) the output buffer.
+void Renderer::bindResources(vk::ComputeKernel& kernel) const {
+  kernel.bindBuffer(static_cast<std::uint32_t>(tablesBinding(ShaderForm::shader)), *tables_);
+  if (lookups_) lookups_->bind(kernel, static_cast<std::uint32_t>(lookupBinding(GlslOptions{})));
+  if (buffer_) kernel.bindBuffer(0, *buffer_);
 }
 
 Status Renderer::ensureBuffer(std::size_t values) {
@@ -110,7 +115,28 @@ Status Renderer::ensureBuffer(std::size_t values) {
   if (!buffer) return buffer.error();
   buffer_ = std::make_unique<vk::Buffer>(std::move(*buffer));
   kernel_->bindBuffer(0, *buffer_);
+  if (obliqueKernel_) obliqueKernel_->bindBuffer(0, *buffer_);
   return okStatus();
+}
+
+Result<vk::ComputeKernel*> Renderer::kernelFor(const PlaneParams& params) {
+  // As the shader tests it: no y, z or w step within the variant's dimensions.
+  bool alongX = true;
+  for (int axis = 1; axis < spec_.dim; ++axis) alongX = alongX && params.stepX[axis] == 0.0f;
+  if (alongX || !obliqueSpirv_) return kernel_.get();
+  if (!obliqueKernel_) {
+    const auto start = Clock::now();
+    const std::vector<VkDescriptorType> bindings =
+        descriptorTypes(ShaderForm::shader, lookups_ ? lookups_->count() : 0);
+    const std::uint32_t oblique[] = {1};
+    auto kernel = vk::ComputeKernel::create(*context_, *obliqueSpirv_, bindings,
+                                            sizeof(PlaneParams), 0, oblique);
+    if (!kernel) return kernel.error();
+    obliqueKernel_ = std::make_unique<vk::ComputeKernel>(std::move(*kernel));
+    bindResources(*obliqueKernel_);
+    timings_.pipelineMs += millisecondsSince(start);
+  }
+  return obliqueKernel_.get();
 }
 
 Status Renderer::render(const Plane& plane, const BandSink& sink) {
@@ -128,6 +154,8 @@ Status Renderer::render(const PlaneParams& plane, int height, const BandSink& si
                                                static_cast<std::size_t>(channels_)
                                          : rowValues;
   NG_TRY(ensureBuffer(static_cast<std::size_t>(rowsPerBand) * stride));
+  auto kernel = kernelFor(plane);
+  if (!kernel) return kernel.error();
   PlaneParams params = plane;
   for (int y = 0; y < height; y += rowsPerBand) {
     const int rows = std::min(rowsPerBand, height - y);
@@ -137,7 +165,7 @@ Status Renderer::render(const PlaneParams& plane, int height, const BandSink& si
     std::memcpy(push, &params, sizeof params);
     const auto start = Clock::now();
     auto timing =
-        dispatcher_->run(*kernel_, groupsFor(params.width, kLocalSizeX * columnsPerInvocation_),
+        dispatcher_->run(**kernel, groupsFor(params.width, kLocalSizeX * columnsPerInvocation_),
                          groupsFor(params.rows, kLocalSizeY), push);
     if (!timing) return timing.error();
     timings_.dispatchWallMs += millisecondsSince(start);

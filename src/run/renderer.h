@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -73,6 +74,10 @@ class Renderer {
  private:
   Renderer() = default;
   Status ensureBuffer(std::size_t values);
+  // The pipeline for rows with these steps: render.comp's along-x pipeline,
+  // or (created on first use) the same shader with NG_OBLIQUE_ROWS set.
+  Result<vk::ComputeKernel*> kernelFor(const PlaneParams& params);
+  void bindResources(vk::ComputeKernel& kernel) const;
 
   const vk::Context* context_ = nullptr;
   Variant spec_;
@@ -81,6 +86,9 @@ class Renderer {
   bool paddedRows_ = false;       // render.comp pads rows to whole runs (channels per pixel)
   RenderForm form_ = RenderForm::runs;
   std::unique_ptr<vk::ComputeKernel> kernel_;
+  // With gen's hasObliqueRowsConstant: the SPIR-V for the oblique pipeline.
+  std::optional<SpirvModule> obliqueSpirv_;
+  std::unique_ptr<vk::ComputeKernel> obliqueKernel_;
   std::unique_ptr<vk::Dispatcher> dispatcher_;
   std::unique_ptr<vk::Buffer> tables_;
   std::unique_ptr<LookupTextures> lookups_;

@@ -10,7 +10,8 @@ namespace noisegen::vk {
 Result<ComputeKernel> ComputeKernel::create(const Context& context, const SpirvModule& module,
                                             std::span<const VkDescriptorType> types,
                                             std::uint32_t pushConstantBytes,
-                                            VkPipelineCreateFlags flags) {
+                                            VkPipelineCreateFlags flags,
+                                            std::span<const std::uint32_t> specialization) {
   const auto count = static_cast<std::uint32_t>(types.size());
   const VkDevice device = context.device();
   ComputeKernel out;
@@ -58,6 +59,16 @@ Result<ComputeKernel> ComputeKernel::create(const Context& context, const SpirvM
   pipelineInfo.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   pipelineInfo.stage.module = shader;
   pipelineInfo.stage.pName = "main";
+  std::vector<VkSpecializationMapEntry> entries;
+  for (std::uint32_t id = 0; id < specialization.size(); ++id) {
+    entries.push_back({id, id * std::uint32_t{sizeof(std::uint32_t)}, sizeof(std::uint32_t)});
+  }
+  VkSpecializationInfo constants{};
+  constants.mapEntryCount = static_cast<std::uint32_t>(entries.size());
+  constants.pMapEntries = entries.data();
+  constants.dataSize = specialization.size_bytes();
+  constants.pData = specialization.data();
+  if (!entries.empty()) pipelineInfo.stage.pSpecializationInfo = &constants;
   pipelineInfo.layout = pipelineLayout;
   VkPipeline pipeline = VK_NULL_HANDLE;
   NG_VK_CHECK(

@@ -19,11 +19,14 @@ class ComputeKernel {
   // `bindings[i]` is the descriptor type of binding i of set 0
   // (VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, _UNIFORM_BUFFER or _COMBINED_IMAGE_SAMPLER).
   // `flags` go to the pipeline, e.g. VK_PIPELINE_CREATE_CAPTURE_STATISTICS_BIT_KHR
-  // (vk/pipeline_stats.h).
+  // (vk/pipeline_stats.h). `specialization[i]` is the 32-bit value of the
+  // shader's specialization constant i (a bool is 0 or 1); ids the shader
+  // does not declare are ignored, as Vulkan specifies.
   static Result<ComputeKernel> create(const Context& context, const SpirvModule& module,
                                       std::span<const VkDescriptorType> bindings,
                                       std::uint32_t pushConstantBytes,
-                                      VkPipelineCreateFlags flags = 0);
+                                      VkPipelineCreateFlags flags = 0,
+                                      std::span<const std::uint32_t> specialization = {});
 
   // Points binding `binding` of set 0 at the whole buffer.
   void bindBuffer(std::uint32_t binding, const Buffer& buffer);

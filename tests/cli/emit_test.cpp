@@ -121,6 +121,11 @@ TEST_F(EmitTest, JsonMetadataDescribesBindings) {
   EXPECT_EQ(json["entry_point"], "main");
   EXPECT_EQ(json["local_size"], nlohmann::json::array({16, 16, 1}));
   EXPECT_EQ(json["columns_per_invocation"], 16);  // so a workgroup covers 256 columns
+  // render.comp's one specialization constant: the oblique-rows path.
+  ASSERT_EQ(json["specialization_constants"].size(), 1u);
+  EXPECT_EQ(json["specialization_constants"][0]["id"], 0);
+  EXPECT_EQ(json["specialization_constants"][0]["name"], "NG_OBLIQUE_ROWS");
+  EXPECT_EQ(json["specialization_constants"][0]["default"], false);
   EXPECT_NE(json["dispatch"].get<std::string>().find("ceil(width / 256)"), std::string::npos);
   EXPECT_NE(json["row_stride"].get<std::string>().find("multiple of 16"), std::string::npos);
   EXPECT_EQ(json["period"], 256);

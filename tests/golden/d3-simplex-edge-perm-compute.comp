@@ -440,24 +440,32 @@ float ng_noise_lattice(ivec4 cell, vec4 f) { return ng_simplex(cell, f).v; }
 #line 1 "templates/simplex/render.comp"
 // Render, simplex noise: render.comp's plane, its runs of 16 pixels per
 // invocation and its four vec4 stores, with row coefficients of its own.
-// Along a row the point moves by the constant step D, so while it stays in
-// one simplex each corner's offset is d + j D (j pixels on), its kernel
-// factor r^2 - |d + j D|^2 = A + j (B + j C) and its g . (d + j D) = E + j H:
-// per pixel only the polynomials are left, no locating and no hashing.
+// Along a row the point moves by the constant step D, so each simplex corner
+// c's offset is d + j D (j pixels on), its kernel factor
+// r^2 - |d + j D|^2 = A + j (B + j C) and its g . (d + j D) = E + j H: per
+// pixel only the polynomials are left, no locating and no hashing.
 // Rows cross simplices at irregular points, so a run is cut into segments:
 // each segment locates its first pixel exactly (ng_simplex_locate_skewed, as
-// for a single point), hashes that simplex's corners, and computes from the
-// row's affine skewed coordinates how many pixels stay inside it
-// (ng_segment_length); then all 16 pixels get the segment's polynomials,
-// kept from the segment's first pixel on (a later segment overwrites the
-// pixels past its start). lavapipe runs every instruction for all lanes and
-// leaves a loop only when every lane is done, so this fixed-shape body
-// (four vec4s of pixels per segment, no per-pixel branch) costs segments x
-// 16 kernel evaluations; at 64 pixels per lattice unit a run of 16 meets
-// about two simplices. The skew of the integer cell is exact once per run and
-// then carried in float (the cell moves by a few units within a run).
+// for a single point) and computes from the row's affine skewed coordinates
+// how many pixels stay inside it (ng_segment_length). Neighbouring segments
+// share corners (a row leaves a simplex through a face, and the simplices
+// around a corner form a convex set, so the pixels in simplices of corner c
+// are one interval of the run). The run keeps one slot per corner of the
+// current simplex: its lattice point, its row polynomials (set up once, when
+// the corner enters) and the pixel it entered at. A new segment replaces the
+// corners it does not share, one per pass of the loop: the corner that
+// leaves adds its kernel to the pixels of its interval, the one that enters
+// is hashed. At the end of the run the corners left add theirs. So each
+// corner the run meets is hashed once and its kernel evaluated once over the
+// 16 pixels (about five per run at 64 pixels per lattice unit in 3D, where
+// a fresh set per segment needed about eight). lavapipe runs every
+// instruction for all lanes and leaves a loop only when every lane is done;
+// the lanes are numbered rows first, so they cross faces at nearly the same
+// pixels. The skew of the integer cell is exact once per run and then
+// carried in float (the cell moves by a few units within a run).
 // Needs: NG_LOCAL_SIZE_X, NG_LOCAL_SIZE_Y, NG_COLUMNS_PER_INVOCATION,
-// ng_in_dimensions(), ng_dot(), ng_simplex_locate_skewed(), ng_simplex_corners().
+// ng_in_dimensions(), ng_dot(), ng_simplex_locate_skewed(),
+// ng_simplex_step(), ng_simplex_offset(), ng_simplex_hash(), ng_grad_vector().
 
 #if NG_COLUMNS_PER_INVOCATION != 16
 #error "render.comp passes each run through four vec4s"
@@ -606,46 +614,120 @@ vec4 ng_corner_kernel(NgCornerRow c, float stepSquared, vec4 j) {
   return t2 * t2 * fma(vec4(c.h), j, vec4(c.e));
 }
 
-struct NgSegment {
-  NgCornerRow c0, c1, c2, c3, c4;
+// One corner of the current simplex: its lattice point, its row
+// polynomials from the pixel it entered at (`from`) on.
+struct NgSlot {
+  ivec4 vertex;
+  NgCornerRow row;
+  float from;
 };
 
-NgSegment ng_segment(NgSimplexPoint s, vec4 step) {
-  NgSimplexCorners corners = ng_simplex_corners(s);
-  NgSegment seg;
-  seg.c0 = ng_corner_row(corners.g0, s.d0, step);
-  seg.c1 = ng_corner_row(corners.g1, s.d0 + corners.o1, step);
-  seg.c2 = seg.c3 = seg.c4 = seg.c1;
-#if NG_DIM >= 2
-  seg.c2 = ng_corner_row(corners.g2, s.d0 + corners.o2, step);
-#endif
-#if NG_DIM >= 3
-  seg.c3 = ng_corner_row(corners.g3, s.d0 + corners.o3, step);
-#endif
-#if NG_DIM >= 4
-  seg.c4 = ng_corner_row(corners.g4, s.d0 + corners.o4, step);
-#endif
-  return seg;
+NgSlot ng_pick(bool second, NgSlot a, NgSlot b) {
+  NgSlot r;
+  r.vertex = second ? b.vertex : a.vertex;
+  r.row.a = second ? b.row.a : a.row.a;
+  r.row.b = second ? b.row.b : a.row.b;
+  r.row.e = second ? b.row.e : a.row.e;
+  r.row.h = second ? b.row.h : a.row.h;
+  r.from = second ? b.from : a.from;
+  return r;
 }
 
-// The noise at four pixels j of the segment (j >= 0 from its first pixel).
-vec4 ng_segment_values(NgSegment seg, float stepSquared, vec4 j) {
-  vec4 sum = ng_corner_kernel(seg.c0, stepSquared, j) + ng_corner_kernel(seg.c1, stepSquared, j);
-#if NG_DIM >= 2
-  sum += ng_corner_kernel(seg.c2, stepSquared, j);
-#endif
-#if NG_DIM >= 3
-  sum += ng_corner_kernel(seg.c3, stepSquared, j);
-#endif
-#if NG_DIM >= 4
-  sum += ng_corner_kernel(seg.c4, stepSquared, j);
-#endif
-  return sum * NG_SIMPLEX_SCALE;
+// Corner m of the simplex located as s, entering at pixel `at`.
+NgSlot ng_slot(NgSimplexPoint s, int m, float at, vec4 step) {
+  NgSlot slot;
+  slot.vertex = s.base + ng_simplex_step(s, m);
+  slot.row = ng_corner_row(ng_grad_vector(ng_simplex_hash(slot.vertex)),
+                           s.d0 + ng_simplex_offset(s, m), step);
+  slot.from = at;
+  return slot;
 }
 
-// Pixels from the segment's first one on take its values.
-vec4 ng_from_segment(vec4 kept, NgSegment seg, float stepSquared, vec4 j) {
-  return mix(kept, ng_segment_values(seg, stepSquared, j), greaterThanEqual(j, vec4(0.0)));
+// The corners' lattice points of the simplex located as s (past NG_DIM + 1
+// repeats of corner 0, which leave membership unchanged).
+struct NgVertices {
+  ivec4 v0, v1, v2, v3, v4;
+};
+
+NgVertices ng_vertices(NgSimplexPoint s) {
+  NgVertices w;
+  w.v0 = s.base;
+  w.v1 = s.base + ng_simplex_step(s, 1);
+  w.v2 = w.v3 = w.v4 = w.v0;
+#if NG_DIM >= 2
+  w.v2 = s.base + ng_simplex_step(s, 2);
+#endif
+#if NG_DIM >= 3
+  w.v3 = s.base + ng_simplex_step(s, 3);
+#endif
+#if NG_DIM >= 4
+  w.v4 = s.base + ng_simplex_step(s, 4);
+#endif
+  return w;
+}
+
+bool ng_same(ivec4 a, ivec4 b) { return all(equal(a, b)); }
+
+bool ng_among(ivec4 v, NgVertices w) {
+  return ng_same(v, w.v0) || ng_same(v, w.v1) || ng_same(v, w.v2) || ng_same(v, w.v3) ||
+         ng_same(v, w.v4);
+}
+
+// The slots of the current simplex (those past NG_DIM + 1 are never read).
+struct NgSlots {
+  NgSlot s0, s1, s2, s3, s4;
+};
+
+NgVertices ng_slot_vertices(NgSlots k) {
+  NgVertices w;
+  w.v0 = k.s0.vertex;
+  w.v1 = k.s1.vertex;
+  w.v2 = w.v3 = w.v4 = w.v0;
+#if NG_DIM >= 2
+  w.v2 = k.s2.vertex;
+#endif
+#if NG_DIM >= 3
+  w.v3 = k.s3.vertex;
+#endif
+#if NG_DIM >= 4
+  w.v4 = k.s4.vertex;
+#endif
+  return w;
+}
+
+// Slot i = `entering` where `replace` is i.
+void ng_put(inout NgSlots k, int replace, NgSlot entering) {
+  k.s0 = ng_pick(replace == 0, k.s0, entering);
+  k.s1 = ng_pick(replace == 1, k.s1, entering);
+#if NG_DIM >= 2
+  k.s2 = ng_pick(replace == 2, k.s2, entering);
+#endif
+#if NG_DIM >= 3
+  k.s3 = ng_pick(replace == 3, k.s3, entering);
+#endif
+#if NG_DIM >= 4
+  k.s4 = ng_pick(replace == 4, k.s4, entering);
+#endif
+}
+
+// A corner's kernel over the run's pixels from its `from` to `until` - 1,
+// added to the four vec4s of the run.
+void ng_add_corner(NgSlot s, float until, float stepSquared, inout vec4 q0, inout vec4 q1,
+                   inout vec4 q2, inout vec4 q3) {
+  const vec4 k0 = vec4(0.0, 1.0, 2.0, 3.0);
+  // step(e, k) is 1 where k >= e: the pixels from `from` to `until` - 1.
+  vec4 k = k0;
+  q0 += ng_corner_kernel(s.row, stepSquared, k - s.from) *
+        (step(vec4(s.from), k) - step(vec4(until), k));
+  k = k0 + 4.0;
+  q1 += ng_corner_kernel(s.row, stepSquared, k - s.from) *
+        (step(vec4(s.from), k) - step(vec4(until), k));
+  k = k0 + 8.0;
+  q2 += ng_corner_kernel(s.row, stepSquared, k - s.from) *
+        (step(vec4(s.from), k) - step(vec4(until), k));
+  k = k0 + 12.0;
+  q3 += ng_corner_kernel(s.row, stepSquared, k - s.from) *
+        (step(vec4(s.from), k) - step(vec4(until), k));
 }
 
 void main() {
@@ -653,7 +735,7 @@ void main() {
   // invocations in order of rows first: lavapipe packs consecutive
   // invocations into one SIMD vector, and the runs of neighbouring rows
   // cross simplex faces at nearly the same pixels, so the lanes of a vector
-  // need fewer segments than neighbouring runs of one row would.
+  // need fewer passes than neighbouring runs of one row would.
   uint localRun = gl_LocalInvocationIndex / uint(NG_LOCAL_SIZE_Y);
   uint localRow = gl_LocalInvocationIndex % uint(NG_LOCAL_SIZE_Y);
   uint row = gl_WorkGroupID.y * uint(NG_LOCAL_SIZE_Y) + localRow;
@@ -669,22 +751,82 @@ void main() {
   NgRunSkew run;
   run.sum = ng_cell_sum(originCell + ivec4(floor(p0)));
   ng_skew_cell(run.sum, run.whole, run.a);
+  // The first segment's corners.
+  NgSimplexPoint s = ng_pixel_point(first, rowOffset, originCell, run);
+  NgSlots slots;
+  slots.s0 = ng_slot(s, 0, 0.0, step);
+  slots.s1 = ng_slot(s, 1, 0.0, step);
+  slots.s2 = slots.s3 = slots.s4 = slots.s0;
+#if NG_DIM >= 2
+  slots.s2 = ng_slot(s, 2, 0.0, step);
+#endif
+#if NG_DIM >= 3
+  slots.s3 = ng_slot(s, 3, 0.0, step);
+#endif
+#if NG_DIM >= 4
+  slots.s4 = ng_slot(s, 4, 0.0, step);
+#endif
   vec4 q0 = vec4(0.0), q1 = vec4(0.0), q2 = vec4(0.0), q3 = vec4(0.0);
-  // The run's pixel indices, 0 to 15.
-  const vec4 k0 = vec4(0.0, 1.0, 2.0, 3.0);
-  float start = 0.0;
-  while (start < 16.0) {
-    NgSimplexPoint s = ng_pixel_point(first + uint(start), rowOffset, originCell, run);
-    NgSegment seg = ng_segment(s, step);
-    q0 = ng_from_segment(q0, seg, stepSquared, k0 - start);
-    q1 = ng_from_segment(q1, seg, stepSquared, k0 + (4.0 - start));
-    q2 = ng_from_segment(q2, seg, stepSquared, k0 + (8.0 - start));
-    q3 = ng_from_segment(q3, seg, stepSquared, k0 + (12.0 - start));
-    start += ng_segment_length(s, rates);
+  float end = ng_segment_length(s, rates);
+  // Each pass locates the segment starting at `end` and swaps one corner it
+  // does not share; once it shares all, the run moves past it. (Each swap
+  // brings one of its corners in, so a segment takes at most NG_DIM + 1
+  // passes; the bound on passes is never reached.)
+  for (int pass = 0; pass < 16 * (NG_DIM + 1) && end < 16.0; ++pass) {
+    NgSimplexPoint next = ng_pixel_point(first + uint(end), rowOffset, originCell, run);
+    NgVertices entering = ng_vertices(next);
+    NgVertices kept = ng_slot_vertices(slots);
+    // The first slot whose corner the segment lacks, and the first of the
+    // segment's corners no slot holds; how many slots must go.
+    int leaving = -1, leavingCount = 0;
+    int arriving = -1;
+#if NG_DIM >= 4
+    if (!ng_among(slots.s4.vertex, entering)) { leaving = 4; ++leavingCount; }
+    if (!ng_among(entering.v4, kept)) arriving = 4;
+#endif
+#if NG_DIM >= 3
+    if (!ng_among(slots.s3.vertex, entering)) { leaving = 3; ++leavingCount; }
+    if (!ng_among(entering.v3, kept)) arriving = 3;
+#endif
+#if NG_DIM >= 2
+    if (!ng_among(slots.s2.vertex, entering)) { leaving = 2; ++leavingCount; }
+    if (!ng_among(entering.v2, kept)) arriving = 2;
+#endif
+    if (!ng_among(slots.s1.vertex, entering)) { leaving = 1; ++leavingCount; }
+    if (!ng_among(entering.v1, kept)) arriving = 1;
+    if (!ng_among(slots.s0.vertex, entering)) { leaving = 0; ++leavingCount; }
+    if (!ng_among(entering.v0, kept)) arriving = 0;
+    // The leaving corner's kernel over its pixels (none when nothing
+    // leaves); the arriving corner takes its slot.
+    NgSlot gone = slots.s0;
+    gone = ng_pick(leaving == 1, gone, slots.s1);
+#if NG_DIM >= 2
+    gone = ng_pick(leaving == 2, gone, slots.s2);
+#endif
+#if NG_DIM >= 3
+    gone = ng_pick(leaving == 3, gone, slots.s3);
+#endif
+#if NG_DIM >= 4
+    gone = ng_pick(leaving == 4, gone, slots.s4);
+#endif
+    ng_add_corner(gone, leaving >= 0 ? end : gone.from, stepSquared, q0, q1, q2, q3);
+    ng_put(slots, leaving, ng_slot(next, max(arriving, 0), end, step));
+    end += leavingCount <= 1 ? ng_segment_length(next, rates) : 0.0;
   }
+  ng_add_corner(slots.s0, 16.0, stepSquared, q0, q1, q2, q3);
+  ng_add_corner(slots.s1, 16.0, stepSquared, q0, q1, q2, q3);
+#if NG_DIM >= 2
+  ng_add_corner(slots.s2, 16.0, stepSquared, q0, q1, q2, q3);
+#endif
+#if NG_DIM >= 3
+  ng_add_corner(slots.s3, 16.0, stepSquared, q0, q1, q2, q3);
+#endif
+#if NG_DIM >= 4
+  ng_add_corner(slots.s4, 16.0, stepSquared, q0, q1, q2, q3);
+#endif
   uint quad = (row * ng_row_stride() + first) >> 2u;
-  ng_quads[quad] = q0;
-  ng_quads[quad + 1u] = q1;
-  ng_quads[quad + 2u] = q2;
-  ng_quads[quad + 3u] = q3;
+  ng_quads[quad] = q0 * NG_SIMPLEX_SCALE;
+  ng_quads[quad + 1u] = q1 * NG_SIMPLEX_SCALE;
+  ng_quads[quad + 2u] = q2 * NG_SIMPLEX_SCALE;
+  ng_quads[quad + 3u] = q3 * NG_SIMPLEX_SCALE;
 }

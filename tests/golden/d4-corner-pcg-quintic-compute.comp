@@ -304,11 +304,17 @@ float ng_noise_lattice(ivec4 cell, vec4 f) { return ng_cell_eval(ng_cell_setup(c
 // hashes a lattice cell once for all the pixels of the run inside it: at
 // render's default 64 pixels per lattice unit, one cell setup per 16 pixels
 // instead of one per pixel. The shape suits how lavapipe runs shaders: it
-// executes both sides of every `if` under a lane mask, so work is skipped
-// only by leaving a loop early, and the outer loop below runs once per cell
-// the run touches. lavapipe also stores one lane at a time, so the 16 values
-// leave in four vec4 stores; rows are padded to a multiple of 16 floats to
-// keep those stores aligned. docs/performance.md has the measurements.
+// executes both sides of an `if` whose lanes disagree under a lane mask, and
+// a loop runs as long as its slowest lane. So the
+// invocations of a workgroup are numbered rows first: the 8 lanes of a SIMD
+// vector render the same 16 columns of 8 rows, and along x they cross cell
+// faces at the same pixels. Each pass of the loop sets one cell up and
+// evaluates all 16 pixels as four vec4s, keeping those inside the cell (one
+// or two passes per run at 64 pixels per cell); no loop carries the 16
+// values pixel by pixel. lavapipe also stores one lane at a time, so the 16
+// values leave in four vec4 stores; rows are padded to a multiple of 16
+// floats to keep those stores aligned. docs/performance.md has the
+// measurements.
 // Needs: NG_LOCAL_SIZE_X, NG_LOCAL_SIZE_Y, NG_COLUMNS_PER_INVOCATION,
 // ng_in_dimensions(), ng_cell_setup(), ng_cell_row(), ng_row_value().
 
@@ -329,6 +335,14 @@ layout(push_constant) uniform NgRenderParams {
   uint firstColumn;
 } ng_params;
 
+// Rows with y, z or w steps (oblique through the lattice) need a per-pixel
+// path, and its mere presence beside the along-x path slowed that path by a
+// quarter on lavapipe, although never taken (docs/performance.md). So the
+// pipeline holds one of them: specialization constant 0 true selects the
+// per-pixel path (any rows), false (the default) the along-x path, which
+// writes NaN if the push constants give it an oblique row.
+layout(constant_id = 0) const bool NG_OBLIQUE_ROWS = false;
+
 // Row j of the band starts at float j * ng_row_stride().
 layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]; };
 
@@ -341,37 +355,79 @@ vec4 ng_position(uint column, vec4 rowOffset) {
                           ng_params.stepX * float(column + ng_params.firstColumn) + rowOffset);
 }
 
+// The four pixels x of a row along x: in the cell whose x is cellX, each
+// takes its value from the cell's row coefficients; the others keep theirs.
+// count gains the number inside.
+vec4 ng_quad_in_cell(vec4 kept, vec4 row, vec4 x, int cellX, inout uint count) {
+  vec4 whole = floor(x);
+  bvec4 inside = equal(ng_params.originCell.x + ivec4(whole), ivec4(cellX));
+  vec4 f = x - whole;
+  vec4 value = vec4(ng_row_value(row, f.x), ng_row_value(row, f.y), ng_row_value(row, f.z),
+                    ng_row_value(row, f.w));
+  count += uint(dot(vec4(inside), vec4(1.0)));
+  return mix(kept, value, inside);
+}
+
 void main() {
-  uint row = gl_GlobalInvocationID.y;
-  uint first = gl_GlobalInvocationID.x * 16u;
+  // The workgroup's runs and rows as the dispatch lays them out, but its
+  // invocations numbered rows first: lavapipe packs consecutive invocations
+  // into one SIMD vector, so its lanes render the same 16 columns of
+  // neighbouring rows, which along x cross cell faces at the same pixels.
+  uint localRun = gl_LocalInvocationIndex / uint(NG_LOCAL_SIZE_Y);
+  uint localRow = gl_LocalInvocationIndex % uint(NG_LOCAL_SIZE_Y);
+  uint row = gl_WorkGroupID.y * uint(NG_LOCAL_SIZE_Y) + localRow;
+  uint first = (gl_WorkGroupID.x * uint(NG_LOCAL_SIZE_X) + localRun) * 16u;
   if (row >= ng_params.rows || first >= ng_params.width) return;
   vec4 rowOffset = ng_params.stepY * float(row + ng_params.firstRow);
   ivec4 originCell = ng_in_dimensions(ng_params.originCell);
-  // The run's values pass through q0..q3 as a shift register: each new value
-  // enters at q3.w, so after 16 samples the first is at q0.x. (Writing each
-  // value to its component by a select on the column costs twice as much.)
   vec4 q0 = vec4(0.0), q1 = vec4(0.0), q2 = vec4(0.0), q3 = vec4(0.0);
   uint column = first;
   bool alongX = all(equal(ng_in_dimensions(ng_params.stepX).yzw, vec3(0.0)));
-  while (column < first + 16u) {
-    vec4 p = ng_position(column, rowOffset);
-    vec4 whole = floor(p);
-    ivec4 cell = originCell + ivec4(whole);
-    vec4 rowInCell = ng_cell_row(ng_cell_setup(cell), p - whole);
-    // Only x changes along the row: the inner loop carries x alone (lavapipe
-    // pays a select per carried value per pass).
-    float x = p.x;
-    float wholeX = whole.x;
+  if (!NG_OBLIQUE_ROWS) {
+    // One pass per cell the run touches (one or two at 64 pixels per cell,
+    // the same for every lane): the cell is set up once and all 16 pixels
+    // are evaluated as four vec4s, those inside it kept. No loop carries a
+    // pixel's value, so no per-pixel select for each of the 16 (the loop
+    // below pays them).
+    const vec4 k0 = vec4(0.0, 1.0, 2.0, 3.0);
+    float column0 = float(first + ng_params.firstColumn);
+    float ox = ng_params.originFrac.x, sx = ng_params.stepX.x, rx = rowOffset.x;
+    vec4 x0 = ox + sx * (column0 + k0) + rx;
+    vec4 x1 = ox + sx * (column0 + (k0 + 4.0)) + rx;
+    vec4 x2 = ox + sx * (column0 + (k0 + 8.0)) + rx;
+    vec4 x3 = ox + sx * (column0 + (k0 + 12.0)) + rx;
     do {
-      float value = ng_row_value(rowInCell, x - wholeX);
+      vec4 p = ng_position(column, rowOffset);
+      vec4 whole = floor(p);
+      ivec4 cell = originCell + ivec4(whole);
+      vec4 rowInCell = ng_cell_row(ng_cell_setup(cell), p - whole);
+      uint inside = 0u;
+      q0 = ng_quad_in_cell(q0, rowInCell, x0, cell.x, inside);
+      q1 = ng_quad_in_cell(q1, rowInCell, x1, cell.x, inside);
+      q2 = ng_quad_in_cell(q2, rowInCell, x2, cell.x, inside);
+      q3 = ng_quad_in_cell(q3, rowInCell, x3, cell.x, inside);
+      column += inside;
+    } while (column < first + 16u);
+    // Row coefficients hold only along x: an oblique row is refused loudly.
+    vec4 nan = vec4(uintBitsToFloat(0x7fc00000u));
+    q0 = alongX ? q0 : nan;
+    q1 = alongX ? q1 : nan;
+    q2 = alongX ? q2 : nan;
+    q3 = alongX ? q3 : nan;
+  } else {
+    // The run's values pass through q0..q3 as a shift register: each new
+    // value enters at q3.w, so after 16 samples the first is at q0.x.
+    while (column < first + 16u) {
+      vec4 p = ng_position(column, rowOffset);
+      vec4 whole = floor(p);
+      ivec4 cell = originCell + ivec4(whole);
+      float value = ng_row_value(ng_cell_row(ng_cell_setup(cell), p - whole), p.x - whole.x);
       q0 = vec4(q0.yzw, q1.x);
       q1 = vec4(q1.yzw, q2.x);
       q2 = vec4(q2.yzw, q3.x);
       q3 = vec4(q3.yzw, value);
       ++column;
-      x = ng_position(column, rowOffset).x;
-      wholeX = floor(x);
-    } while (alongX && column < first + 16u && originCell.x + int(wholeX) == cell.x);
+    }
   }
   uint quad = (row * ng_row_stride() + first) >> 2u;
   ng_quads[quad] = q0;

@@ -125,7 +125,9 @@ TEST(FamiliesGpu, RendersFarFromTheOriginMatchTheReference) {
 
 // templates/simplex/render.comp cuts each run of 16 pixels into segments,
 // one per simplex it crosses, counted from the row's affine skewed
-// coordinates. Rows along each axis and along the diagonal (where the
+// coordinates, and keeps a slot per corner across segments (a corner's
+// kernel covers the pixels from where it enters to where it leaves). Rows
+// along each axis and along the diagonal (where the
 // axes' offsets move together, so only the cell faces end a segment), at
 // scales from a segment per run to several per pixel, widths that end
 // mid-run, a region, and the kernels that end past their simplices' faces
@@ -149,9 +151,13 @@ TEST(FamiliesGpu, SimplexRunSegmentsMatchTheReference) {
       {"long steps", {0.45f, -0.2f, 0.15f, 0.1f}, {0.1f, 0.6f, -0.2f, 0.0f}},
   };
   double worst = 0.0;
-  for (const char* name : {"d2-simplex-edge-perm-compute", "d3-simplex-edge-perm-compute",
-                           "d4-simplex-edge-perm-compute", "d3-simplex-ashima-mod289-compute",
-                           "d1-simplex-corner-pcg-compute", "d3-simplex-corner-xxhash32-compute"}) {
+  // Every dimension, kernels ending at the simplices' faces (r^2 = 0.5) and
+  // past them (0.6), expensive and cheap hashes.
+  for (const char* name : {"d1-simplex-corner-perm-compute", "d2-simplex-edge-perm-compute",
+                           "d3-simplex-edge-perm-compute", "d4-simplex-edge-perm-compute",
+                           "d3-simplex-ashima-mod289-compute", "d1-simplex-corner-pcg-compute",
+                           "d2-simplex-corner-mod61-compute", "d3-simplex-corner-xxhash32-compute",
+                           "d4-simplex-corner-pcg-compute"}) {
     auto variant = parseVariant(name);
     ASSERT_TRUE(variant.ok()) << name;
     auto renderer = Renderer::create(vulkan(), *variant);

@@ -128,13 +128,15 @@ TEST(SplitReads, TableSplitFetchesTheStatedDistinctTexelsPerEvaluation) {
   }
 }
 
-TEST(StatsLoops, RenderRunsHaveACellLoopAroundAPixelLoop) {
+// render.comp's runs: one loop over the cells a run touches, each pass
+// evaluating the run's pixels as vec4s (no pixel loop inside it).
+TEST(StatsLoops, RenderRunsHaveOneCellLoopAndNoPixelLoop) {
   const StatsReport report = collect({Variant{}}, {Form::render, Form::gpu, Form::library});
   const StatsRow* render = findRow(report, "d3-corner-mod61-quintic-compute", Form::render);
   const StatsRow* library = findRow(report, "d3-corner-mod61-quintic-compute", Form::library);
   ASSERT_TRUE(render && library);
   EXPECT_GT(render->isa.byLoopDepth[1].instructions, 0);
-  EXPECT_GT(render->isa.byLoopDepth[2].instructions, 0);
+  EXPECT_EQ(render->isa.byLoopDepth[2].instructions, 0);
   EXPECT_EQ(library->isa.byLoopDepth[1].instructions, 0);
   // Sharing a cell's hashes over a run: far fewer instructions per sample
   // than evaluating the noise once per sample.

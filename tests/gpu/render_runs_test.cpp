@@ -9,6 +9,8 @@
 #include <cmath>
 #include <string>
 
+#include "compile/compile.h"
+#include "gen/generate.h"
 #include "gpu/tolerance.h"
 #include "gpu/vulkan_fixture.h"
 #include "ref/reference.h"
@@ -85,8 +87,9 @@ TEST(RenderRuns, EveryPixelMatchesTheReferenceWhereRunsCrossCells) {
   std::printf("runs crossing cells, every variant: max |gpu - cpu| = %.3g\n", worst);
 }
 
-// Rows that run obliquely through the lattice (render.comp then computes each
-// pixel's cell coefficients afresh) and a row along x that starts mid-cell.
+// Rows that run obliquely through the lattice (render.comp's pipeline with
+// NG_OBLIQUE_ROWS then computes each pixel's cell coefficients afresh) and a
+// row along x that starts mid-cell.
 TEST(RenderRuns, ObliqueRowsMatchTheReference) {
   double worst = 0;
   for (const Variant& variant : allVariants()) {
@@ -109,6 +112,36 @@ TEST(RenderRuns, ObliqueRowsMatchTheReference) {
     worst = std::max(worst, error);
   }
   std::printf("oblique rows, every variant: max |gpu - cpu| = %.3g\n", worst);
+}
+
+// The run form's pipeline holds one path (specialization constant 0,
+// NG_OBLIQUE_ROWS): Renderer picks the oblique pipeline for oblique rows
+// (above). Run without the constant, as a user's pipeline would be by
+// default, the shader writes NaN for an oblique row rather than values from
+// row coefficients that hold only along x, and along x it matches.
+TEST(RenderRuns, AlongXPipelineWritesNanForObliqueRows) {
+  const Variant variant = *parseVariant("d3-corner-mod61-quintic-compute");
+  auto glsl = generateGlsl(variant, GlslOptions{});
+  ASSERT_TRUE(glsl.ok()) << glsl.error().message;
+  auto spirv = compileCompute(glsl->source, glsl->name);
+  ASSERT_TRUE(spirv.ok()) << spirv.error().message;
+  auto renderer = Renderer::createFromSpirv(vulkan(), *spirv, variant);
+  ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+  Plane plane;
+  plane.width = 40;
+  plane.height = 2;
+  plane.origin = {1.3, -0.6, 2.2, 0.0};
+  PlaneParams params = planeParams(plane, variant.dim);
+  EXPECT_LE(maxErrorOfRender(*renderer, variant, params, plane.height), toleranceFor(3));
+  params.stepX[1] = 0.01f;
+  int nans = 0;
+  const Status status =
+      renderer->render(params, plane.height, [&](int, int, std::span<const float> values) {
+        for (float v : values) nans += std::isnan(v) ? 1 : 0;
+        return okStatus();
+      });
+  ASSERT_TRUE(status.ok()) << status.error().message;
+  EXPECT_EQ(nans, plane.width * plane.height);
 }
 
 }  // namespace
