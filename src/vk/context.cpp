@@ -6,6 +6,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
+#include <vector>
+
+#include <dlfcn.h>
+#include <link.h>
 
 #include "vk/check.h"
 
@@ -74,9 +79,33 @@ Result<InstanceHandle> createInstance(bool validation) {
   return InstanceHandle(instance);
 }
 
+// The Vulkan loader unloads a driver with the last instance that uses it.
+// lavapipe (Mesa 22.3.6) keeps a block it allocates while enumerating its
+// device referenced only from its own globals, so once the library is gone
+// LeakSanitizer reports it (128 bytes per process), and a later instance in
+// the same process would load and relocate the driver and LLVM again. So
+// the drivers the loader has loaded (libvulkan_*.so) stay loaded until exit.
+void keepDriversLoaded() {
+  std::vector<std::string> drivers;
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void* names) {
+        const char* name = info->dlpi_name;
+        if (name != nullptr && std::strstr(name, "/libvulkan_") != nullptr)
+          static_cast<std::vector<std::string>*>(names)->push_back(name);
+        return 0;
+      },
+      &drivers);
+  for (const std::string& driver : drivers) {
+    if (void* handle = dlopen(driver.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE)) {
+      dlclose(handle);  // the library stays: RTLD_NODELETE
+    }
+  }
+}
+
 Result<std::vector<VkPhysicalDevice>> physicalDevices(VkInstance instance) {
   std::uint32_t count = 0;
   NG_VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, nullptr), "physical devices");
+  keepDriversLoaded();
   std::vector<VkPhysicalDevice> devices(count);
   NG_VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, devices.data()), "physical devices");
   devices.resize(count);
