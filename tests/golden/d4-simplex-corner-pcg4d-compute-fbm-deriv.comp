@@ -237,8 +237,8 @@ float ng_row_value(vec4 row, float fx) {
 // ng_simplex() also carries the analytic gradient (templates/simplex/
 // shaped.glsl reads it; ng_noise_lattice's caller drops it). It is split
 // into locating the point, hashing the corners and summing the kernels, so
-// templates/simplex/render.comp hashes the corners once for the pixels of a
-// run that share a simplex.
+// templates/simplex/render.comp can locate a run's simplices and hash each
+// corner once for the whole run (ng_simplex_step, ng_simplex_offset).
 // Needs: NG_DIM, NG_SIMPLEX_F, NG_SIMPLEX_G, NG_SIMPLEX_F_HI, NG_SIMPLEX_F_LO,
 // NG_SIMPLEX_R2, NG_SIMPLEX_SCALE, NG_SIMPLEX_REVERSED, ng_in_dimensions,
 // ng_hash, ng_grad_vector, ng_dot.
