@@ -138,8 +138,8 @@ bool shapedRuns(const Variant& variant) {
 
 std::span<const AssemblySlot> assemblySlots() { return kSlots; }
 
-bool hasObliqueRowsConstant(const Variant& variant, ShaderForm form) {
-  return form == ShaderForm::shader && mainFile(variant, form) == "templates/main/render.comp";
+std::string mainTemplate(const Variant& variant, ShaderForm form) {
+  return mainFile(variant, form);
 }
 
 std::vector<std::string> templatesFor(const Variant& variant, ShaderForm form) {

@@ -30,12 +30,9 @@ std::span<const AssemblySlot> assemblySlots();
 // takes floor(L^k F) as an exact float).
 bool shapedRuns(const Variant& variant);
 
-// Whether the shader has specialization constant 0, NG_OBLIQUE_ROWS (a
-// bool, false by default): templates/main/render.comp, the run form of plain
-// lattice noise, evaluates rows along x from row coefficients and keeps its
-// per-pixel path for rows with y, z or w steps out of the pipeline unless
-// the constant is true (docs/build-integration.md).
-bool hasObliqueRowsConstant(const Variant& variant, ShaderForm form);
+// The main template a variant's `form` ends with (templates/main/...), e.g.
+// templates/main/render.comp for the run form of plain lattice noise.
+std::string mainTemplate(const Variant& variant, ShaderForm form);
 
 // The templates a variant reads in `form`, in assembly order. For the bake
 // form, `variant.split` names the split whose lookup texture is baked.

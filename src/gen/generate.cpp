@@ -1,5 +1,6 @@
 #include "gen/generate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -194,6 +195,12 @@ Result<GeneratedGlsl> generateGlsl(const Variant& variant, const GlslOptions& gi
   } else {
     out.source = "#version 450\n";
     out.source += "#extension GL_GOOGLE_cpp_style_line_directive : require\n";
+    // render_shaped_runs.comp unrolls its octave loop ([[unroll]]): each
+    // octave's frequency, shift and powers then fold to constants.
+    if (std::ranges::find(out.templates, "templates/main/render_shaped_runs.comp") !=
+        out.templates.end()) {
+      out.source += "#extension GL_EXT_control_flow_attributes : require\n";
+    }
     out.source += header(variant, options);
     body = definePreamble(variant, options);
   }

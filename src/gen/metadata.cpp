@@ -7,6 +7,7 @@
 
 #include "gen/assembly.h"
 #include "gen/library_form.h"
+#include "gen/specialization.h"
 #include "gen/split_glsl.h"
 #include "variant/registry.h"
 
@@ -124,15 +125,19 @@ std::string bindingMetadata(const Variant& variant, const GlslOptions& options, 
         std::to_string(columns) + (columns == 1 ? " pixel" : " neighbouring pixels of a row") +
         "); pixel (i, j) samples "
         "originCell + originFrac + (i + firstColumn) * stepX + (j + firstRow) * stepY";
-    if (hasObliqueRowsConstant(variant, options.form)) {
-      out["specialization_constants"] = Json::array(
-          {Json{{"id", 0},
-                {"name", "NG_OBLIQUE_ROWS"},
-                {"type", "bool"},
-                {"default", false},
-                {"content",
-                 "false: rows along x only (stepX with zero y, z, w; an oblique row is written as "
-                 "NaN); true: any rows, pixel by pixel (slower)"}}});
+    if (const auto constants = specializationConstants(variant, options.form); !constants.empty()) {
+      Json list = Json::array();
+      for (const SpecializationConstant& c : constants) {
+        Json entry{{"id", c.id}, {"name", c.name}, {"type", c.type}};
+        if (c.type == "bool") {
+          entry["default"] = c.defaultValue != 0;
+        } else {
+          entry["default"] = c.defaultValue;
+        }
+        entry["content"] = c.content;
+        list.push_back(std::move(entry));
+      }
+      out["specialization_constants"] = std::move(list);
     }
   }
   const auto lookups = lookupTextureNames(variant, options.tableLayout);

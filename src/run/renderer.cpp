@@ -7,6 +7,7 @@
 
 #include "gen/assembly.h"
 #include "gen/generate.h"
+#include "gen/specialization.h"
 #include "run/descriptors.h"
 #include "run/tables.h"
 
@@ -58,8 +59,12 @@ Result<Renderer> Renderer::create(const vk::Context& context, const Variant& var
     bakeMs = (*baked)->bakeMs();
     lookups = std::move(*baked);
   }
-  auto out = createFromSpirv(context, *spirv, variant, std::move(lookups));
+  // A shader with specialization constants gets its pipelines per plane, on
+  // first use (kernelFor): none is built with values no plane may want.
+  const bool specialized = !specializationConstants(variant, shaderFormOf(resolved)).empty();
+  auto out = assemble(context, *spirv, variant, std::move(lookups), !specialized);
   if (!out) return out.error();
+  if (specialized) out->spirv_ = *spirv;
   out->timings_.bakeMs = bakeMs;
   out->form_ = resolved;
   out->columnsPerInvocation_ = columnsPerInvocation(variant, resolved);
@@ -67,13 +72,18 @@ Result<Renderer> Renderer::create(const vk::Context& context, const Variant& var
   out->spec_ = variant;
   out->timings_.generateMs = generateMs;
   out->timings_.compileMs = compileMs;
-  if (hasObliqueRowsConstant(variant, shaderFormOf(resolved))) out->obliqueSpirv_ = *spirv;
   return out;
 }
 
 Result<Renderer> Renderer::createFromSpirv(const vk::Context& context, const SpirvModule& spirv,
                                            const Variant& variant,
                                            std::unique_ptr<LookupTextures> lookups) {
+  return assemble(context, spirv, variant, std::move(lookups), true);
+}
+
+Result<Renderer> Renderer::assemble(const vk::Context& context, const SpirvModule& spirv,
+                                    const Variant& variant, std::unique_ptr<LookupTextures> lookups,
+                                    bool buildKernel) {
   Renderer out;
   out.context_ = &context;
   out.spec_ = variant;
@@ -83,16 +93,18 @@ Result<Renderer> Renderer::createFromSpirv(const vk::Context& context, const Spi
   out.columnsPerInvocation_ = columnsPerInvocation(variant, RenderForm::runs);
   out.paddedRows_ = padsRows(variant, RenderForm::runs);
   const auto start = Clock::now();
-  const std::vector<VkDescriptorType> bindings =
-      descriptorTypes(ShaderForm::shader, lookups ? lookups->count() : 0);
-  auto kernel = vk::ComputeKernel::create(context, spirv, bindings, sizeof(PlaneParams));
-  if (!kernel) return kernel.error();
-  out.kernel_ = std::make_unique<vk::ComputeKernel>(std::move(*kernel));
+  if (buildKernel) {
+    const std::vector<VkDescriptorType> bindings =
+        descriptorTypes(ShaderForm::shader, lookups ? lookups->count() : 0);
+    auto kernel = vk::ComputeKernel::create(context, spirv, bindings, sizeof(PlaneParams));
+    if (!kernel) return kernel.error();
+    out.kernel_ = std::make_unique<vk::ComputeKernel>(std::move(*kernel));
+  }
   auto tables = createTablesBuffer(context, variant);
   if (!tables) return tables.error();
   out.tables_ = std::make_unique<vk::Buffer>(std::move(*tables));
   out.lookups_ = std::move(lookups);
-  out.bindResources(*out.kernel_);
+  if (out.kernel_) out.bindResources(*out.kernel_);
   auto dispatcher = vk::Dispatcher::create(context);
   if (!dispatcher) return dispatcher.error();
   out.dispatcher_ = std::make_unique<vk::Dispatcher>(std::move(*dispatcher));
@@ -114,29 +126,29 @@ Status Renderer::ensureBuffer(std::size_t values) {
   auto buffer = vk::Buffer::create(*context_, bytes, "render output buffer");
   if (!buffer) return buffer.error();
   buffer_ = std::make_unique<vk::Buffer>(std::move(*buffer));
-  kernel_->bindBuffer(0, *buffer_);
-  if (obliqueKernel_) obliqueKernel_->bindBuffer(0, *buffer_);
+  if (kernel_) kernel_->bindBuffer(0, *buffer_);
+  for (const Specialized& s : specialized_) s.kernel->bindBuffer(0, *buffer_);
   return okStatus();
 }
 
 Result<vk::ComputeKernel*> Renderer::kernelFor(const PlaneParams& params) {
-  // As the shader tests it: no y, z or w step within the variant's dimensions.
-  bool alongX = true;
-  for (int axis = 1; axis < spec_.dim; ++axis) alongX = alongX && params.stepX[axis] == 0.0f;
-  if (alongX || !obliqueSpirv_) return kernel_.get();
-  if (!obliqueKernel_) {
-    const auto start = Clock::now();
-    const std::vector<VkDescriptorType> bindings =
-        descriptorTypes(ShaderForm::shader, lookups_ ? lookups_->count() : 0);
-    const std::uint32_t oblique[] = {1};
-    auto kernel = vk::ComputeKernel::create(*context_, *obliqueSpirv_, bindings,
-                                            sizeof(PlaneParams), 0, oblique);
-    if (!kernel) return kernel.error();
-    obliqueKernel_ = std::make_unique<vk::ComputeKernel>(std::move(*kernel));
-    bindResources(*obliqueKernel_);
-    timings_.pipelineMs += millisecondsSince(start);
+  if (!spirv_) return kernel_.get();
+  const std::vector<std::uint32_t> values =
+      specializationFor(spec_, ShaderForm::shader, std::span<const float, 4>(&params.stepX[0], 4));
+  for (const Specialized& s : specialized_) {
+    if (s.values == values) return s.kernel.get();
   }
-  return obliqueKernel_.get();
+  const auto start = Clock::now();
+  const std::vector<VkDescriptorType> bindings =
+      descriptorTypes(ShaderForm::shader, lookups_ ? lookups_->count() : 0);
+  auto kernel =
+      vk::ComputeKernel::create(*context_, *spirv_, bindings, sizeof(PlaneParams), 0, values);
+  if (!kernel) return kernel.error();
+  auto made = std::make_unique<vk::ComputeKernel>(std::move(*kernel));
+  bindResources(*made);
+  timings_.pipelineMs += millisecondsSince(start);
+  specialized_.push_back(Specialized{values, std::move(made)});
+  return specialized_.back().kernel.get();
 }
 
 Status Renderer::render(const Plane& plane, const BandSink& sink) {

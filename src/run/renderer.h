@@ -74,8 +74,12 @@ class Renderer {
  private:
   Renderer() = default;
   Status ensureBuffer(std::size_t values);
-  // The pipeline for rows with these steps: render.comp's along-x pipeline,
-  // or (created on first use) the same shader with NG_OBLIQUE_ROWS set.
+  static Result<Renderer> assemble(const vk::Context& context, const SpirvModule& spirv,
+                                   const Variant& variant, std::unique_ptr<LookupTextures> lookups,
+                                   bool buildKernel);
+  // The pipeline for a plane: kernel_, or for a shader with specialization
+  // constants the one specialized for the plane's steps (gen/specialization.h),
+  // built on first use.
   Result<vk::ComputeKernel*> kernelFor(const PlaneParams& params);
   void bindResources(vk::ComputeKernel& kernel) const;
 
@@ -85,10 +89,15 @@ class Renderer {
   int columnsPerInvocation_ = 1;  // kColumnsPerInvocation for render.comp's runs
   bool paddedRows_ = false;       // render.comp pads rows to whole runs (channels per pixel)
   RenderForm form_ = RenderForm::runs;
-  std::unique_ptr<vk::ComputeKernel> kernel_;
-  // With gen's hasObliqueRowsConstant: the SPIR-V for the oblique pipeline.
-  std::optional<SpirvModule> obliqueSpirv_;
-  std::unique_ptr<vk::ComputeKernel> obliqueKernel_;
+  std::unique_ptr<vk::ComputeKernel> kernel_;  // null for a shader with constants
+  // A shader with specialization constants: its SPIR-V, and the pipelines
+  // built so far with the constants' values.
+  struct Specialized {
+    std::vector<std::uint32_t> values;
+    std::unique_ptr<vk::ComputeKernel> kernel;
+  };
+  std::optional<SpirvModule> spirv_;
+  std::vector<Specialized> specialized_;
   std::unique_ptr<vk::Dispatcher> dispatcher_;
   std::unique_ptr<vk::Buffer> tables_;
   std::unique_ptr<LookupTextures> lookups_;

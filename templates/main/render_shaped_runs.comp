@@ -44,6 +44,19 @@ layout(push_constant) uniform NgRenderParams {
   uint firstColumn;
 } ng_params;
 
+// As in render.comp: a per-pixel path for rows with y, z or w steps slows
+// the along-x path merely by being in the pipeline, so specialization
+// constant 0 picks one (true: any rows; false, the default: rows along x,
+// NaN for an oblique row).
+layout(constant_id = 0) const bool NG_OBLIQUE_ROWS = false;
+// Octaves from this one on have cells smaller than the pixel spacing, so a
+// run leaves cells out between its pixels: those octaves look for the next
+// cell holding a pixel after each pass, the others step to the next cell
+// (which costs less and visits the same cells when none is left out). Both
+// give the same values; noisegen's renderer sets it per plane
+// (gen/specialization.h), and 0, the default, suits any plane.
+layout(constant_id = 1) const int NG_SPARSE_FROM = 0;
+
 layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]; };
 
 uint ng_row_pixels() { return (ng_params.width + 15u) & ~15u; }
@@ -211,6 +224,115 @@ void ng_octave_pass(int k, uint first, vec4 rowOffset, ivec4 originCell, bool al
 #endif
 }
 
+// An along-x pipeline given an oblique row: row coefficients do not hold
+// there, so the run's values are NaN, loudly wrong.
+void ng_refuse_oblique(bool refused, inout NgQuads q) {
+  vec4 nan = vec4(uintBitsToFloat(0x7fc00000u));
+  q.a = refused ? nan : q.a;
+  q.b = refused ? nan : q.b;
+  q.c = refused ? nan : q.c;
+  q.d = refused ? nan : q.d;
+}
+
+#if NG_RUN_SCALED_X
+// The reduced cell with x the octave cell cellX (reduced mod the period).
+ivec4 ng_octave_reduced_x(ivec4 reduced, int cellX) {
+#if NG_PERIODIC
+  reduced.x = ng_period_mod(cellX, NG_PERIOD.x);
+#else
+  reduced.x = cellX;
+#endif
+  return reduced;
+}
+
+// Octave k of a run along x, a cell at a time: each pass of the loop sets up
+// one cell the run's pixels fall in (one new face when it follows the last)
+// and evaluates all 16 pixels from its row as four vec4s, keeping those
+// inside. No loop carries the 16 values pixel by pixel. xs: the pixels' x.
+void ng_octave_along_x(int k, uint first, vec4 rowOffset, ivec4 originCell, NgQuads xs,
+                       inout NgQuads sum, inout NgQuads dx, inout NgQuads dy, inout NgQuads dz,
+                       inout NgQuads dw, inout float amplitude, inout float frequency,
+                       inout ivec4 power) {
+  vec4 shift = float(k) * NG_RUN_SHIFT;
+  ivec4 segmentCell;
+  vec4 segmentFrac;
+  vec4 p = ng_position(first, rowOffset);
+  {
+    vec4 whole = floor(p);
+    ng_octave_cell_of(k, originCell + ivec4(whole), p - whole, frequency, shift, power,
+                      segmentCell, segmentFrac);
+  }
+  float segmentKey;
+  ng_octave_x(p.x, frequency, shift.x, segmentKey);
+  ivec4 reduced = ng_periodic(segmentCell);
+  NgInner inner = ng_inner(reduced);
+  NgQuads key, fx, u, du;
+  fx.a = ng_octave_x4(xs.a, frequency, shift.x, key.a);
+  fx.b = ng_octave_x4(xs.b, frequency, shift.x, key.b);
+  fx.c = ng_octave_x4(xs.c, frequency, shift.x, key.c);
+  fx.d = ng_octave_x4(xs.d, frequency, shift.x, key.d);
+  u = NgQuads(ng_fade4(fx.a), ng_fade4(fx.b), ng_fade4(fx.c), ng_fade4(fx.d));
+#if NG_DERIVATIVES
+  du = NgQuads(ng_fade_derivative4(fx.a), ng_fade_derivative4(fx.b), ng_fade_derivative4(fx.c),
+               ng_fade_derivative4(fx.d));
+#else
+  du = ng_quads_zero();
+#endif
+  // x steps one way along the run, so its ends hold the lowest and highest keys.
+  float cellKey = min(key.a.x, key.d.w);
+  float lastKey = max(key.a.x, key.d.w);
+  NgQuads n = ng_quads_zero();
+  NgQuads sx = n, sy = n, sz = n, sw = n;
+  vec4 fk = vec4(0.0, segmentFrac.yzw);
+  // A constant once the octave loop is unrolled and the pipeline specialized.
+  bool sparse = k >= NG_SPARSE_FROM;
+  // Cells in a row share faces: cell X's face 1 is cell X + 1's face 0. So a
+  // dense octave sets up one face per cell after the first cell's face 0; a
+  // sparse one, whose next cell with a pixel may be further on, both.
+  NgFace low;
+  if (!sparse) {
+    low = ng_face(ng_octave_reduced_x(reduced, segmentCell.x + int(cellKey - segmentKey)), 0, fk,
+                  inner);
+  }
+  do {
+    reduced = ng_octave_reduced_x(reduced, segmentCell.x + int(cellKey - segmentKey));
+    if (sparse) low = ng_face(reduced, 0, fk, inner);
+    NgFace high = ng_face(reduced, 1, fk, inner);
+    NgRow row = ng_row_of(low, high);
+    ng_cell_pass4(row, cellKey, key.a, fx.a, u.a, du.a, n.a, sx.a, sy.a, sz.a, sw.a);
+    ng_cell_pass4(row, cellKey, key.b, fx.b, u.b, du.b, n.b, sx.b, sy.b, sz.b, sw.b);
+    ng_cell_pass4(row, cellKey, key.c, fx.c, u.c, du.c, n.c, sx.c, sy.c, sz.c, sw.c);
+    ng_cell_pass4(row, cellKey, key.d, fx.d, u.d, du.d, n.d, sx.d, sy.d, sz.d, sw.d);
+    low = high;
+    if (sparse) {
+      // The next cell holding a pixel.
+      vec4 beyond = vec4(3.0e38);
+      vec4 next4 = min(min(mix(beyond, key.a, greaterThan(key.a, vec4(cellKey))),
+                           mix(beyond, key.b, greaterThan(key.b, vec4(cellKey)))),
+                       min(mix(beyond, key.c, greaterThan(key.c, vec4(cellKey))),
+                           mix(beyond, key.d, greaterThan(key.d, vec4(cellKey)))));
+      cellKey = min(min(next4.x, next4.y), min(next4.z, next4.w));
+    } else {
+      cellKey += 1.0;
+    }
+  } while (cellKey <= lastKey);
+  float slopeWeight = amplitude * frequency;
+  ng_add_terms4(n.a, sx.a, sy.a, sz.a, sw.a, amplitude, slopeWeight, sum.a, dx.a, dy.a, dz.a,
+                dw.a);
+  ng_add_terms4(n.b, sx.b, sy.b, sz.b, sw.b, amplitude, slopeWeight, sum.b, dx.b, dy.b, dz.b,
+                dw.b);
+  ng_add_terms4(n.c, sx.c, sy.c, sz.c, sw.c, amplitude, slopeWeight, sum.c, dx.c, dy.c, dz.c,
+                dw.c);
+  ng_add_terms4(n.d, sx.d, sy.d, sz.d, sw.d, amplitude, slopeWeight, sum.d, dx.d, dy.d, dz.d,
+                dw.d);
+  power = ng_next_power(power);
+#if !defined(NG_FRACTAL_NONE)
+  amplitude *= NG_GAIN;
+  frequency *= NG_LACUNARITY;
+#endif
+}
+#endif
+
 void main() {
   uint row = gl_GlobalInvocationID.y;
   uint first = gl_GlobalInvocationID.x * 16u;
@@ -219,20 +341,45 @@ void main() {
   ivec4 originCell = ng_in_dimensions(ng_params.originCell);
   // Rows with y, z or w components set every octave's cell up per pixel.
   bool alongX = all(equal(ng_in_dimensions(ng_params.stepX).yzw, vec3(0.0)));
+  bool refused = !NG_OBLIQUE_ROWS && !alongX;
   NgQuads sum = ng_quads_zero();
   NgQuads dx = ng_quads_zero(), dy = dx, dz = dx, dw = dx;
   float amplitude = 1.0;
   float frequency = 1.0;
   ivec4 power = ivec4(1);
-  // Octave 0 on its own: its shift, frequency and powers are constants.
-  ng_octave_pass(0, first, rowOffset, originCell, alongX, sum, dx, dy, dz, dw, amplitude,
-                 frequency, power);
+#if NG_RUN_SCALED_X
+  if (!NG_OBLIQUE_ROWS) {
+    NgQuads xs;
+    xs.a = vec4(ng_position(first, rowOffset).x, ng_position(first + 1u, rowOffset).x,
+                ng_position(first + 2u, rowOffset).x, ng_position(first + 3u, rowOffset).x);
+    xs.b = vec4(ng_position(first + 4u, rowOffset).x, ng_position(first + 5u, rowOffset).x,
+                ng_position(first + 6u, rowOffset).x, ng_position(first + 7u, rowOffset).x);
+    xs.c = vec4(ng_position(first + 8u, rowOffset).x, ng_position(first + 9u, rowOffset).x,
+                ng_position(first + 10u, rowOffset).x, ng_position(first + 11u, rowOffset).x);
+    xs.d = vec4(ng_position(first + 12u, rowOffset).x, ng_position(first + 13u, rowOffset).x,
+                ng_position(first + 14u, rowOffset).x, ng_position(first + 15u, rowOffset).x);
+    // Octave 0 on its own: its shift, frequency and powers are constants.
+    ng_octave_along_x(0, first, rowOffset, originCell, xs, sum, dx, dy, dz, dw, amplitude,
+                      frequency, power);
 #if NG_RUN_OCTAVES > 1
-  for (int k = 1; k < NG_RUN_OCTAVES; ++k) {
-    ng_octave_pass(k, first, rowOffset, originCell, alongX, sum, dx, dy, dz, dw, amplitude,
-                   frequency, power);
-  }
+    [[unroll]] for (int k = 1; k < NG_RUN_OCTAVES; ++k) {
+      ng_octave_along_x(k, first, rowOffset, originCell, xs, sum, dx, dy, dz, dw, amplitude,
+                        frequency, power);
+    }
 #endif
+  } else
+#endif
+  {
+    // Octave 0 on its own: its shift, frequency and powers are constants.
+    ng_octave_pass(0, first, rowOffset, originCell, alongX, sum, dx, dy, dz, dw, amplitude,
+                   frequency, power);
+#if NG_RUN_OCTAVES > 1
+    for (int k = 1; k < NG_RUN_OCTAVES; ++k) {
+      ng_octave_pass(k, first, rowOffset, originCell, alongX, sum, dx, dy, dz, dw, amplitude,
+                     frequency, power);
+    }
+#endif
+  }
   uint at = ((row * ng_row_pixels() + first) * uint(NG_CHANNELS)) >> 2u;
 #if NG_PATTERN
   // The pattern of each pixel's sum, by the pixel's position.
@@ -246,6 +393,9 @@ void main() {
     ng_push(green, colour.g);
     ng_push(blue, colour.b);
   }
+  ng_refuse_oblique(refused, red);
+  ng_refuse_oblique(refused, green);
+  ng_refuse_oblique(refused, blue);
   ng_store_run(at, red, green, blue, blue, blue);
 #else
   const float norm = NG_RUN_NORM;
@@ -271,6 +421,11 @@ void main() {
   dw.c /= norm;
   dw.d /= norm;
 #endif
+  ng_refuse_oblique(refused, sum);
+  ng_refuse_oblique(refused, dx);
+  ng_refuse_oblique(refused, dy);
+  ng_refuse_oblique(refused, dz);
+  ng_refuse_oblique(refused, dw);
   ng_store_run(at, sum, dx, dy, dz, dw);
 #endif
 }

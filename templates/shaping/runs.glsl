@@ -341,6 +341,89 @@ float ng_octave_term(NgRow row, float fx, out vec4 slope) {
   return value;
 }
 
+#if NG_RUN_SCALED_X
+// ng_octave_x for four pixels.
+vec4 ng_octave_x4(vec4 x, float frequency, float shift, out vec4 key) {
+  vec4 t = x * frequency;
+  vec4 whole = floor(t);
+  vec4 s = (t - whole) + (shift - floor(shift));
+  vec4 carry = floor(s);
+  key = whole + carry;
+  return s - carry;
+}
+#endif
+
+vec4 ng_fade4(vec4 t) { return vec4(ng_fade(t.x), ng_fade(t.y), ng_fade(t.z), ng_fade(t.w)); }
+
+vec4 ng_fade_derivative4(vec4 t) {
+  return vec4(ng_fade_derivative(t.x), ng_fade_derivative(t.y), ng_fade_derivative(t.z),
+              ng_fade_derivative(t.w));
+}
+
+// ng_row_at for four pixels of one cell.
+vec4 ng_row_at4(vec4 row, vec4 u, vec4 fx) {
+  vec4 a = row.x * fx + row.y;
+  vec4 b = row.z * (fx - 1.0) + row.w;
+  return a + u * (b - a);
+}
+
+// Four pixels' octave noise n and its gradient s (the rows' values; the
+// fractal's weighting comes after, ng_add_terms4). Those whose key is the
+// cell's take the cell's row; the others keep theirs.
+void ng_cell_pass4(NgRow row, float cellKey, vec4 key, vec4 fx, vec4 u, vec4 du, inout vec4 n,
+                   inout vec4 sx, inout vec4 sy, inout vec4 sz, inout vec4 sw) {
+  bvec4 inside = equal(key, vec4(cellKey));
+  vec4 r = row.v;
+  vec4 a = r.x * fx + r.y;
+  vec4 b = r.z * (fx - 1.0) + r.w;
+  n = mix(n, a + u * (b - a), inside);
+#if NG_DERIVATIVES
+  sx = mix(sx, (r.x + u * (r.z - r.x)) + du * (b - a), inside);
+#if NG_DIM >= 2
+  sy = mix(sy, ng_row_at4(row.dy, u, fx), inside);
+#endif
+#if NG_DIM >= 3
+  sz = mix(sz, ng_row_at4(row.dz, u, fx), inside);
+#endif
+#if NG_DIM >= 4
+  sw = mix(sw, ng_row_at4(row.dw, u, fx), inside);
+#endif
+#endif
+}
+
+// Four pixels' octave terms, weighted as ng_octave_term weighs one, added to
+// their sums (value times amplitude, gradient times slopeWeight).
+void ng_add_terms4(vec4 n, vec4 sx, vec4 sy, vec4 sz, vec4 sw, float amplitude,
+                   float slopeWeight, inout vec4 sum, inout vec4 dx, inout vec4 dy, inout vec4 dz,
+                   inout vec4 dw) {
+  vec4 value = n;
+  vec4 scale = vec4(1.0);
+#if defined(NG_FRACTAL_TURBULENCE) || defined(NG_FRACTAL_RIDGED)
+  vec4 negative = mix(vec4(1.0), vec4(-1.0), lessThan(n, vec4(0.0)));
+#endif
+#if defined(NG_FRACTAL_TURBULENCE)
+  value = abs(n);
+  scale = negative;
+#elif defined(NG_FRACTAL_RIDGED)
+  vec4 ridge = 1.0 - min(abs(n), vec4(1.0));
+  value = ridge * ridge;
+  scale = mix(vec4(0.0), -2.0 * ridge * negative, lessThan(abs(n), vec4(1.0)));
+#endif
+  sum += amplitude * value;
+#if NG_DERIVATIVES
+  dx += slopeWeight * (sx * scale);
+#if NG_DIM >= 2
+  dy += slopeWeight * (sy * scale);
+#endif
+#if NG_DIM >= 3
+  dz += slopeWeight * (sz * scale);
+#endif
+#if NG_DIM >= 4
+  dw += slopeWeight * (sw * scale);
+#endif
+#endif
+}
+
 // The sums' divisor: the sum of the gains (fractal.glsl's normalization).
 #if defined(NG_FRACTAL_NONE)
 #define NG_RUN_NORM 1.0

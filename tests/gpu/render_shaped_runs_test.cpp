@@ -14,7 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "compile/compile.h"
 #include "gen/assembly.h"
+#include "gen/generate.h"
 #include "gen/metadata.h"
 #include "gpu/vulkan_fixture.h"
 #include "ref/shaped.h"
@@ -242,6 +244,62 @@ TEST(RenderShapedRuns, EveryPixelMatchesTheReference) {
   }
   std::printf("shaped runs: max |gpu - cpu| value %.3g, gradient %.3g\n", worst.value,
               worst.gradient);
+}
+
+// The emitted shader's own pipeline, its specialization constants at their
+// defaults (every octave looks for the next cell holding a pixel, rows along
+// x), gives the reference's values too, and NaN for oblique rows.
+TEST(RenderShapedRuns, DefaultPipelineMatchesTheReference) {
+  Variant fbm = shaped(3, Hash::mod61, Fractal::fbm, 8);
+  fbm.shaping.derivatives = true;
+  Variant ridged = shaped(2, Hash::pcg, Fractal::ridged, 6);
+  setPeriod(ridged, 5);
+  for (const Variant& variant : {fbm, ridged}) {
+    auto glsl = generateGlsl(variant, GlslOptions{});
+    ASSERT_TRUE(glsl.ok()) << glsl.error().message;
+    auto spirv = compileCompute(glsl->source, glsl->name);
+    ASSERT_TRUE(spirv.ok()) << spirv.error().message;
+    auto renderer = Renderer::createFromSpirv(vulkan(), *spirv, variant);
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    for (const PlaneCase& planeCase : kPlanes) {
+      Plane plane;
+      plane.width = planeCase.width;
+      plane.height = planeCase.height;
+      plane.origin = {planeCase.originX, 5.1, 0.3, 0.7};
+      plane.scale = planeCase.scale;
+      plane.regionX = planeCase.regionX;
+      plane.regionY = planeCase.regionY;
+      const Errors errors =
+          compareRender(*renderer, variant, planeParams(plane, variant.dim), plane.height);
+      expectWithin(errors, boundsFor(variant), canonicalName(variant) + ", " + planeCase.name);
+    }
+    // Rows stepping towards -x, through this pipeline and the renderer's own.
+    Plane mirrored;
+    mirrored.width = 45;
+    mirrored.height = 2;
+    mirrored.origin = {3.3, 5.1, 0.3, 0.7};
+    mirrored.scale = 1.0 / 9.0;
+    PlaneParams towardsMinusX = planeParams(mirrored, variant.dim);
+    towardsMinusX.stepX.x = -towardsMinusX.stepX.x;
+    Renderer automatic = runsRenderer(variant);
+    for (Renderer* each : {&*renderer, &automatic}) {
+      expectWithin(compareRender(*each, variant, towardsMinusX, mirrored.height),
+                   boundsFor(variant), canonicalName(variant) + ", rows towards -x");
+    }
+    Plane plane;
+    plane.width = 20;
+    plane.height = 2;
+    PlaneParams params = planeParams(plane, variant.dim);
+    params.stepX[1] = 0.01f;
+    int nans = 0;
+    const Status status =
+        renderer->render(params, plane.height, [&](int, int, std::span<const float> values) {
+          for (float v : values) nans += std::isnan(v) ? 1 : 0;
+          return okStatus();
+        });
+    ASSERT_TRUE(status.ok()) << status.error().message;
+    EXPECT_EQ(nans, plane.width * plane.height * outputChannels(variant.shaping, variant.dim));
+  }
 }
 
 // Where the runs form does not apply, the pixel-per-invocation shader renders:

@@ -1,12 +1,14 @@
 // Template assembly and in-process compilation, for every registry variant.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 
 #include "compile/compile.h"
 #include "gen/embedded_templates.h"
 #include "gen/generate.h"
+#include "gen/specialization.h"
 #include "variant/registry.h"
 
 namespace noisegen {
@@ -141,6 +143,42 @@ TEST(Templates, EveryRegistryTemplateIsEmbedded) {
     if (name.empty()) continue;
     EXPECT_TRUE(TemplateSource::embedded().read(std::string(name)).ok()) << name;
   }
+}
+
+// The values the renderer gives a shader's specialization constants follow
+// the plane: NG_OBLIQUE_ROWS from the row's y, z, w steps, NG_SPARSE_FROM the
+// first octave whose cells are smaller than the pixel spacing along x.
+TEST(Specialization, ValuesFollowThePlane) {
+  const auto along = [](float x) { return std::array<float, 4>{x, 0.0f, 0.0f, 0.0f}; };
+  const Variant plain = *parseVariant("d3-corner-mod61-quintic-compute");
+  ASSERT_EQ(specializationConstants(plain, ShaderForm::shader).size(), 1u);
+  EXPECT_EQ(specializationFor(plain, ShaderForm::shader, along(1.0f / 64)),
+            std::vector<std::uint32_t>{0});
+  EXPECT_EQ(specializationFor(plain, ShaderForm::shader, std::array<float, 4>{0.1f, 0.01f, 0, 0}),
+            std::vector<std::uint32_t>{1});
+  EXPECT_TRUE(specializationConstants(plain, ShaderForm::library).empty());
+
+  const Variant fbm = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o8-l2-g0.5");
+  const auto constants = specializationConstants(fbm, ShaderForm::shader);
+  ASSERT_EQ(constants.size(), 2u);
+  EXPECT_EQ(constants[1].name, "NG_SPARSE_FROM");
+  EXPECT_EQ(constants[1].defaultValue, 0u);
+  using Values = std::vector<std::uint32_t>;
+  // Octave k's cells span 64 / 2^k pixels: octave 7's half a pixel.
+  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 64)), (Values{0, 7}));
+  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(-1.0f / 16)), (Values{0, 5}));
+  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 1024)), (Values{0, 8}));
+  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.7f)), (Values{0, 0}));
+  // Oblique rows and other lacunarities take the other path: the default.
+  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, std::array<float, 4>{0.1f, 0, 0.2f, 0}),
+            (Values{1, 0}));
+  const Variant three = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o8-l3-g0.5");
+  EXPECT_EQ(specializationFor(three, ShaderForm::shader, along(1.0f / 64)), (Values{0, 0}));
+  const Variant single = *parseVariant("d3-corner-mod61-quintic-compute-deriv");
+  EXPECT_EQ(specializationFor(single, ShaderForm::shader, along(0.5f)), (Values{0, 1}));
+  EXPECT_EQ(specializationFor(single, ShaderForm::shader, along(2.0f)), (Values{0, 0}));
+  const Variant value = *parseVariant("d3-value-mod61-quintic-compute-fbm-o4-l2-g0.5");
+  EXPECT_TRUE(specializationConstants(value, ShaderForm::shader).empty());
 }
 
 }  // namespace

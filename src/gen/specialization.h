@@ -1,0 +1,40 @@
+#pragma once
+
+// The specialization constants of a render shader: what each selects, and
+// the values noisegen's renderer gives them for a plane
+// (docs/build-integration.md "Specialization constants"). Each constant only
+// picks a code path for the pipeline; none changes a value the shader writes
+// for the planes its content describes.
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "gen/forms.h"
+#include "variant/variant.h"
+
+namespace noisegen {
+
+struct SpecializationConstant {
+  std::uint32_t id = 0;
+  std::string name;
+  std::string type;  // "bool" or "int"
+  std::uint32_t defaultValue = 0;
+  std::string content;  // what its values select
+};
+
+// The shader's constants in id order, ids 0, 1, ... (none for most shaders):
+// NG_OBLIQUE_ROWS in templates/main/render.comp and render_shaped_runs.comp,
+// NG_SPARSE_FROM in render_shaped_runs.comp.
+std::vector<SpecializationConstant> specializationConstants(const Variant& variant,
+                                                            ShaderForm form);
+
+// One value per constant for a plane whose pixels step by stepX along a row
+// (components past variant.dim ignored): NG_OBLIQUE_ROWS true when the rows
+// have y, z or w steps, NG_SPARSE_FROM the first octave whose cells are
+// smaller than the pixels' spacing along x (the octave count if none is).
+std::vector<std::uint32_t> specializationFor(const Variant& variant, ShaderForm form,
+                                             std::span<const float, 4> stepX);
+
+}  // namespace noisegen
