@@ -122,7 +122,6 @@ Status timeRenderer(Renderer& renderer, const vk::Context& context, const BenchO
                     Row& row) {
   const bool timestamps = context.timestampPeriodNs() > 0;
   row.timer = timestamps ? "timestamps" : "wall";
-  row.pipelineMs = renderer.timings().pipelineMs;
   const Plane plane = benchPlane(options);
   double checksum = 0;
   NG_TRY(timeRuns(row, options, [&](bool last) -> Result<double> {
@@ -136,6 +135,9 @@ Status timeRenderer(Renderer& renderer, const vk::Context& context, const BenchO
     return timestamps ? after.gpuMs - before.gpuMs : after.dispatchWallMs - before.dispatchWallMs;
   }));
   row.checksum = checksum;
+  // After the runs: a shader with specialization constants builds its
+  // pipeline for the plane at the first render (Renderer::kernelFor).
+  row.pipelineMs = renderer.timings().pipelineMs;
   return okStatus();
 }
 

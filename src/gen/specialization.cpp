@@ -1,6 +1,7 @@
 #include "gen/specialization.h"
 
 #include <cmath>
+#include <string>
 
 #include "gen/assembly.h"
 #include "variant/registry.h"
@@ -9,7 +10,12 @@ namespace noisegen {
 namespace {
 
 constexpr std::uint32_t kObliqueRowsId = 0;
-constexpr std::uint32_t kSparseFromId = 1;
+constexpr std::uint32_t kFineFromId = 1;
+
+// Below this many pixels per cell an octave costs less a pixel at a time
+// (each pixel sets its cell up) than a cell at a time (each cell evaluates
+// all 16 pixels of the run): docs/performance.md measures it.
+constexpr float kFinePixelsPerCell = 2.0f;
 
 bool rendersRuns(const Variant& variant, ShaderForm form, std::string_view main) {
   return form == ShaderForm::shader && mainTemplate(variant, form) == main;
@@ -21,33 +27,36 @@ SpecializationConstant obliqueRows() {
           "true: any rows, pixel by pixel (slower)"};
 }
 
-SpecializationConstant sparseFrom() {
-  return {kSparseFromId, "NG_SPARSE_FROM", "int", 0,
-          "the first octave (0 the first) whose cells are smaller than the pixels' spacing "
-          "along x, |stepX.x| L^k > 1: those octaves look for the next cell holding a pixel "
-          "after each cell, the others take the next cell; any value gives the same output, 0 "
-          "suits every plane and the octave count is fastest when no octave is that fine"};
+SpecializationConstant fineFrom() {
+  return {kFineFromId, "NG_FINE_FROM", "int", 0,
+          "octaves before this one (0 the first) render a cell at a time, those from it on a "
+          "pixel at a time; any value gives the same output, 0 (the default) costs at most what "
+          "one pixel per invocation does, and noisegen picks the first octave whose cells span "
+          "fewer than " +
+              std::to_string(static_cast<int>(kFinePixelsPerCell)) +
+              " pixels along x (|stepX.x| L^k > 1/" +
+              std::to_string(static_cast<int>(kFinePixelsPerCell)) + ")"};
 }
 
 // The octave count of a shaped variant's sum (1 without a fractal).
 int octaveCount(const Shaping& s) { return s.fractal == Fractal::none ? 1 : s.octaves; }
 
-// As render_shaped_runs.comp tests it: octave k's frequency is the float
-// product of k lacunarities.
-std::uint32_t firstSparseOctave(const Shaping& s, float stepAlongX) {
+// Octave k's frequency as render_shaped_runs.comp steps it: the float product
+// of k lacunarities.
+std::uint32_t firstFineOctave(const Shaping& s, float stepAlongX) {
   const float step = std::fabs(stepAlongX);
   const float lacunarity = static_cast<float>(s.lacunarity);
   float frequency = 1.0f;
   const int octaves = octaveCount(s);
   for (int k = 0; k < octaves; ++k) {
-    if (step * frequency > 1.0f) return static_cast<std::uint32_t>(k);
+    if (step * frequency * kFinePixelsPerCell > 1.0f) return static_cast<std::uint32_t>(k);
     frequency *= lacunarity;
   }
   return static_cast<std::uint32_t>(octaves);
 }
 
 // Whether runs.glsl takes octave positions along x from x alone
-// (NG_RUN_SCALED_X), the path NG_SPARSE_FROM applies to: no fractal, or a
+// (NG_RUN_SCALED_X), the path NG_FINE_FROM applies to: no fractal, or a
 // power-of-two lacunarity.
 bool scaledAlongX(const Shaping& s) {
   if (s.fractal == Fractal::none) return true;
@@ -61,7 +70,7 @@ std::vector<SpecializationConstant> specializationConstants(const Variant& varia
                                                             ShaderForm form) {
   if (rendersRuns(variant, form, "templates/main/render.comp")) return {obliqueRows()};
   if (rendersRuns(variant, form, "templates/main/render_shaped_runs.comp")) {
-    return {obliqueRows(), sparseFrom()};
+    return {obliqueRows(), fineFrom()};
   }
   return {};
 }
@@ -74,8 +83,8 @@ std::vector<std::uint32_t> specializationFor(const Variant& variant, ShaderForm 
   for (const SpecializationConstant& constant : specializationConstants(variant, form)) {
     if (constant.id == kObliqueRowsId) {
       values.push_back(oblique ? 1u : 0u);
-    } else if (constant.id == kSparseFromId && !oblique && scaledAlongX(variant.shaping)) {
-      values.push_back(firstSparseOctave(variant.shaping, stepX[0]));
+    } else if (constant.id == kFineFromId && !oblique && scaledAlongX(variant.shaping)) {
+      values.push_back(firstFineOctave(variant.shaping, stepX[0]));
     } else {
       // Unused by the path the other constants select: the default, so that
       // no second pipeline of the same code is built.

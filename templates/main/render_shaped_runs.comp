@@ -1,18 +1,28 @@
 // Render, shaped gradient noise (docs/shaping.md) in runs: NG_CHANNELS values
 // per pixel of a W x H plane through nD space, 16 neighbouring pixels of a
-// row per invocation, as render.comp renders plain noise. For each octave the
-// run passes three loops: one per segment whose y, z, w cells stay the same
-// (the whole run along x, a pixel on oblique rows), one per cell of that
-// octave the segment touches, setting its row coefficients up from the
-// cell's two x faces (templates/shaping/runs.glsl; the next cell along x
-// shares a face, so only one is new), and one per pixel inside the cell.
+// row per invocation, as render.comp renders plain noise.
+// Along x (the pipeline without NG_OBLIQUE_ROWS) each octave is written out
+// (NG_OCTAVE_STEP, its constants folded) and renders in one of two ways,
+// chosen per pipeline by NG_FINE_FROM:
+// - a cell at a time (ng_octave_cells): a loop over the octave's cells the
+//   run touches, each pass setting one new cell face up and evaluating all
+//   16 pixels from the cell's row coefficients (templates/shaping/runs.glsl)
+//   as four vec4s, keeping those inside; the octave's term is then added to
+//   the sums, held as four vec4s per channel;
+// - a pixel at a time (ng_octave_pixel), for octaves whose cells span fewer
+//   pixels: one loop over the 16 pixels after the coarser octaves, each pixel
+//   setting every fine octave's cell up for itself; the pixels' sums pass
+//   through shift registers (each leaves at the front and returns at the back
+//   with the fine octaves' terms added).
 // (lavapipe skips work only by leaving a loop: an `if` runs under a lane
-// mask, and a loop's body runs at least once; docs/performance.md.) The
-// pixels' sums pass through
-// shift registers of four vec4s per channel: each pixel's sum so far leaves
-// at the front and returns at the back with the octave's term added, so after
-// the 16 pixels of an octave every sum is back in place. A pattern is applied
-// to the sums at the end, per pixel.
+// mask, a loop's body runs at least once, and every value a loop carries
+// costs a select per pass; docs/performance.md.) Rows with y, z or w steps
+// (NG_OBLIQUE_ROWS) take the general form instead: for each octave a loop
+// over segments whose y, z, w cells stay the same, one over the cells of a
+// segment and one over its pixels (ng_octave_pass), as do rows along x
+// when the lacunarity is not a power of two (no NG_RUN_SCALED_X: an octave's
+// x cells then need the octave-0 cell too).
+// A pattern is applied to the sums at the end, per pixel.
 // The plane arithmetic is render.comp's, so both sample the same points.
 // Pixel (i, j) samples origin + i * stepX + j * stepY; the origin arrives
 // split into an integer lattice cell and a float fraction. A render larger
@@ -24,11 +34,15 @@
 // Needs: NG_LOCAL_SIZE_X, NG_LOCAL_SIZE_Y, NG_COLUMNS_PER_INVOCATION,
 // NG_CHANNELS, NG_RUN_OCTAVES, NG_RUN_NORM, ng_in_dimensions(),
 // ng_octave_frac(), ng_octave_cell(), ng_octave_cell_of(), ng_next_power(),
-// ng_periodic(), ng_inner(), ng_face(), ng_row_of(),
-// ng_octave_term(), ng_pattern().
+// ng_periodic(), ng_inner(), ng_face(), ng_row_of(), ng_octave_term(),
+// ng_pattern(), and with NG_RUN_SCALED_X ng_octave_x(), ng_octave_x4(),
+// ng_cell_pass4(), ng_add_terms4().
 
 #if NG_COLUMNS_PER_INVOCATION != 16
 #error "render_shaped_runs.comp renders runs of 16 pixels"
+#endif
+#if NG_RUN_OCTAVES > 16
+#error "render_shaped_runs.comp writes out 16 octaves at most (NG_OCTAVE_STEP)"
 #endif
 
 layout(local_size_x = NG_LOCAL_SIZE_X, local_size_y = NG_LOCAL_SIZE_Y) in;
@@ -49,13 +63,13 @@ layout(push_constant) uniform NgRenderParams {
 // constant 0 picks one (true: any rows; false, the default: rows along x,
 // NaN for an oblique row).
 layout(constant_id = 0) const bool NG_OBLIQUE_ROWS = false;
-// Octaves from this one on have cells smaller than the pixel spacing, so a
-// run leaves cells out between its pixels: those octaves look for the next
-// cell holding a pixel after each pass, the others step to the next cell
-// (which costs less and visits the same cells when none is left out). Both
-// give the same values; noisegen's renderer sets it per plane
-// (gen/specialization.h), and 0, the default, suits any plane.
-layout(constant_id = 1) const int NG_SPARSE_FROM = 0;
+// Octaves before this one render a cell at a time, the cell's row shared by
+// the pixels inside; the octaves from it on a pixel at a time, each pixel
+// setting its own cell up, which costs less once cells span a pixel or two
+// (and skips the cells between pixels further apart). Every value gives the
+// same output; noisegen's renderer sets it per plane (gen/specialization.h),
+// and 0, the default, costs what one pixel per invocation would at most.
+layout(constant_id = 1) const int NG_FINE_FROM = 0;
 
 layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]; };
 
@@ -245,32 +259,55 @@ ivec4 ng_octave_reduced_x(ivec4 reduced, int cellX) {
   return reduced;
 }
 
-// Octave k of a run along x, a cell at a time: each pass of the loop sets up
-// one cell the run's pixels fall in (one new face when it follows the last)
-// and evaluates all 16 pixels from its row as four vec4s, keeping those
-// inside. No loop carries the 16 values pixel by pixel. xs: the pixels' x.
-void ng_octave_along_x(int k, uint first, vec4 rowOffset, ivec4 originCell, NgQuads xs,
-                       inout NgQuads sum, inout NgQuads dx, inout NgQuads dy, inout NgQuads dz,
-                       inout NgQuads dw, inout float amplitude, inout float frequency,
-                       inout ivec4 power) {
+// Octave k's lattice along a run along x: its y, z and w cells and
+// fractions (the same at every pixel), the inner hashes there, where its x
+// cells start, and its weights.
+struct NgOctave {
+  ivec4 reduced;  // the run's first cell, reduced; x is replaced per cell
+  int cellX;      // the octave's x cell at the run's first pixel
+  float key;      // and its key (ng_octave_x): x cells follow keys
+  vec4 frac;      // (0, the y, z, w fractions)
+  NgInner inner;
+  float frequency, shiftX, amplitude;
+};
+
+NgOctave ng_octave_setup(int k, uint first, vec4 rowOffset, ivec4 originCell, float amplitude,
+                         float frequency, ivec4 power) {
+  NgOctave o;
   vec4 shift = float(k) * NG_RUN_SHIFT;
-  ivec4 segmentCell;
-  vec4 segmentFrac;
   vec4 p = ng_position(first, rowOffset);
-  {
-    vec4 whole = floor(p);
-    ng_octave_cell_of(k, originCell + ivec4(whole), p - whole, frequency, shift, power,
-                      segmentCell, segmentFrac);
-  }
-  float segmentKey;
-  ng_octave_x(p.x, frequency, shift.x, segmentKey);
-  ivec4 reduced = ng_periodic(segmentCell);
-  NgInner inner = ng_inner(reduced);
+  vec4 whole = floor(p);
+  ivec4 cell;
+  vec4 frac;
+  ng_octave_cell_of(k, originCell + ivec4(whole), p - whole, frequency, shift, power, cell, frac);
+  ng_octave_x(p.x, frequency, shift.x, o.key);
+  o.reduced = ng_periodic(cell);
+  o.cellX = cell.x;
+  o.frac = vec4(0.0, frac.yzw);
+  o.inner = ng_inner(o.reduced);
+  o.frequency = frequency;
+  o.shiftX = shift.x;
+  o.amplitude = amplitude;
+  return o;
+}
+
+// The octave's cell whose key is `key`, reduced.
+ivec4 ng_octave_cell_at(NgOctave o, float key) {
+  return ng_octave_reduced_x(o.reduced, o.cellX + int(key - o.key));
+}
+
+// An octave whose cells span a few pixels or more, a cell at a time: each
+// pass of the loop sets up the next cell along the run (one new face: cell
+// X's face 1 is cell X + 1's face 0) and evaluates all 16 pixels from its
+// row as four vec4s, keeping those inside. No loop carries the 16 values
+// pixel by pixel. xs: the pixels' x.
+void ng_octave_cells(NgOctave o, NgQuads xs, inout NgQuads sum, inout NgQuads dx,
+                     inout NgQuads dy, inout NgQuads dz, inout NgQuads dw) {
   NgQuads key, fx, u, du;
-  fx.a = ng_octave_x4(xs.a, frequency, shift.x, key.a);
-  fx.b = ng_octave_x4(xs.b, frequency, shift.x, key.b);
-  fx.c = ng_octave_x4(xs.c, frequency, shift.x, key.c);
-  fx.d = ng_octave_x4(xs.d, frequency, shift.x, key.d);
+  fx.a = ng_octave_x4(xs.a, o.frequency, o.shiftX, key.a);
+  fx.b = ng_octave_x4(xs.b, o.frequency, o.shiftX, key.b);
+  fx.c = ng_octave_x4(xs.c, o.frequency, o.shiftX, key.c);
+  fx.d = ng_octave_x4(xs.d, o.frequency, o.shiftX, key.d);
   u = NgQuads(ng_fade4(fx.a), ng_fade4(fx.b), ng_fade4(fx.c), ng_fade4(fx.d));
 #if NG_DERIVATIVES
   du = NgQuads(ng_fade_derivative4(fx.a), ng_fade_derivative4(fx.b), ng_fade_derivative4(fx.c),
@@ -283,55 +320,59 @@ void ng_octave_along_x(int k, uint first, vec4 rowOffset, ivec4 originCell, NgQu
   float lastKey = max(key.a.x, key.d.w);
   NgQuads n = ng_quads_zero();
   NgQuads sx = n, sy = n, sz = n, sw = n;
-  vec4 fk = vec4(0.0, segmentFrac.yzw);
-  // A constant once the octave loop is unrolled and the pipeline specialized.
-  bool sparse = k >= NG_SPARSE_FROM;
-  // Cells in a row share faces: cell X's face 1 is cell X + 1's face 0. So a
-  // dense octave sets up one face per cell after the first cell's face 0; a
-  // sparse one, whose next cell with a pixel may be further on, both.
-  NgFace low;
-  if (!sparse) {
-    low = ng_face(ng_octave_reduced_x(reduced, segmentCell.x + int(cellKey - segmentKey)), 0, fk,
-                  inner);
-  }
+  NgFace low = ng_face(ng_octave_cell_at(o, cellKey), 0, o.frac, o.inner);
   do {
-    reduced = ng_octave_reduced_x(reduced, segmentCell.x + int(cellKey - segmentKey));
-    if (sparse) low = ng_face(reduced, 0, fk, inner);
-    NgFace high = ng_face(reduced, 1, fk, inner);
+    NgFace high = ng_face(ng_octave_cell_at(o, cellKey), 1, o.frac, o.inner);
     NgRow row = ng_row_of(low, high);
     ng_cell_pass4(row, cellKey, key.a, fx.a, u.a, du.a, n.a, sx.a, sy.a, sz.a, sw.a);
     ng_cell_pass4(row, cellKey, key.b, fx.b, u.b, du.b, n.b, sx.b, sy.b, sz.b, sw.b);
     ng_cell_pass4(row, cellKey, key.c, fx.c, u.c, du.c, n.c, sx.c, sy.c, sz.c, sw.c);
     ng_cell_pass4(row, cellKey, key.d, fx.d, u.d, du.d, n.d, sx.d, sy.d, sz.d, sw.d);
     low = high;
-    if (sparse) {
-      // The next cell holding a pixel.
-      vec4 beyond = vec4(3.0e38);
-      vec4 next4 = min(min(mix(beyond, key.a, greaterThan(key.a, vec4(cellKey))),
-                           mix(beyond, key.b, greaterThan(key.b, vec4(cellKey)))),
-                       min(mix(beyond, key.c, greaterThan(key.c, vec4(cellKey))),
-                           mix(beyond, key.d, greaterThan(key.d, vec4(cellKey)))));
-      cellKey = min(min(next4.x, next4.y), min(next4.z, next4.w));
-    } else {
-      cellKey += 1.0;
-    }
+    cellKey += 1.0;
   } while (cellKey <= lastKey);
-  float slopeWeight = amplitude * frequency;
-  ng_add_terms4(n.a, sx.a, sy.a, sz.a, sw.a, amplitude, slopeWeight, sum.a, dx.a, dy.a, dz.a,
+  float slopeWeight = o.amplitude * o.frequency;
+  ng_add_terms4(n.a, sx.a, sy.a, sz.a, sw.a, o.amplitude, slopeWeight, sum.a, dx.a, dy.a, dz.a,
                 dw.a);
-  ng_add_terms4(n.b, sx.b, sy.b, sz.b, sw.b, amplitude, slopeWeight, sum.b, dx.b, dy.b, dz.b,
+  ng_add_terms4(n.b, sx.b, sy.b, sz.b, sw.b, o.amplitude, slopeWeight, sum.b, dx.b, dy.b, dz.b,
                 dw.b);
-  ng_add_terms4(n.c, sx.c, sy.c, sz.c, sw.c, amplitude, slopeWeight, sum.c, dx.c, dy.c, dz.c,
+  ng_add_terms4(n.c, sx.c, sy.c, sz.c, sw.c, o.amplitude, slopeWeight, sum.c, dx.c, dy.c, dz.c,
                 dw.c);
-  ng_add_terms4(n.d, sx.d, sy.d, sz.d, sw.d, amplitude, slopeWeight, sum.d, dx.d, dy.d, dz.d,
+  ng_add_terms4(n.d, sx.d, sy.d, sz.d, sw.d, o.amplitude, slopeWeight, sum.d, dx.d, dy.d, dz.d,
                 dw.d);
-  power = ng_next_power(power);
-#if !defined(NG_FRACTAL_NONE)
-  amplitude *= NG_GAIN;
-  frequency *= NG_LACUNARITY;
-#endif
+}
+
+// A finer octave at one pixel at x: its own cell, both faces, and the term
+// added to the pixel's sum v and gradient g.
+void ng_octave_pixel(NgOctave o, float x, inout float v, inout vec4 g) {
+  float key;
+  float fx = ng_octave_x(x, o.frequency, o.shiftX, key);
+  ivec4 cell = ng_octave_cell_at(o, key);
+  NgRow row = ng_row_of(ng_face(cell, 0, o.frac, o.inner), ng_face(cell, 1, o.frac, o.inner));
+  vec4 slope;
+  float term = ng_octave_term(row, fx, slope);
+  v += o.amplitude * term;
+  g += (o.amplitude * o.frequency) * slope;
 }
 #endif
+
+// Octave k of a run along x (k a literal: each octave's frequency, shift and
+// powers fold to constants): a cell at a time before NG_FINE_FROM, else kept
+// for the pixel loop. Written out per octave rather than as a loop: lavapipe
+// does not unroll a loop holding another (the cells' loop).
+#define NG_OCTAVE_STEP(k)                                                                    \
+  {                                                                                         \
+    NgOctave octave =                                                                       \
+        ng_octave_setup(k, first, rowOffset, originCell, amplitude, frequency, power);      \
+    if (k < NG_FINE_FROM) {                                                                 \
+      ng_octave_cells(octave, xs, sum, dx, dy, dz, dw);                                     \
+    } else {                                                                                \
+      fine[k] = octave;                                                                     \
+    }                                                                                       \
+    power = ng_next_power(power);                                                           \
+    amplitude *= NG_RUN_GAIN;                                                               \
+    frequency *= NG_RUN_LACUNARITY;                                                         \
+  }
 
 void main() {
   uint row = gl_GlobalInvocationID.y;
@@ -358,15 +399,74 @@ void main() {
                 ng_position(first + 10u, rowOffset).x, ng_position(first + 11u, rowOffset).x);
     xs.d = vec4(ng_position(first + 12u, rowOffset).x, ng_position(first + 13u, rowOffset).x,
                 ng_position(first + 14u, rowOffset).x, ng_position(first + 15u, rowOffset).x);
-    // Octave 0 on its own: its shift, frequency and powers are constants.
-    ng_octave_along_x(0, first, rowOffset, originCell, xs, sum, dx, dy, dz, dw, amplitude,
-                      frequency, power);
+    // Each octave's frequency, shift and powers are constants once the
+    // loop is unrolled; octaves from NG_FINE_FROM on wait for the pixel loop.
+    NgOctave fine[NG_RUN_OCTAVES];
+    NG_OCTAVE_STEP(0)
 #if NG_RUN_OCTAVES > 1
-    [[unroll]] for (int k = 1; k < NG_RUN_OCTAVES; ++k) {
-      ng_octave_along_x(k, first, rowOffset, originCell, xs, sum, dx, dy, dz, dw, amplitude,
-                        frequency, power);
-    }
+    NG_OCTAVE_STEP(1)
 #endif
+#if NG_RUN_OCTAVES > 2
+    NG_OCTAVE_STEP(2)
+#endif
+#if NG_RUN_OCTAVES > 3
+    NG_OCTAVE_STEP(3)
+#endif
+#if NG_RUN_OCTAVES > 4
+    NG_OCTAVE_STEP(4)
+#endif
+#if NG_RUN_OCTAVES > 5
+    NG_OCTAVE_STEP(5)
+#endif
+#if NG_RUN_OCTAVES > 6
+    NG_OCTAVE_STEP(6)
+#endif
+#if NG_RUN_OCTAVES > 7
+    NG_OCTAVE_STEP(7)
+#endif
+#if NG_RUN_OCTAVES > 8
+    NG_OCTAVE_STEP(8)
+#endif
+#if NG_RUN_OCTAVES > 9
+    NG_OCTAVE_STEP(9)
+#endif
+#if NG_RUN_OCTAVES > 10
+    NG_OCTAVE_STEP(10)
+#endif
+#if NG_RUN_OCTAVES > 11
+    NG_OCTAVE_STEP(11)
+#endif
+#if NG_RUN_OCTAVES > 12
+    NG_OCTAVE_STEP(12)
+#endif
+#if NG_RUN_OCTAVES > 13
+    NG_OCTAVE_STEP(13)
+#endif
+#if NG_RUN_OCTAVES > 14
+    NG_OCTAVE_STEP(14)
+#endif
+#if NG_RUN_OCTAVES > 15
+    NG_OCTAVE_STEP(15)
+#endif
+    // The finer octaves pixel by pixel, each pixel's sums from the front of
+    // the shift registers to the back.
+    if (NG_FINE_FROM < NG_RUN_OCTAVES) {
+      for (uint i = 0u; i < 16u; ++i) {
+        float x = ng_position(first + i, rowOffset).x;
+        float v = sum.a.x;
+        vec4 g = vec4(dx.a.x, dy.a.x, dz.a.x, dw.a.x);
+        [[unroll]] for (int k = NG_FINE_FROM; k < NG_RUN_OCTAVES; ++k) {
+          ng_octave_pixel(fine[k], x, v, g);
+        }
+        ng_push(sum, v);
+#if NG_DERIVATIVES
+        ng_push(dx, g.x);
+        ng_push(dy, g.y);
+        ng_push(dz, g.z);
+        ng_push(dw, g.w);
+#endif
+      }
+    }
   } else
 #endif
   {

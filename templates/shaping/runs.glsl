@@ -28,10 +28,14 @@
 #define NG_RUN_OCTAVES 1
 #define NG_RUN_SHIFT vec4(0.0)
 #define NG_RUN_MODULUS ivec4(0)
+#define NG_RUN_GAIN 1.0
+#define NG_RUN_LACUNARITY 1.0
 #else
 #define NG_RUN_OCTAVES NG_OCTAVES
 #define NG_RUN_SHIFT NG_OCTAVE_SHIFT
 #define NG_RUN_MODULUS NG_CELL_MODULUS
+#define NG_RUN_GAIN NG_GAIN
+#define NG_RUN_LACUNARITY NG_LACUNARITY
 #endif
 
 // A row's value coefficients and, with derivatives, the rows of d/dy, d/dz,

@@ -146,8 +146,8 @@ TEST(Templates, EveryRegistryTemplateIsEmbedded) {
 }
 
 // The values the renderer gives a shader's specialization constants follow
-// the plane: NG_OBLIQUE_ROWS from the row's y, z, w steps, NG_SPARSE_FROM the
-// first octave whose cells are smaller than the pixel spacing along x.
+// the plane: NG_OBLIQUE_ROWS from the row's y, z, w steps, NG_FINE_FROM the
+// first octave whose cells span fewer than 2 pixels along x.
 TEST(Specialization, ValuesFollowThePlane) {
   const auto along = [](float x) { return std::array<float, 4>{x, 0.0f, 0.0f, 0.0f}; };
   const Variant plain = *parseVariant("d3-corner-mod61-quintic-compute");
@@ -161,12 +161,12 @@ TEST(Specialization, ValuesFollowThePlane) {
   const Variant fbm = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o8-l2-g0.5");
   const auto constants = specializationConstants(fbm, ShaderForm::shader);
   ASSERT_EQ(constants.size(), 2u);
-  EXPECT_EQ(constants[1].name, "NG_SPARSE_FROM");
+  EXPECT_EQ(constants[1].name, "NG_FINE_FROM");
   EXPECT_EQ(constants[1].defaultValue, 0u);
   using Values = std::vector<std::uint32_t>;
-  // Octave k's cells span 64 / 2^k pixels: octave 7's half a pixel.
-  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 64)), (Values{0, 7}));
-  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(-1.0f / 16)), (Values{0, 5}));
+  // Octave k's cells span 64 / 2^k pixels: octave 6's one pixel.
+  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 64)), (Values{0, 6}));
+  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(-1.0f / 16)), (Values{0, 4}));
   EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 1024)), (Values{0, 8}));
   EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.7f)), (Values{0, 0}));
   // Oblique rows and other lacunarities take the other path: the default.
