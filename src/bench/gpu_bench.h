@@ -58,7 +58,9 @@ std::string customFunctionSource(const CustomFunction& function);
 // output binding 0 of templates/main/render.comp, and a main that passes the
 // entry one float position, vec(originCell) + originFrac + stepX * i + stepY * j.
 // A bad entry name or dimension is a usage error naming --entry or --dim.
-Result<std::string> generateCustomGlsl(const CustomFunction& function);
+// wideStores: the render shaders' 64-bit stores (GlslOptions::wideStores),
+// for a device with shaderInt64, so the harness costs what theirs does.
+Result<std::string> generateCustomGlsl(const CustomFunction& function, bool wideStores = false);
 
 // Compiles and times a custom function; its row is named "custom:<entry>".
 Result<Row> benchCustom(const vk::Context& context, const CustomFunction& function,

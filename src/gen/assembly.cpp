@@ -93,6 +93,22 @@ std::string bakeTexelFile(const Variant& v, ShaderForm form) {
   return fixed(info(v.split).bakeTemplate);
 }
 
+std::string mainFile(const Variant& v, ShaderForm form);
+
+// The run mains store through templates/main/output.glsl (pairs of vec4s,
+// 64-bit with GlslOptions::wideStores).
+std::string outputFile(const Variant& v, ShaderForm form) {
+  static constexpr std::string_view kRunMains[] = {
+      "templates/main/render.comp", "templates/main/render_shaped_runs.comp",
+      "templates/simplex/render.comp", "templates/cellular/render.comp",
+      "templates/split/render.comp"};
+  const std::string main = mainFile(v, form);
+  for (std::string_view runMain : kRunMains) {
+    if (main == runMain) return "templates/main/output.glsl";
+  }
+  return "";
+}
+
 std::string mainFile(const Variant& v, ShaderForm form) {
   const FormInfo& row = info(form);
   if (shapedRunsForm(v, form)) return "templates/main/render_shaped_runs.comp";
@@ -121,6 +137,7 @@ constexpr std::array kSlots{
     AssemblySlot{"pattern", patternFile},
     AssemblySlot{"shaping runs", shapedRunsFile},
     AssemblySlot{"bake texels", bakeTexelFile},
+    AssemblySlot{"output", outputFile},
     AssemblySlot{"main", mainFile},
 };
 

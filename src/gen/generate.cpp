@@ -195,6 +195,10 @@ Result<GeneratedGlsl> generateGlsl(const Variant& variant, const GlslOptions& gi
   } else {
     out.source = "#version 450\n";
     out.source += "#extension GL_GOOGLE_cpp_style_line_directive : require\n";
+    const bool wide =
+        options.wideStores &&
+        std::ranges::find(out.templates, "templates/main/output.glsl") != out.templates.end();
+    if (wide) out.source += "#extension GL_ARB_gpu_shader_int64 : require\n";
     // render_shaped_runs.comp unrolls its octave loop ([[unroll]]): each
     // octave's frequency, shift and powers then fold to constants.
     if (std::ranges::find(out.templates, "templates/main/render_shaped_runs.comp") !=
@@ -203,6 +207,7 @@ Result<GeneratedGlsl> generateGlsl(const Variant& variant, const GlslOptions& gi
     }
     out.source += header(variant, options);
     body = definePreamble(variant, options);
+    if (wide) body += "#define NG_WIDE_STORES 1\n";
   }
   for (const std::string& name : out.templates) {
     auto text = source.read(name);

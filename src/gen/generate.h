@@ -47,6 +47,11 @@ struct GlslOptions {
   // resource by name ("tables", "factor", "perm2d", ...: gen/library_form.h).
   std::map<std::string, int> sets;
   std::map<std::string, int> bindings;
+  // Shader form, run mains (templates/main/output.glsl): store two floats as
+  // one 64-bit integer (NG_WIDE_STORES; needs the device's shaderInt64).
+  // noisegen's renderer sets it on devices with shaderInt64; emitted shaders
+  // keep vec4 stores unless asked.
+  bool wideStores = false;
 };
 
 struct GeneratedGlsl {

@@ -43,7 +43,9 @@ Result<Renderer> Renderer::create(const vk::Context& context, const Variant& var
                                   std::unique_ptr<LookupTextures> lookups, RenderForm form) {
   const RenderForm resolved = resolveRenderForm(form, context.info());
   auto start = Clock::now();
-  auto glsl = generateGlsl(variant, glslOptionsFor(shaderFormOf(resolved), split));
+  GlslOptions glslOptions = glslOptionsFor(shaderFormOf(resolved), split);
+  glslOptions.wideStores = context.shaderInt64();
+  auto glsl = generateGlsl(variant, glslOptions);
   if (!glsl) return glsl.error();
   const double generateMs = millisecondsSince(start);
 

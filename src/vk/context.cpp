@@ -341,6 +341,14 @@ Result<std::unique_ptr<Context>> Context::create(const ContextOptions& options) 
     deviceInfo.ppEnabledExtensionNames = &statisticsExtension;
     context->pipelineStatistics_ = true;
   }
+  // shaderInt64 where the device has it: render shaders store pairs of
+  // floats as 64-bit integers on lavapipe (templates/main/output.glsl).
+  VkPhysicalDeviceFeatures supported{};
+  vkGetPhysicalDeviceFeatures(context->physical_, &supported);
+  VkPhysicalDeviceFeatures enabled{};
+  enabled.shaderInt64 = supported.shaderInt64;
+  deviceInfo.pEnabledFeatures = &enabled;
+  context->shaderInt64_ = supported.shaderInt64 == VK_TRUE;
   VkDevice device = VK_NULL_HANDLE;
   NG_VK_CHECK(vkCreateDevice(context->physical_, &deviceInfo, nullptr, &device),
               "device '" + context->info_.name + "'");

@@ -81,6 +81,8 @@ class Context {
   bool validationEnabled() const { return validation_ != nullptr; }
   // Whether VK_KHR_pipeline_executable_properties is enabled (ContextOptions).
   bool pipelineStatisticsEnabled() const { return pipelineStatistics_; }
+  // Whether shaders may use 64-bit integers (the device feature, enabled).
+  bool shaderInt64() const { return shaderInt64_; }
 
  private:
   Context() = default;
@@ -97,6 +99,7 @@ class Context {
   std::uint64_t fenceTimeoutMs_ = 600000;
   VkPhysicalDeviceLimits limits_{};
   bool pipelineStatistics_ = false;
+  bool shaderInt64_ = false;
 };
 
 // Every device the loader reports, for `noisegen list`.

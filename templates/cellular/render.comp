@@ -36,9 +36,8 @@ layout(push_constant) uniform NgRenderParams {
   uint firstColumn;
 } ng_params;
 
-// Row j of the band starts at float j * ng_row_stride().
-layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]; };
-
+// Row j of the band starts at float j * ng_row_stride() in the output
+// buffer (templates/main/output.glsl, ng_store_quad).
 uint ng_row_stride() { return (ng_params.width + 15u) & ~15u; }
 
 vec4 ng_position(uint column, vec4 rowOffset) {
@@ -141,8 +140,8 @@ void main() {
     } while (alongX && column < first + 16u && originCell.x + int(wholeX) == cell.x);
   }
   uint quad = (row * ng_row_stride() + first) >> 2u;
-  ng_quads[quad] = q0;
-  ng_quads[quad + 1u] = q1;
-  ng_quads[quad + 2u] = q2;
-  ng_quads[quad + 3u] = q3;
+  ng_store_quad(quad, q0);
+  ng_store_quad(quad + 1u, q1);
+  ng_store_quad(quad + 2u, q2);
+  ng_store_quad(quad + 3u, q3);
 }

@@ -71,7 +71,6 @@ layout(constant_id = 0) const bool NG_OBLIQUE_ROWS = false;
 // and 0, the default, costs what one pixel per invocation would at most.
 layout(constant_id = 1) const int NG_FINE_FROM = 0;
 
-layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]; };
 
 uint ng_row_pixels() { return (ng_params.width + 15u) & ~15u; }
 
@@ -103,25 +102,25 @@ void ng_accumulate(inout NgQuads q, float term) { ng_push(q, q.a.x + term); }
 // into NG_CHANNELS vec4s from quad `at` on.
 void ng_store(uint at, vec4 v, vec4 x, vec4 y, vec4 z, vec4 w) {
 #if NG_CHANNELS == 1
-  ng_quads[at] = v;
+  ng_store_quad(at, v);
 #elif NG_CHANNELS == 2
-  ng_quads[at] = vec4(v.x, x.x, v.y, x.y);
-  ng_quads[at + 1u] = vec4(v.z, x.z, v.w, x.w);
+  ng_store_quad(at, vec4(v.x, x.x, v.y, x.y));
+  ng_store_quad(at + 1u, vec4(v.z, x.z, v.w, x.w));
 #elif NG_CHANNELS == 3
-  ng_quads[at] = vec4(v.x, x.x, y.x, v.y);
-  ng_quads[at + 1u] = vec4(x.y, y.y, v.z, x.z);
-  ng_quads[at + 2u] = vec4(y.z, v.w, x.w, y.w);
+  ng_store_quad(at, vec4(v.x, x.x, y.x, v.y));
+  ng_store_quad(at + 1u, vec4(x.y, y.y, v.z, x.z));
+  ng_store_quad(at + 2u, vec4(y.z, v.w, x.w, y.w));
 #elif NG_CHANNELS == 4
-  ng_quads[at] = vec4(v.x, x.x, y.x, z.x);
-  ng_quads[at + 1u] = vec4(v.y, x.y, y.y, z.y);
-  ng_quads[at + 2u] = vec4(v.z, x.z, y.z, z.z);
-  ng_quads[at + 3u] = vec4(v.w, x.w, y.w, z.w);
+  ng_store_quad(at, vec4(v.x, x.x, y.x, z.x));
+  ng_store_quad(at + 1u, vec4(v.y, x.y, y.y, z.y));
+  ng_store_quad(at + 2u, vec4(v.z, x.z, y.z, z.z));
+  ng_store_quad(at + 3u, vec4(v.w, x.w, y.w, z.w));
 #else
-  ng_quads[at] = vec4(v.x, x.x, y.x, z.x);
-  ng_quads[at + 1u] = vec4(w.x, v.y, x.y, y.y);
-  ng_quads[at + 2u] = vec4(z.y, w.y, v.z, x.z);
-  ng_quads[at + 3u] = vec4(y.z, z.z, w.z, v.w);
-  ng_quads[at + 4u] = vec4(x.w, y.w, z.w, w.w);
+  ng_store_quad(at, vec4(v.x, x.x, y.x, z.x));
+  ng_store_quad(at + 1u, vec4(w.x, v.y, x.y, y.y));
+  ng_store_quad(at + 2u, vec4(z.y, w.y, v.z, x.z));
+  ng_store_quad(at + 3u, vec4(y.z, z.z, w.z, v.w));
+  ng_store_quad(at + 4u, vec4(x.w, y.w, z.w, w.w));
 #endif
 }
 

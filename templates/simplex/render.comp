@@ -45,7 +45,6 @@ layout(push_constant) uniform NgRenderParams {
 } ng_params;
 
 // Row j of the band starts at float j * ng_row_stride().
-layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]; };
 
 uint ng_row_stride() { return (ng_params.width + 15u) & ~15u; }
 
@@ -385,8 +384,8 @@ void main() {
   ng_add_corner(slots.s4, 16.0, stepSquared, q0, q1, q2, q3);
 #endif
   uint quad = (row * ng_row_stride() + first) >> 2u;
-  ng_quads[quad] = q0 * NG_SIMPLEX_SCALE;
-  ng_quads[quad + 1u] = q1 * NG_SIMPLEX_SCALE;
-  ng_quads[quad + 2u] = q2 * NG_SIMPLEX_SCALE;
-  ng_quads[quad + 3u] = q3 * NG_SIMPLEX_SCALE;
+  ng_store_quad(quad, q0 * NG_SIMPLEX_SCALE);
+  ng_store_quad(quad + 1u, q1 * NG_SIMPLEX_SCALE);
+  ng_store_quad(quad + 2u, q2 * NG_SIMPLEX_SCALE);
+  ng_store_quad(quad + 3u, q3 * NG_SIMPLEX_SCALE);
 }

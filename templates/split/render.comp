@@ -24,8 +24,6 @@ layout(push_constant) uniform NgRenderParams {
   uint firstColumn;
 } ng_params;
 
-layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]; };
-
 uint ng_row_stride() { return (ng_params.width + 15u) & ~15u; }
 
 float ng_pixel(uint column, vec4 rowOffset, ivec4 originCell) {
@@ -48,5 +46,5 @@ void main() {
   ivec4 originCell = ng_in_dimensions(ng_params.originCell);
   // Columns past the width fill the row's padding, which is not read back.
   uint quad = (row * ng_row_stride() + first) >> 2u;
-  for (uint i = 0u; i < 4u; ++i) ng_quads[quad + i] = ng_quad(first + 4u * i, rowOffset, originCell);
+  for (uint i = 0u; i < 4u; ++i) ng_store_quad(quad + i, ng_quad(first + 4u * i, rowOffset, originCell));
 }

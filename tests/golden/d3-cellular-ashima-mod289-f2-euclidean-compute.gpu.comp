@@ -434,6 +434,32 @@ float ng_cellular_feature(NgCellular s) {
 }
 
 float ng_noise_lattice(ivec4 cell, vec4 f) { return ng_cellular_feature(ng_cellular(cell, f)); }
+#line 1 "templates/main/output.glsl"
+// The output buffer of the run shaders (binding 0) and how a run's values
+// reach it: a vec4 at a time, at float 4 * quad. lavapipe (Mesa 22.3) stores
+// a buffer one lane and one component at a time, each behind a bounds test,
+// so every float costs a store of its own; with NG_WIDE_STORES (noisegen's
+// renderer on a device with shaderInt64) two floats leave as one 64-bit
+// integer, their bits unchanged: half the stores, the same bytes.
+// Needs: NG_WIDE_STORES (optional; then GL_ARB_gpu_shader_int64).
+
+#if defined(NG_WIDE_STORES)
+layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { u64vec2 ng_pairs[]; };
+
+uint64_t ng_float_pair(float low, float high) {
+  return packUint2x32(uvec2(floatBitsToUint(low), floatBitsToUint(high)));
+}
+#else
+layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]; };
+#endif
+
+void ng_store_quad(uint quad, vec4 values) {
+#if defined(NG_WIDE_STORES)
+  ng_pairs[quad] = u64vec2(ng_float_pair(values.x, values.y), ng_float_pair(values.z, values.w));
+#else
+  ng_quads[quad] = values;
+#endif
+}
 #line 1 "templates/cellular/render.comp"
 // Render, cellular noise: render.comp's plane, its runs of 16 pixels per
 // invocation and its four vec4 stores, with cellular noise's own reuse.
@@ -473,9 +499,8 @@ layout(push_constant) uniform NgRenderParams {
   uint firstColumn;
 } ng_params;
 
-// Row j of the band starts at float j * ng_row_stride().
-layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]; };
-
+// Row j of the band starts at float j * ng_row_stride() in the output
+// buffer (templates/main/output.glsl, ng_store_quad).
 uint ng_row_stride() { return (ng_params.width + 15u) & ~15u; }
 
 vec4 ng_position(uint column, vec4 rowOffset) {
@@ -578,8 +603,8 @@ void main() {
     } while (alongX && column < first + 16u && originCell.x + int(wholeX) == cell.x);
   }
   uint quad = (row * ng_row_stride() + first) >> 2u;
-  ng_quads[quad] = q0;
-  ng_quads[quad + 1u] = q1;
-  ng_quads[quad + 2u] = q2;
-  ng_quads[quad + 3u] = q3;
+  ng_store_quad(quad, q0);
+  ng_store_quad(quad + 1u, q1);
+  ng_store_quad(quad + 2u, q2);
+  ng_store_quad(quad + 3u, q3);
 }

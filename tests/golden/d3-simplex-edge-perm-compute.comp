@@ -437,6 +437,32 @@ NgSimplex ng_simplex(ivec4 cell, vec4 f) {
 }
 
 float ng_noise_lattice(ivec4 cell, vec4 f) { return ng_simplex(cell, f).v; }
+#line 1 "templates/main/output.glsl"
+// The output buffer of the run shaders (binding 0) and how a run's values
+// reach it: a vec4 at a time, at float 4 * quad. lavapipe (Mesa 22.3) stores
+// a buffer one lane and one component at a time, each behind a bounds test,
+// so every float costs a store of its own; with NG_WIDE_STORES (noisegen's
+// renderer on a device with shaderInt64) two floats leave as one 64-bit
+// integer, their bits unchanged: half the stores, the same bytes.
+// Needs: NG_WIDE_STORES (optional; then GL_ARB_gpu_shader_int64).
+
+#if defined(NG_WIDE_STORES)
+layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { u64vec2 ng_pairs[]; };
+
+uint64_t ng_float_pair(float low, float high) {
+  return packUint2x32(uvec2(floatBitsToUint(low), floatBitsToUint(high)));
+}
+#else
+layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]; };
+#endif
+
+void ng_store_quad(uint quad, vec4 values) {
+#if defined(NG_WIDE_STORES)
+  ng_pairs[quad] = u64vec2(ng_float_pair(values.x, values.y), ng_float_pair(values.z, values.w));
+#else
+  ng_quads[quad] = values;
+#endif
+}
 #line 1 "templates/simplex/render.comp"
 // Render, simplex noise: render.comp's plane, its runs of 16 pixels per
 // invocation and its four vec4 stores, with row coefficients of its own.
@@ -485,7 +511,6 @@ layout(push_constant) uniform NgRenderParams {
 } ng_params;
 
 // Row j of the band starts at float j * ng_row_stride().
-layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]; };
 
 uint ng_row_stride() { return (ng_params.width + 15u) & ~15u; }
 
@@ -825,8 +850,8 @@ void main() {
   ng_add_corner(slots.s4, 16.0, stepSquared, q0, q1, q2, q3);
 #endif
   uint quad = (row * ng_row_stride() + first) >> 2u;
-  ng_quads[quad] = q0 * NG_SIMPLEX_SCALE;
-  ng_quads[quad + 1u] = q1 * NG_SIMPLEX_SCALE;
-  ng_quads[quad + 2u] = q2 * NG_SIMPLEX_SCALE;
-  ng_quads[quad + 3u] = q3 * NG_SIMPLEX_SCALE;
+  ng_store_quad(quad, q0 * NG_SIMPLEX_SCALE);
+  ng_store_quad(quad + 1u, q1 * NG_SIMPLEX_SCALE);
+  ng_store_quad(quad + 2u, q2 * NG_SIMPLEX_SCALE);
+  ng_store_quad(quad + 3u, q3 * NG_SIMPLEX_SCALE);
 }

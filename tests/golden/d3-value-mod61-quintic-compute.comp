@@ -267,6 +267,32 @@ vec4 ng_cell_row(NgCell c, vec4 f) {
 }
 
 float ng_noise_lattice(ivec4 cell, vec4 f) { return ng_cell_eval(ng_cell_setup(cell), f); }
+#line 1 "templates/main/output.glsl"
+// The output buffer of the run shaders (binding 0) and how a run's values
+// reach it: a vec4 at a time, at float 4 * quad. lavapipe (Mesa 22.3) stores
+// a buffer one lane and one component at a time, each behind a bounds test,
+// so every float costs a store of its own; with NG_WIDE_STORES (noisegen's
+// renderer on a device with shaderInt64) two floats leave as one 64-bit
+// integer, their bits unchanged: half the stores, the same bytes.
+// Needs: NG_WIDE_STORES (optional; then GL_ARB_gpu_shader_int64).
+
+#if defined(NG_WIDE_STORES)
+layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { u64vec2 ng_pairs[]; };
+
+uint64_t ng_float_pair(float low, float high) {
+  return packUint2x32(uvec2(floatBitsToUint(low), floatBitsToUint(high)));
+}
+#else
+layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]; };
+#endif
+
+void ng_store_quad(uint quad, vec4 values) {
+#if defined(NG_WIDE_STORES)
+  ng_pairs[quad] = u64vec2(ng_float_pair(values.x, values.y), ng_float_pair(values.z, values.w));
+#else
+  ng_quads[quad] = values;
+#endif
+}
 #line 1 "templates/main/render.comp"
 // Render: one noise value per pixel of a W x H plane through nD space.
 // Pixel (i, j) samples origin + i * stepX + j * stepY. The origin arrives
@@ -319,9 +345,8 @@ layout(push_constant) uniform NgRenderParams {
 // writes NaN if the push constants give it an oblique row.
 layout(constant_id = 0) const bool NG_OBLIQUE_ROWS = false;
 
-// Row j of the band starts at float j * ng_row_stride().
-layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]; };
-
+// Row j of the band starts at float j * ng_row_stride() in the output
+// buffer (templates/main/output.glsl, ng_store_quad).
 uint ng_row_stride() { return (ng_params.width + 15u) & ~15u; }
 
 // Components past NG_DIM are 0 in the push constants; the constant zeros
@@ -406,8 +431,8 @@ void main() {
     }
   }
   uint quad = (row * ng_row_stride() + first) >> 2u;
-  ng_quads[quad] = q0;
-  ng_quads[quad + 1u] = q1;
-  ng_quads[quad + 2u] = q2;
-  ng_quads[quad + 3u] = q3;
+  ng_store_quad(quad, q0);
+  ng_store_quad(quad + 1u, q1);
+  ng_store_quad(quad + 2u, q2);
+  ng_store_quad(quad + 3u, q3);
 }

@@ -226,6 +226,32 @@ float ng_noise_lattice(ivec4 cell, vec4 f) {
   return ng_lerp(ng_fade(f.w), ng_lerp(w, n00, n10), ng_lerp(w, n01, n11));
 #endif
 }
+#line 1 "templates/main/output.glsl"
+// The output buffer of the run shaders (binding 0) and how a run's values
+// reach it: a vec4 at a time, at float 4 * quad. lavapipe (Mesa 22.3) stores
+// a buffer one lane and one component at a time, each behind a bounds test,
+// so every float costs a store of its own; with NG_WIDE_STORES (noisegen's
+// renderer on a device with shaderInt64) two floats leave as one 64-bit
+// integer, their bits unchanged: half the stores, the same bytes.
+// Needs: NG_WIDE_STORES (optional; then GL_ARB_gpu_shader_int64).
+
+#if defined(NG_WIDE_STORES)
+layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { u64vec2 ng_pairs[]; };
+
+uint64_t ng_float_pair(float low, float high) {
+  return packUint2x32(uvec2(floatBitsToUint(low), floatBitsToUint(high)));
+}
+#else
+layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]; };
+#endif
+
+void ng_store_quad(uint quad, vec4 values) {
+#if defined(NG_WIDE_STORES)
+  ng_pairs[quad] = u64vec2(ng_float_pair(values.x, values.y), ng_float_pair(values.z, values.w));
+#else
+  ng_quads[quad] = values;
+#endif
+}
 #line 1 "templates/split/render.comp"
 // Render for the splits that read filtered textures (texture, factorized):
 // templates/main/render.comp's interface (push constants, output layout,
@@ -253,8 +279,6 @@ layout(push_constant) uniform NgRenderParams {
   uint firstColumn;
 } ng_params;
 
-layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { vec4 ng_quads[]; };
-
 uint ng_row_stride() { return (ng_params.width + 15u) & ~15u; }
 
 float ng_pixel(uint column, vec4 rowOffset, ivec4 originCell) {
@@ -277,5 +301,5 @@ void main() {
   ivec4 originCell = ng_in_dimensions(ng_params.originCell);
   // Columns past the width fill the row's padding, which is not read back.
   uint quad = (row * ng_row_stride() + first) >> 2u;
-  for (uint i = 0u; i < 4u; ++i) ng_quads[quad + i] = ng_quad(first + 4u * i, rowOffset, originCell);
+  for (uint i = 0u; i < 4u; ++i) ng_store_quad(quad + i, ng_quad(first + 4u * i, rowOffset, originCell));
 }

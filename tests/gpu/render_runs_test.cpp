@@ -7,13 +7,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "compile/compile.h"
 #include "gen/generate.h"
 #include "gpu/tolerance.h"
 #include "gpu/vulkan_fixture.h"
 #include "ref/reference.h"
+#include "run/lookup_textures.h"
 #include "run/renderer.h"
 #include "variant/registry.h"
 
@@ -142,6 +146,65 @@ TEST(RenderRuns, AlongXPipelineWritesNanForObliqueRows) {
       });
   ASSERT_TRUE(status.ok()) << status.error().message;
   EXPECT_EQ(nans, plane.width * plane.height);
+}
+
+// NG_WIDE_STORES (templates/main/output.glsl: two floats as one 64-bit
+// integer, as noisegen's renderer stores on lavapipe) writes the bytes the
+// vec4 stores do, for every run main and channel count; emitted shaders keep
+// the vec4 stores unless asked.
+TEST(RenderRuns, WideStoresWriteTheSameBytes) {
+  ASSERT_TRUE(vulkan().shaderInt64());
+  const char* const specs[] = {
+      "d3-corner-mod61-quintic-compute",
+      "d2-value-mod289-quintic-compute",
+      "d3-simplex-ashima-mod289-compute",
+      "d3-cellular-worley-pcg4d-f1-euclidean-compute",
+      "d3-edge-perm-quintic-table",
+      "d3-corner-mod61-quintic-factorized",
+      "d3-corner-mod61-quintic-compute-fbm-o3-l2-g0.5-deriv",
+      "d2-edge-perm-quintic-compute-turbulence-o4-l2-g0.5-marble-f0.75-a0.75-p16",
+      "d1-corner-pcg-quintic-compute-ridged-o2-l2-g0.5-deriv",
+  };
+  for (const char* spec : specs) {
+    const Variant variant = *parseVariant(spec);
+    std::vector<float> rendered[2];
+    for (int wide = 0; wide < 2; ++wide) {
+      GlslOptions options;
+      options.wideStores = wide == 1;
+      auto glsl = generateGlsl(variant, options);
+      ASSERT_TRUE(glsl.ok()) << spec << ": " << glsl.error().message;
+      EXPECT_EQ(glsl->source.find("#extension GL_ARB_gpu_shader_int64") != std::string::npos,
+                wide == 1)
+          << spec;
+      auto spirv = compileCompute(glsl->source, glsl->name);
+      ASSERT_TRUE(spirv.ok()) << spec << ": " << spirv.error().message;
+      std::unique_ptr<LookupTextures> lookups;
+      if (variant.split != Split::compute) {
+        auto baked = LookupTextures::create(vulkan(), variant, SplitOptions{});
+        ASSERT_TRUE(baked.ok()) << spec << ": " << baked.error().message;
+        lookups = std::move(*baked);
+      }
+      auto renderer = Renderer::createFromSpirv(vulkan(), *spirv, variant, std::move(lookups));
+      ASSERT_TRUE(renderer.ok()) << spec << ": " << renderer.error().message;
+      Plane plane;
+      plane.width = 37;
+      plane.height = 3;
+      plane.origin = {1.3, -0.6, 2.2, 0.4};
+      plane.scale = 0.6;
+      const Status status = renderer->render(planeParams(plane, variant.dim), plane.height,
+                                             [&](int, int, std::span<const float> values) {
+                                               rendered[wide].insert(rendered[wide].end(),
+                                                                     values.begin(), values.end());
+                                               return okStatus();
+                                             });
+      ASSERT_TRUE(status.ok()) << spec << ": " << status.error().message;
+    }
+    ASSERT_EQ(rendered[0].size(), rendered[1].size()) << spec;
+    ASSERT_FALSE(rendered[0].empty()) << spec;
+    EXPECT_EQ(
+        std::memcmp(rendered[0].data(), rendered[1].data(), rendered[0].size() * sizeof(float)), 0)
+        << spec;
+  }
 }
 
 }  // namespace
