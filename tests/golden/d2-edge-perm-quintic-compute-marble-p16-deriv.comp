@@ -913,12 +913,8 @@ float ng_octave_term(NgRow row, float fx, out vec4 slope) {
 #if NG_RUN_SCALED_X
 // ng_octave_x for four pixels.
 vec4 ng_octave_x4(vec4 x, float frequency, float shift, out vec4 key) {
-  vec4 t = x * frequency;
-  vec4 whole = floor(t);
-  vec4 s = (t - whole) + (shift - floor(shift));
-  vec4 carry = floor(s);
-  key = whole + carry;
-  return s - carry;
+  return vec4(ng_octave_x(x.x, frequency, shift, key.x), ng_octave_x(x.y, frequency, shift, key.y),
+              ng_octave_x(x.z, frequency, shift, key.z), ng_octave_x(x.w, frequency, shift, key.w));
 }
 #endif
 

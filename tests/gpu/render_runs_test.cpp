@@ -14,6 +14,7 @@
 
 #include "compile/compile.h"
 #include "gen/generate.h"
+#include "gpu/nan_count.h"
 #include "gpu/tolerance.h"
 #include "gpu/vulkan_fixture.h"
 #include "ref/reference.h"
@@ -138,14 +139,7 @@ TEST(RenderRuns, AlongXPipelineWritesNanForObliqueRows) {
   PlaneParams params = planeParams(plane, variant.dim);
   EXPECT_LE(maxErrorOfRender(*renderer, variant, params, plane.height), toleranceFor(3));
   params.stepX[1] = 0.01f;
-  int nans = 0;
-  const Status status =
-      renderer->render(params, plane.height, [&](int, int, std::span<const float> values) {
-        for (float v : values) nans += std::isnan(v) ? 1 : 0;
-        return okStatus();
-      });
-  ASSERT_TRUE(status.ok()) << status.error().message;
-  EXPECT_EQ(nans, plane.width * plane.height);
+  EXPECT_EQ(testing::nanCount(*renderer, params, plane.height), plane.width * plane.height);
 }
 
 // NG_WIDE_STORES (templates/main/output.glsl: two floats as one 64-bit

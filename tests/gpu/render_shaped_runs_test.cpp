@@ -18,6 +18,7 @@
 #include "gen/assembly.h"
 #include "gen/generate.h"
 #include "gen/metadata.h"
+#include "gpu/nan_count.h"
 #include "gpu/vulkan_fixture.h"
 #include "ref/shaped.h"
 #include "run/renderer.h"
@@ -110,6 +111,17 @@ constexpr PlaneCase kPlanes[] = {
     {"64 pixels per cell, width 70, region", 70, 2, 1.0 / 64.0, 3, 1, -2.2},
     {"16 pixels per cell, far from the origin", 45, 2, 1.0 / 16.0, 0, 0, 123456.25},
 };
+
+Plane planeOf(const PlaneCase& planeCase) {
+  Plane plane;
+  plane.width = planeCase.width;
+  plane.height = planeCase.height;
+  plane.origin = {planeCase.originX, 5.1, 0.3, 0.7};
+  plane.scale = planeCase.scale;
+  plane.regionX = planeCase.regionX;
+  plane.regionY = planeCase.regionY;
+  return plane;
+}
 
 // How far the GPU may lie from the reference. The value is a weighted mean
 // of octaves, each within plain noise's float error (about 1e-6, gpu_test);
@@ -212,13 +224,7 @@ TEST(RenderShapedRuns, EveryPixelMatchesTheReference) {
       if (planeCase.originX > 1000 &&
           (variant.shaping.pattern != Pattern::none || integerLacunarity(variant.shaping) == 0))
         continue;
-      Plane plane;
-      plane.width = planeCase.width;
-      plane.height = planeCase.height;
-      plane.origin = {planeCase.originX, 5.1, 0.3, 0.7};
-      plane.scale = planeCase.scale;
-      plane.regionX = planeCase.regionX;
-      plane.regionY = planeCase.regionY;
+      const Plane plane = planeOf(planeCase);
       const Errors errors =
           compareRender(renderer, variant, planeParams(plane, variant.dim), plane.height);
       expectWithin(errors, bounds, canonicalName(variant) + ", " + planeCase.name);
@@ -262,13 +268,7 @@ TEST(RenderShapedRuns, DefaultPipelineMatchesTheReference) {
     auto renderer = Renderer::createFromSpirv(vulkan(), *spirv, variant);
     ASSERT_TRUE(renderer.ok()) << renderer.error().message;
     for (const PlaneCase& planeCase : kPlanes) {
-      Plane plane;
-      plane.width = planeCase.width;
-      plane.height = planeCase.height;
-      plane.origin = {planeCase.originX, 5.1, 0.3, 0.7};
-      plane.scale = planeCase.scale;
-      plane.regionX = planeCase.regionX;
-      plane.regionY = planeCase.regionY;
+      const Plane plane = planeOf(planeCase);
       const Errors errors =
           compareRender(*renderer, variant, planeParams(plane, variant.dim), plane.height);
       expectWithin(errors, boundsFor(variant), canonicalName(variant) + ", " + planeCase.name);
@@ -291,14 +291,8 @@ TEST(RenderShapedRuns, DefaultPipelineMatchesTheReference) {
     plane.height = 2;
     PlaneParams params = planeParams(plane, variant.dim);
     params.stepX[1] = 0.01f;
-    int nans = 0;
-    const Status status =
-        renderer->render(params, plane.height, [&](int, int, std::span<const float> values) {
-          for (float v : values) nans += std::isnan(v) ? 1 : 0;
-          return okStatus();
-        });
-    ASSERT_TRUE(status.ok()) << status.error().message;
-    EXPECT_EQ(nans, plane.width * plane.height * outputChannels(variant.shaping, variant.dim));
+    EXPECT_EQ(testing::nanCount(*renderer, params, plane.height),
+              plane.width * plane.height * outputChannels(variant.shaping, variant.dim));
   }
 }
 
