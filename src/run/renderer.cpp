@@ -95,18 +95,15 @@ Result<Renderer> Renderer::assemble(const vk::Context& context, const SpirvModul
   out.columnsPerInvocation_ = columnsPerInvocation(variant, RenderForm::runs);
   out.paddedRows_ = padsRows(variant, RenderForm::runs);
   const auto start = Clock::now();
-  if (buildKernel) {
-    const std::vector<VkDescriptorType> bindings =
-        descriptorTypes(ShaderForm::shader, lookups ? lookups->count() : 0);
-    auto kernel = vk::ComputeKernel::create(context, spirv, bindings, sizeof(PlaneParams));
-    if (!kernel) return kernel.error();
-    out.kernel_ = std::make_unique<vk::ComputeKernel>(std::move(*kernel));
-  }
   auto tables = createTablesBuffer(context, variant);
   if (!tables) return tables.error();
   out.tables_ = std::make_unique<vk::Buffer>(std::move(*tables));
   out.lookups_ = std::move(lookups);
-  if (out.kernel_) out.bindResources(*out.kernel_);
+  if (buildKernel) {
+    auto kernel = out.makeKernel(spirv, {});
+    if (!kernel) return kernel.error();
+    out.kernel_ = std::move(*kernel);
+  }
   auto dispatcher = vk::Dispatcher::create(context);
   if (!dispatcher) return dispatcher.error();
   out.dispatcher_ = std::make_unique<vk::Dispatcher>(std::move(*dispatcher));
@@ -141,16 +138,23 @@ Result<vk::ComputeKernel*> Renderer::kernelFor(const PlaneParams& params) {
     if (s.values == values) return s.kernel.get();
   }
   const auto start = Clock::now();
+  auto kernel = makeKernel(*spirv_, values);
+  if (!kernel) return kernel.error();
+  timings_.pipelineMs += millisecondsSince(start);
+  specialized_.push_back(Specialized{values, std::move(*kernel)});
+  return specialized_.back().kernel.get();
+}
+
+Result<std::unique_ptr<vk::ComputeKernel>> Renderer::makeKernel(
+    const SpirvModule& spirv, std::span<const std::uint32_t> specialization) const {
   const std::vector<VkDescriptorType> bindings =
       descriptorTypes(ShaderForm::shader, lookups_ ? lookups_->count() : 0);
   auto kernel =
-      vk::ComputeKernel::create(*context_, *spirv_, bindings, sizeof(PlaneParams), 0, values);
+      vk::ComputeKernel::create(*context_, spirv, bindings, sizeof(PlaneParams), 0, specialization);
   if (!kernel) return kernel.error();
   auto made = std::make_unique<vk::ComputeKernel>(std::move(*kernel));
   bindResources(*made);
-  timings_.pipelineMs += millisecondsSince(start);
-  specialized_.push_back(Specialized{values, std::move(made)});
-  return specialized_.back().kernel.get();
+  return made;
 }
 
 Status Renderer::render(const Plane& plane, const BandSink& sink) {

@@ -81,6 +81,9 @@ class Renderer {
   // constants the one specialized for the plane's steps (gen/specialization.h),
   // built on first use.
   Result<vk::ComputeKernel*> kernelFor(const PlaneParams& params);
+  // A pipeline of `spirv` with these constant values, its resources bound.
+  Result<std::unique_ptr<vk::ComputeKernel>> makeKernel(
+      const SpirvModule& spirv, std::span<const std::uint32_t> specialization) const;
   void bindResources(vk::ComputeKernel& kernel) const;
 
   const vk::Context* context_ = nullptr;
