@@ -190,10 +190,11 @@ std::string customFunctionSource(const CustomFunction& function) {
   return out;
 }
 
-// templates/main/output.glsl, which the render shaders store through.
-std::string_view outputTemplate() {
+// An embedded template the render shaders share: templates/main/plane.glsl
+// (how they read the plane) and templates/main/output.glsl (how they store).
+std::string_view embeddedTemplate(std::string_view name) {
   for (const EmbeddedFile& file : embeddedTemplates()) {
-    if (file.name == "templates/main/output.glsl") return file.contents;
+    if (file.name == name) return file.contents;
   }
   return {};
 }
@@ -210,21 +211,13 @@ Result<std::string> generateCustomGlsl(const CustomFunction& function, bool wide
   out += "#line 1 \"noisegen-bench-custom-main\"\n";
   out += "layout(local_size_x = " + std::to_string(kLocalSizeX) +
          ", local_size_y = " + std::to_string(kLocalSizeY) + ") in;\n";
-  out +=
-      "layout(push_constant) uniform NgRenderParams {\n"
-      "  ivec4 originCell;\n"
-      "  vec4 originFrac;\n"
-      "  vec4 stepX;\n"
-      "  vec4 stepY;\n"
-      "  uint width;\n"
-      "  uint rows;\n"
-      "  uint firstRow;\n"
-      "  uint firstColumn;\n"
-      "} ng_params;\n";
+  // The render shaders' plane (push constants read before main's first branch).
+  out += "#line 1 \"templates/main/plane.glsl\"\n";
+  out += embeddedTemplate("templates/main/plane.glsl");
   // The render shaders' stores (a vec4 at a time, 64-bit pairs with wide stores).
   if (wideStores) out += "#define NG_WIDE_STORES 1\n";
   out += "#line 1 \"templates/main/output.glsl\"\n";
-  out += outputTemplate();
+  out += embeddedTemplate("templates/main/output.glsl");
   out += "#line 1 \"noisegen-bench-custom-position\"\n";
   out +=
       "vec4 ng_position(uint column, uint row) {\n"
@@ -238,6 +231,7 @@ Result<std::string> generateCustomGlsl(const CustomFunction& function, bool wide
       // The output layout of templates/main/render.comp: kColumnsPerInvocation
       // pixels per invocation, stored as vec4s, rows padded to whole runs.
       "void main() {\n"
+      "  ng_read_plane();\n"
       "  uint row = gl_GlobalInvocationID.y;\n"
       "  uint first = gl_GlobalInvocationID.x * " +
       std::to_string(kColumnsPerInvocation) +

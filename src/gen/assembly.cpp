@@ -1,5 +1,6 @@
 #include "gen/assembly.h"
 
+#include <algorithm>
 #include <array>
 
 #include "variant/registry.h"
@@ -95,18 +96,27 @@ std::string bakeTexelFile(const Variant& v, ShaderForm form) {
 
 std::string mainFile(const Variant& v, ShaderForm form);
 
-// The run mains store through templates/main/output.glsl (pairs of vec4s,
-// 64-bit with GlslOptions::wideStores).
-std::string outputFile(const Variant& v, ShaderForm form) {
+// The run mains: plain, shaped runs, simplex, cellular and the splits'
+// render shader.
+bool runMain(const Variant& v, ShaderForm form) {
   static constexpr std::string_view kRunMains[] = {
       "templates/main/render.comp", "templates/main/render_shaped_runs.comp",
       "templates/simplex/render.comp", "templates/cellular/render.comp",
       "templates/split/render.comp"};
   const std::string main = mainFile(v, form);
-  for (std::string_view runMain : kRunMains) {
-    if (main == runMain) return "templates/main/output.glsl";
-  }
-  return "";
+  return std::ranges::find(kRunMains, main) != std::end(kRunMains);
+}
+
+// The run mains read their plane through templates/main/plane.glsl (the push
+// constants copied before main's first branch).
+std::string planeFile(const Variant& v, ShaderForm form) {
+  return runMain(v, form) ? "templates/main/plane.glsl" : "";
+}
+
+// The run mains store through templates/main/output.glsl (pairs of vec4s,
+// 64-bit with GlslOptions::wideStores).
+std::string outputFile(const Variant& v, ShaderForm form) {
+  return runMain(v, form) ? "templates/main/output.glsl" : "";
 }
 
 std::string mainFile(const Variant& v, ShaderForm form) {
@@ -137,6 +147,7 @@ constexpr std::array kSlots{
     AssemblySlot{"pattern", patternFile},
     AssemblySlot{"shaping runs", shapedRunsFile},
     AssemblySlot{"bake texels", bakeTexelFile},
+    AssemblySlot{"plane", planeFile},
     AssemblySlot{"output", outputFile},
     AssemblySlot{"main", mainFile},
 };

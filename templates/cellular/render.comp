@@ -25,16 +25,7 @@
 
 layout(local_size_x = NG_LOCAL_SIZE_X, local_size_y = NG_LOCAL_SIZE_Y) in;
 
-layout(push_constant) uniform NgRenderParams {
-  ivec4 originCell;
-  vec4 originFrac;
-  vec4 stepX;
-  vec4 stepY;
-  uint width;
-  uint rows;
-  uint firstRow;
-  uint firstColumn;
-} ng_params;
+// The plane: ng_params (templates/main/plane.glsl, read first in main).
 
 // Row j of the band starts at float j * ng_row_stride() in the output
 // buffer (templates/main/output.glsl, ng_store_quad).
@@ -57,6 +48,7 @@ float ng_row_key(float dx, float rest) {
 }
 
 void main() {
+  ng_read_plane();
   uint row = gl_GlobalInvocationID.y;
   uint first = gl_GlobalInvocationID.x * 16u;
   if (row >= ng_params.rows || first >= ng_params.width) return;

@@ -30,16 +30,7 @@
 
 layout(local_size_x = NG_LOCAL_SIZE_X, local_size_y = NG_LOCAL_SIZE_Y) in;
 
-layout(push_constant) uniform NgRenderParams {
-  ivec4 originCell;
-  vec4 originFrac;
-  vec4 stepX;
-  vec4 stepY;
-  uint width;
-  uint rows;
-  uint firstRow;
-  uint firstColumn;
-} ng_params;
+// The plane: ng_params (templates/main/plane.glsl, read first in main).
 
 // Rows with y, z or w steps (oblique through the lattice) need a per-pixel
 // path, and its mere presence beside the along-x path slowed that path by a
@@ -74,6 +65,7 @@ vec4 ng_quad_in_cell(vec4 kept, vec4 row, vec4 x, int cellX, inout uint count) {
 }
 
 void main() {
+  ng_read_plane();
   // The workgroup's runs and rows as the dispatch lays them out, but its
   // invocations numbered rows first: lavapipe packs consecutive invocations
   // into one SIMD vector, so its lanes render the same 16 columns of

@@ -47,16 +47,7 @@
 
 layout(local_size_x = NG_LOCAL_SIZE_X, local_size_y = NG_LOCAL_SIZE_Y) in;
 
-layout(push_constant) uniform NgRenderParams {
-  ivec4 originCell;
-  vec4 originFrac;
-  vec4 stepX;
-  vec4 stepY;
-  uint width;
-  uint rows;
-  uint firstRow;
-  uint firstColumn;
-} ng_params;
+// The plane: ng_params (templates/main/plane.glsl, read first in main).
 
 // As in render.comp: a per-pixel path for rows with y, z or w steps slows
 // the along-x path merely by being in the pipeline, so specialization
@@ -374,6 +365,7 @@ void ng_octave_pixel(NgOctave o, float x, inout float v, inout vec4 g) {
   }
 
 void main() {
+  ng_read_plane();
   uint row = gl_GlobalInvocationID.y;
   uint first = gl_GlobalInvocationID.x * 16u;
   if (row >= ng_params.rows || first >= ng_params.width) return;

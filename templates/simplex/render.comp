@@ -33,16 +33,7 @@
 
 layout(local_size_x = NG_LOCAL_SIZE_X, local_size_y = NG_LOCAL_SIZE_Y) in;
 
-layout(push_constant) uniform NgRenderParams {
-  ivec4 originCell;
-  vec4 originFrac;
-  vec4 stepX;
-  vec4 stepY;
-  uint width;
-  uint rows;
-  uint firstRow;
-  uint firstColumn;
-} ng_params;
+// The plane: ng_params (templates/main/plane.glsl, read first in main).
 
 // Row j of the band starts at float j * ng_row_stride().
 
@@ -290,6 +281,7 @@ void ng_add_corner(NgSlot s, float until, float stepSquared, inout vec4 q0, inou
 }
 
 void main() {
+  ng_read_plane();
   // The workgroup's runs and rows as the dispatch lays them out, but its
   // invocations in order of rows first: lavapipe packs consecutive
   // invocations into one SIMD vector, and the runs of neighbouring rows

@@ -13,16 +13,7 @@
 
 layout(local_size_x = NG_LOCAL_SIZE_X, local_size_y = NG_LOCAL_SIZE_Y) in;
 
-layout(push_constant) uniform NgRenderParams {
-  ivec4 originCell;
-  vec4 originFrac;
-  vec4 stepX;
-  vec4 stepY;
-  uint width;
-  uint rows;
-  uint firstRow;
-  uint firstColumn;
-} ng_params;
+// The plane: ng_params (templates/main/plane.glsl, read first in main).
 
 uint ng_row_stride() { return (ng_params.width + 15u) & ~15u; }
 
@@ -39,6 +30,7 @@ vec4 ng_quad(uint column, vec4 rowOffset, ivec4 originCell) {
 }
 
 void main() {
+  ng_read_plane();
   uint row = gl_GlobalInvocationID.y;
   uint first = gl_GlobalInvocationID.x * 16u;
   if (row >= ng_params.rows || first >= ng_params.width) return;

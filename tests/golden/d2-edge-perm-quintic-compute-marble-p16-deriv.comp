@@ -995,6 +995,49 @@ void ng_add_terms4(vec4 n, vec4 sx, vec4 sy, vec4 sz, vec4 sw, float amplitude,
 #else
 #define NG_RUN_NORM NG_FRACTAL_NORM
 #endif
+#line 1 "templates/main/plane.glsl"
+// The plane a run shader renders (Renderer's PlaneParams, as push
+// constants), read into ng_params by ng_read_plane(), the first statement of
+// main. Why a copy: lavapipe (Mesa 22.3) loads a push constant once for all
+// lanes only where no lane mask is active, before main's first branch; after
+// it (an early return is one) every component read is a gather, eight loads
+// behind a bounds clamp, and the default variant read 15 of them per
+// invocation, about a sixth of its time (docs/performance.md, "Where the
+// time goes, profiled").
+// Pixel (i, j) samples originCell + originFrac + i * stepX + j * stepY; a
+// render larger than one dispatch is issued in bands of rows starting at
+// firstRow; a region of a larger image starts at (firstColumn, firstRow).
+
+layout(push_constant) uniform NgRenderParams {
+  ivec4 originCell;
+  vec4 originFrac;
+  vec4 stepX;
+  vec4 stepY;
+  uint width;
+  uint rows;
+  uint firstRow;
+  uint firstColumn;
+} ng_push_constants;
+
+struct NgPlane {
+  ivec4 originCell;
+  vec4 originFrac;
+  vec4 stepX;
+  vec4 stepY;
+  uint width;
+  uint rows;
+  uint firstRow;
+  uint firstColumn;
+};
+
+NgPlane ng_params;
+
+void ng_read_plane() {
+  ng_params = NgPlane(ng_push_constants.originCell, ng_push_constants.originFrac,
+                      ng_push_constants.stepX, ng_push_constants.stepY, ng_push_constants.width,
+                      ng_push_constants.rows, ng_push_constants.firstRow,
+                      ng_push_constants.firstColumn);
+}
 #line 1 "templates/main/output.glsl"
 // The output buffer of the run shaders (binding 0) and how a run's values
 // reach it: a vec4 at a time, at float 4 * quad. lavapipe (Mesa 22.3) stores
@@ -1071,16 +1114,7 @@ void ng_store_quad(uint quad, vec4 values) {
 
 layout(local_size_x = NG_LOCAL_SIZE_X, local_size_y = NG_LOCAL_SIZE_Y) in;
 
-layout(push_constant) uniform NgRenderParams {
-  ivec4 originCell;
-  vec4 originFrac;
-  vec4 stepX;
-  vec4 stepY;
-  uint width;
-  uint rows;
-  uint firstRow;
-  uint firstColumn;
-} ng_params;
+// The plane: ng_params (templates/main/plane.glsl, read first in main).
 
 // As in render.comp: a per-pixel path for rows with y, z or w steps slows
 // the along-x path merely by being in the pipeline, so specialization
@@ -1398,6 +1432,7 @@ void ng_octave_pixel(NgOctave o, float x, inout float v, inout vec4 g) {
   }
 
 void main() {
+  ng_read_plane();
   uint row = gl_GlobalInvocationID.y;
   uint first = gl_GlobalInvocationID.x * 16u;
   if (row >= ng_params.rows || first >= ng_params.width) return;

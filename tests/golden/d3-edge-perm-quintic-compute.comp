@@ -263,6 +263,49 @@ vec4 ng_cell_row(NgCell c, vec4 f) {
 }
 
 float ng_noise_lattice(ivec4 cell, vec4 f) { return ng_cell_eval(ng_cell_setup(cell), f); }
+#line 1 "templates/main/plane.glsl"
+// The plane a run shader renders (Renderer's PlaneParams, as push
+// constants), read into ng_params by ng_read_plane(), the first statement of
+// main. Why a copy: lavapipe (Mesa 22.3) loads a push constant once for all
+// lanes only where no lane mask is active, before main's first branch; after
+// it (an early return is one) every component read is a gather, eight loads
+// behind a bounds clamp, and the default variant read 15 of them per
+// invocation, about a sixth of its time (docs/performance.md, "Where the
+// time goes, profiled").
+// Pixel (i, j) samples originCell + originFrac + i * stepX + j * stepY; a
+// render larger than one dispatch is issued in bands of rows starting at
+// firstRow; a region of a larger image starts at (firstColumn, firstRow).
+
+layout(push_constant) uniform NgRenderParams {
+  ivec4 originCell;
+  vec4 originFrac;
+  vec4 stepX;
+  vec4 stepY;
+  uint width;
+  uint rows;
+  uint firstRow;
+  uint firstColumn;
+} ng_push_constants;
+
+struct NgPlane {
+  ivec4 originCell;
+  vec4 originFrac;
+  vec4 stepX;
+  vec4 stepY;
+  uint width;
+  uint rows;
+  uint firstRow;
+  uint firstColumn;
+};
+
+NgPlane ng_params;
+
+void ng_read_plane() {
+  ng_params = NgPlane(ng_push_constants.originCell, ng_push_constants.originFrac,
+                      ng_push_constants.stepX, ng_push_constants.stepY, ng_push_constants.width,
+                      ng_push_constants.rows, ng_push_constants.firstRow,
+                      ng_push_constants.firstColumn);
+}
 #line 1 "templates/main/output.glsl"
 // The output buffer of the run shaders (binding 0) and how a run's values
 // reach it: a vec4 at a time, at float 4 * quad. lavapipe (Mesa 22.3) stores
@@ -322,16 +365,7 @@ void ng_store_quad(uint quad, vec4 values) {
 
 layout(local_size_x = NG_LOCAL_SIZE_X, local_size_y = NG_LOCAL_SIZE_Y) in;
 
-layout(push_constant) uniform NgRenderParams {
-  ivec4 originCell;
-  vec4 originFrac;
-  vec4 stepX;
-  vec4 stepY;
-  uint width;
-  uint rows;
-  uint firstRow;
-  uint firstColumn;
-} ng_params;
+// The plane: ng_params (templates/main/plane.glsl, read first in main).
 
 // Rows with y, z or w steps (oblique through the lattice) need a per-pixel
 // path, and its mere presence beside the along-x path slowed that path by a
@@ -366,6 +400,7 @@ vec4 ng_quad_in_cell(vec4 kept, vec4 row, vec4 x, int cellX, inout uint count) {
 }
 
 void main() {
+  ng_read_plane();
   // The workgroup's runs and rows as the dispatch lays them out, but its
   // invocations numbered rows first: lavapipe packs consecutive invocations
   // into one SIMD vector, so its lanes render the same 16 columns of
