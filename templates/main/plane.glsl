@@ -10,17 +10,6 @@
 // render larger than one dispatch is issued in bands of rows starting at
 // firstRow; a region of a larger image starts at (firstColumn, firstRow).
 
-layout(push_constant) uniform NgRenderParams {
-  ivec4 originCell;
-  vec4 originFrac;
-  vec4 stepX;
-  vec4 stepY;
-  uint width;
-  uint rows;
-  uint firstRow;
-  uint firstColumn;
-} ng_push_constants;
-
 struct NgPlane {
   ivec4 originCell;
   vec4 originFrac;
@@ -32,11 +21,12 @@ struct NgPlane {
   uint firstColumn;
 };
 
+// The same 80 bytes as the struct's members on their own: a struct member
+// is aligned as its vec4s are.
+layout(push_constant) uniform NgRenderParams {
+  NgPlane plane;
+} ng_push_constants;
+
 NgPlane ng_params;
 
-void ng_read_plane() {
-  ng_params = NgPlane(ng_push_constants.originCell, ng_push_constants.originFrac,
-                      ng_push_constants.stepX, ng_push_constants.stepY, ng_push_constants.width,
-                      ng_push_constants.rows, ng_push_constants.firstRow,
-                      ng_push_constants.firstColumn);
-}
+void ng_read_plane() { ng_params = ng_push_constants.plane; }

@@ -280,17 +280,6 @@ float ng_noise_lattice(ivec4 cell, vec4 f) {
 // render larger than one dispatch is issued in bands of rows starting at
 // firstRow; a region of a larger image starts at (firstColumn, firstRow).
 
-layout(push_constant) uniform NgRenderParams {
-  ivec4 originCell;
-  vec4 originFrac;
-  vec4 stepX;
-  vec4 stepY;
-  uint width;
-  uint rows;
-  uint firstRow;
-  uint firstColumn;
-} ng_push_constants;
-
 struct NgPlane {
   ivec4 originCell;
   vec4 originFrac;
@@ -302,14 +291,15 @@ struct NgPlane {
   uint firstColumn;
 };
 
+// The same 80 bytes as the struct's members on their own: a struct member
+// is aligned as its vec4s are.
+layout(push_constant) uniform NgRenderParams {
+  NgPlane plane;
+} ng_push_constants;
+
 NgPlane ng_params;
 
-void ng_read_plane() {
-  ng_params = NgPlane(ng_push_constants.originCell, ng_push_constants.originFrac,
-                      ng_push_constants.stepX, ng_push_constants.stepY, ng_push_constants.width,
-                      ng_push_constants.rows, ng_push_constants.firstRow,
-                      ng_push_constants.firstColumn);
-}
+void ng_read_plane() { ng_params = ng_push_constants.plane; }
 #line 1 "templates/main/output.glsl"
 // The output buffer of the run shaders (binding 0) and how a run's values
 // reach it: a vec4 at a time, at float 4 * quad. lavapipe (Mesa 22.3) stores
