@@ -41,8 +41,11 @@ endif()
 if(NOISEGEN_SANITIZE)
   # -fno-sanitize=vptr: Debian's glslang is built without RTTI, and UBSan's
   # vptr check needs the typeinfo of glslang's classes to link.
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
-                      -fno-sanitize-recover=all)
+  # -O1 (after the build type's -O3 on the command line, so it wins): the
+  # instrumented build at -O3 took 23 of CI's 47 minutes, and AddressSanitizer's
+  # documentation asks for -O1 or higher for reasonable speed.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-sanitize=vptr
+                      -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
