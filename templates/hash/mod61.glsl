@@ -31,7 +31,12 @@ float ng_reduce_exact(int x) {
   return y - 61.0 * floor(y * NG_INV61);
 }
 
-uint ng_reduce(int x) { return uint(ng_reduce_exact(x)); }
+// Conversions between the chain's whole floats and uint go through int
+// (the same values: all are below 2^31): lavapipe on AVX2 converts float to
+// uint in six instructions and uint to float in five, against one each for
+// int, and a corner gradient made three of them per corner
+// (docs/performance.md, "Conversions through int").
+uint ng_reduce(int x) { return uint(int(ng_reduce_exact(x))); }
 
 // x^2 mod 61 for a whole x below 122 (a reduced coordinate plus an inner hash).
 float ng_square_mod_exact(float x) {
@@ -39,7 +44,7 @@ float ng_square_mod_exact(float x) {
   return t - 61.0 * floor(t * NG_INV61);
 }
 
-uint ng_square_mod(uint x) { return uint(ng_square_mod_exact(float(x))); }
+uint ng_square_mod(uint x) { return uint(int(ng_square_mod_exact(float(int(x))))); }
 
 uint ng_hash(ivec4 q) {
   float v = float(NG_SEED % NG_HASH_RANGE);
@@ -47,7 +52,7 @@ uint ng_hash(ivec4 q) {
   v = ng_square_mod_exact(ng_reduce_exact(q.z) + v);
   v = ng_square_mod_exact(ng_reduce_exact(q.y) + v);
   v = ng_square_mod_exact(ng_reduce_exact(q.x) + v);
-  return uint(v);
+  return uint(int(v));
 }
 
 // One level of the chain, h(mod(q) + inner) with inner in [0, M): the
@@ -56,7 +61,9 @@ uint ng_hash_nest(int q, uint inner) { return ng_square_mod(ng_reduce(q) + inner
 
 // floor(v * 2^k / 61): the first k binary digits of v / 61, exact for every
 // v < 61 and k <= 8 with the rounded-up 1/61 scaled by 2^k (exactly).
-uint ng_hash_top(uint v, uint k) { return uint(floor(float(v) * (NG_INV61 * float(1u << k)))); }
+uint ng_hash_top(uint v, uint k) {
+  return uint(int(floor(float(int(v)) * (NG_INV61 * float(1u << k)))));
+}
 
 // Leading digits, not low bits (design.md section 3).
 uint ng_hash_index(uint v, uint k) { return ng_hash_top(v, k); }

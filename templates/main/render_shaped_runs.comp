@@ -344,6 +344,27 @@ void ng_octave_pixel(NgOctave o, float x, inout float v, inout vec4 g) {
   v += o.amplitude * term;
   g += (o.amplitude * o.frequency) * slope;
 }
+
+// A finer octave over the run's 16 pixels, one at a time: each pixel's sums
+// leave the front of the shift registers and return at the back with the
+// octave's term added, so after 16 the order is restored. Unrolled, the
+// pushes are only renames.
+void ng_octave_fine(NgOctave o, NgQuads xs, inout NgQuads sum, inout NgQuads dx,
+                    inout NgQuads dy, inout NgQuads dz, inout NgQuads dw) {
+  [[unroll]] for (int i = 0; i < 16; ++i) {
+    vec4 quad = i < 4 ? xs.a : i < 8 ? xs.b : i < 12 ? xs.c : xs.d;
+    float v = sum.a.x;
+    vec4 g = vec4(dx.a.x, dy.a.x, dz.a.x, dw.a.x);
+    ng_octave_pixel(o, quad[i % 4], v, g);
+    ng_push(sum, v);
+#if NG_DERIVATIVES
+    ng_push(dx, g.x);
+    ng_push(dy, g.y);
+    ng_push(dz, g.z);
+    ng_push(dw, g.w);
+#endif
+  }
+}
 #endif
 
 // Octave k of a run along x (k a literal: each octave's frequency, shift and
@@ -357,7 +378,7 @@ void ng_octave_pixel(NgOctave o, float x, inout float v, inout vec4 g) {
     if (k < NG_FINE_FROM) {                                                                 \
       ng_octave_cells(octave, xs, sum, dx, dy, dz, dw);                                     \
     } else {                                                                                \
-      fine[k] = octave;                                                                     \
+      ng_octave_fine(octave, xs, sum, dx, dy, dz, dw);                                      \
     }                                                                                       \
     power = ng_next_power(power);                                                           \
     amplitude *= NG_RUN_GAIN;                                                               \
@@ -392,7 +413,6 @@ void main() {
                 ng_position(first + 14u, rowOffset).x, ng_position(first + 15u, rowOffset).x);
     // Each octave's frequency, shift and powers are constants once the
     // loop is unrolled; octaves from NG_FINE_FROM on wait for the pixel loop.
-    NgOctave fine[NG_RUN_OCTAVES];
     NG_OCTAVE_STEP(0)
 #if NG_RUN_OCTAVES > 1
     NG_OCTAVE_STEP(1)
@@ -439,25 +459,6 @@ void main() {
 #if NG_RUN_OCTAVES > 15
     NG_OCTAVE_STEP(15)
 #endif
-    // The finer octaves pixel by pixel, each pixel's sums from the front of
-    // the shift registers to the back.
-    if (NG_FINE_FROM < NG_RUN_OCTAVES) {
-      for (uint i = 0u; i < 16u; ++i) {
-        float x = ng_position(first + i, rowOffset).x;
-        float v = sum.a.x;
-        vec4 g = vec4(dx.a.x, dy.a.x, dz.a.x, dw.a.x);
-        [[unroll]] for (int k = NG_FINE_FROM; k < NG_RUN_OCTAVES; ++k) {
-          ng_octave_pixel(fine[k], x, v, g);
-        }
-        ng_push(sum, v);
-#if NG_DERIVATIVES
-        ng_push(dx, g.x);
-        ng_push(dy, g.y);
-        ng_push(dz, g.z);
-        ng_push(dw, g.w);
-#endif
-      }
-    }
   } else
 #endif
   {

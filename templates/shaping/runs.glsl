@@ -127,7 +127,8 @@ NgInner ng_inner(ivec4 cell) {
 NgFace ng_face_corner(ivec4 cell, ivec4 c, vec4 f, NG_INNER_T inner) {
   ivec4 q = ng_periodic_corner(cell, c);
 #if NG_RUN_NESTED
-  uint h = uint(ng_run_nest(q.x, inner));
+  // Through int: see hash/mod61.glsl (its chain gives whole floats).
+  uint h = uint(int(ng_run_nest(q.x, inner)));
 #else
   uint h = ng_hash(q);
 #endif

@@ -138,7 +138,12 @@ float ng_reduce_exact(int x) {
   return y - 61.0 * floor(y * NG_INV61);
 }
 
-uint ng_reduce(int x) { return uint(ng_reduce_exact(x)); }
+// Conversions between the chain's whole floats and uint go through int
+// (the same values: all are below 2^31): lavapipe on AVX2 converts float to
+// uint in six instructions and uint to float in five, against one each for
+// int, and a corner gradient made three of them per corner
+// (docs/performance.md, "Conversions through int").
+uint ng_reduce(int x) { return uint(int(ng_reduce_exact(x))); }
 
 // x^2 mod 61 for a whole x below 122 (a reduced coordinate plus an inner hash).
 float ng_square_mod_exact(float x) {
@@ -146,7 +151,7 @@ float ng_square_mod_exact(float x) {
   return t - 61.0 * floor(t * NG_INV61);
 }
 
-uint ng_square_mod(uint x) { return uint(ng_square_mod_exact(float(x))); }
+uint ng_square_mod(uint x) { return uint(int(ng_square_mod_exact(float(int(x))))); }
 
 uint ng_hash(ivec4 q) {
   float v = float(NG_SEED % NG_HASH_RANGE);
@@ -154,7 +159,7 @@ uint ng_hash(ivec4 q) {
   v = ng_square_mod_exact(ng_reduce_exact(q.z) + v);
   v = ng_square_mod_exact(ng_reduce_exact(q.y) + v);
   v = ng_square_mod_exact(ng_reduce_exact(q.x) + v);
-  return uint(v);
+  return uint(int(v));
 }
 
 // One level of the chain, h(mod(q) + inner) with inner in [0, M): the
@@ -163,7 +168,9 @@ uint ng_hash_nest(int q, uint inner) { return ng_square_mod(ng_reduce(q) + inner
 
 // floor(v * 2^k / 61): the first k binary digits of v / 61, exact for every
 // v < 61 and k <= 8 with the rounded-up 1/61 scaled by 2^k (exactly).
-uint ng_hash_top(uint v, uint k) { return uint(floor(float(v) * (NG_INV61 * float(1u << k)))); }
+uint ng_hash_top(uint v, uint k) {
+  return uint(int(floor(float(int(v)) * (NG_INV61 * float(1u << k)))));
+}
 
 // Leading digits, not low bits (design.md section 3).
 uint ng_hash_index(uint v, uint k) { return ng_hash_top(v, k); }
@@ -719,7 +726,8 @@ NgInner ng_inner(ivec4 cell) {
 NgFace ng_face_corner(ivec4 cell, ivec4 c, vec4 f, NG_INNER_T inner) {
   ivec4 q = ng_periodic_corner(cell, c);
 #if NG_RUN_NESTED
-  uint h = uint(ng_run_nest(q.x, inner));
+  // Through int: see hash/mod61.glsl (its chain gives whole floats).
+  uint h = uint(int(ng_run_nest(q.x, inner)));
 #else
   uint h = ng_hash(q);
 #endif
@@ -1428,6 +1436,27 @@ void ng_octave_pixel(NgOctave o, float x, inout float v, inout vec4 g) {
   v += o.amplitude * term;
   g += (o.amplitude * o.frequency) * slope;
 }
+
+// A finer octave over the run's 16 pixels, one at a time: each pixel's sums
+// leave the front of the shift registers and return at the back with the
+// octave's term added, so after 16 the order is restored. Unrolled, the
+// pushes are only renames.
+void ng_octave_fine(NgOctave o, NgQuads xs, inout NgQuads sum, inout NgQuads dx,
+                    inout NgQuads dy, inout NgQuads dz, inout NgQuads dw) {
+  [[unroll]] for (int i = 0; i < 16; ++i) {
+    vec4 quad = i < 4 ? xs.a : i < 8 ? xs.b : i < 12 ? xs.c : xs.d;
+    float v = sum.a.x;
+    vec4 g = vec4(dx.a.x, dy.a.x, dz.a.x, dw.a.x);
+    ng_octave_pixel(o, quad[i % 4], v, g);
+    ng_push(sum, v);
+#if NG_DERIVATIVES
+    ng_push(dx, g.x);
+    ng_push(dy, g.y);
+    ng_push(dz, g.z);
+    ng_push(dw, g.w);
+#endif
+  }
+}
 #endif
 
 // Octave k of a run along x (k a literal: each octave's frequency, shift and
@@ -1441,7 +1470,7 @@ void ng_octave_pixel(NgOctave o, float x, inout float v, inout vec4 g) {
     if (k < NG_FINE_FROM) {                                                                 \
       ng_octave_cells(octave, xs, sum, dx, dy, dz, dw);                                     \
     } else {                                                                                \
-      fine[k] = octave;                                                                     \
+      ng_octave_fine(octave, xs, sum, dx, dy, dz, dw);                                      \
     }                                                                                       \
     power = ng_next_power(power);                                                           \
     amplitude *= NG_RUN_GAIN;                                                               \
@@ -1476,7 +1505,6 @@ void main() {
                 ng_position(first + 14u, rowOffset).x, ng_position(first + 15u, rowOffset).x);
     // Each octave's frequency, shift and powers are constants once the
     // loop is unrolled; octaves from NG_FINE_FROM on wait for the pixel loop.
-    NgOctave fine[NG_RUN_OCTAVES];
     NG_OCTAVE_STEP(0)
 #if NG_RUN_OCTAVES > 1
     NG_OCTAVE_STEP(1)
@@ -1523,25 +1551,6 @@ void main() {
 #if NG_RUN_OCTAVES > 15
     NG_OCTAVE_STEP(15)
 #endif
-    // The finer octaves pixel by pixel, each pixel's sums from the front of
-    // the shift registers to the back.
-    if (NG_FINE_FROM < NG_RUN_OCTAVES) {
-      for (uint i = 0u; i < 16u; ++i) {
-        float x = ng_position(first + i, rowOffset).x;
-        float v = sum.a.x;
-        vec4 g = vec4(dx.a.x, dy.a.x, dz.a.x, dw.a.x);
-        [[unroll]] for (int k = NG_FINE_FROM; k < NG_RUN_OCTAVES; ++k) {
-          ng_octave_pixel(fine[k], x, v, g);
-        }
-        ng_push(sum, v);
-#if NG_DERIVATIVES
-        ng_push(dx, g.x);
-        ng_push(dy, g.y);
-        ng_push(dz, g.z);
-        ng_push(dw, g.w);
-#endif
-      }
-    }
   } else
 #endif
   {

@@ -147,12 +147,13 @@ uint ng_hash_index(uint v, uint k) { return ng_hash_top(v, k); }
 
 // The value of hash value v: (2v + 1) / M - 1, the centres of M equal
 // steps of (-1, 1); a full-word hash gives its 23 leading bits, which float
-// holds exactly.
+// holds exactly. Converted through int (the same value, below 2^24): an
+// unsigned conversion costs lavapipe five instructions on AVX2, a signed one.
 float ng_value_of(uint v) {
 #if defined(NG_HASH_WORD)
-  return float(2u * (v >> 9u) + 1u) * (1.0 / 8388608.0) - 1.0;
+  return float(int(2u * (v >> 9u) + 1u)) * (1.0 / 8388608.0) - 1.0;
 #else
-  return float(2u * v + 1u) / float(NG_HASH_MODULUS) - 1.0;
+  return float(int(2u * v + 1u)) / float(NG_HASH_MODULUS) - 1.0;
 #endif
 }
 
