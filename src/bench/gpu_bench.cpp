@@ -239,15 +239,17 @@ Result<std::string> generateCustomGlsl(const CustomFunction& function, bool wide
       "  if (row >= ng_params.rows || first >= ng_params.width) return;\n"
       "  uint quad = (row * " +
       rowStrideGlsl() + " + first) >> 2u;\n";
+  static_assert(kColumnsPerInvocation == 16, "the harness stores a run as ng_store_run16 does");
+  out += "  ng_store_run16(quad";
   for (int q = 0; q < kColumnsPerInvocation / 4; ++q) {
-    out += "  ng_store_quad(quad + " + std::to_string(q) + "u, vec4(";
+    out += ",\n                 vec4(";
     for (int k = 0; k < 4; ++k) {
       out += std::string(k ? ", " : "") + "ng_custom(ng_position(first + " +
              std::to_string(4 * q + k) + "u, row))";
     }
-    out += "));\n";
+    out += ")";
   }
-  out += "}\n";
+  out += ");\n}\n";
   return out;
 }
 

@@ -127,8 +127,5 @@ void main() {
     }
   }
   uint quad = (row * ng_row_stride() + first) >> 2u;
-  ng_store_quad(quad, q0);
-  ng_store_quad(quad + 1u, q1);
-  ng_store_quad(quad + 2u, q2);
-  ng_store_quad(quad + 3u, q3);
+  ng_store_run16(quad, q0, q1, q2, q3);
 }

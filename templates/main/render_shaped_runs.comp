@@ -89,23 +89,20 @@ void ng_push(inout NgQuads q, float value) {
 // The front pixel's sum returns at the back with `term` added.
 void ng_accumulate(inout NgQuads q, float term) { ng_push(q, q.a.x + term); }
 
-// Four pixels' channels (v, x, y, z, w: the first NG_CHANNELS), interleaved
-// into NG_CHANNELS vec4s from quad `at` on.
+// Four pixels' channels (v, x, y, z, w: the first NG_CHANNELS, 2 to 5),
+// interleaved into NG_CHANNELS vec4s from quad `at` on; with 2 or 4 channels
+// they leave in pairs (`at` is even: a run starts at a whole run of 16
+// pixels). One channel's run is ng_store_run16's.
 void ng_store(uint at, vec4 v, vec4 x, vec4 y, vec4 z, vec4 w) {
-#if NG_CHANNELS == 1
-  ng_store_quad(at, v);
-#elif NG_CHANNELS == 2
-  ng_store_quad(at, vec4(v.x, x.x, v.y, x.y));
-  ng_store_quad(at + 1u, vec4(v.z, x.z, v.w, x.w));
+#if NG_CHANNELS == 2
+  ng_store_quad_pair(at, vec4(v.x, x.x, v.y, x.y), vec4(v.z, x.z, v.w, x.w));
 #elif NG_CHANNELS == 3
   ng_store_quad(at, vec4(v.x, x.x, y.x, v.y));
   ng_store_quad(at + 1u, vec4(x.y, y.y, v.z, x.z));
   ng_store_quad(at + 2u, vec4(y.z, v.w, x.w, y.w));
 #elif NG_CHANNELS == 4
-  ng_store_quad(at, vec4(v.x, x.x, y.x, z.x));
-  ng_store_quad(at + 1u, vec4(v.y, x.y, y.y, z.y));
-  ng_store_quad(at + 2u, vec4(v.z, x.z, y.z, z.z));
-  ng_store_quad(at + 3u, vec4(v.w, x.w, y.w, z.w));
+  ng_store_quad_pair(at, vec4(v.x, x.x, y.x, z.x), vec4(v.y, x.y, y.y, z.y));
+  ng_store_quad_pair(at + 2u, vec4(v.z, x.z, y.z, z.z), vec4(v.w, x.w, y.w, z.w));
 #else
   ng_store_quad(at, vec4(v.x, x.x, y.x, z.x));
   ng_store_quad(at + 1u, vec4(w.x, v.y, x.y, y.y));
@@ -116,11 +113,15 @@ void ng_store(uint at, vec4 v, vec4 x, vec4 y, vec4 z, vec4 w) {
 }
 
 void ng_store_run(uint at, NgQuads v, NgQuads x, NgQuads y, NgQuads z, NgQuads w) {
+#if NG_CHANNELS == 1
+  ng_store_run16(at, v.a, v.b, v.c, v.d);
+#else
   const uint c = uint(NG_CHANNELS);
   ng_store(at, v.a, x.a, y.a, z.a, w.a);
   ng_store(at + c, v.b, x.b, y.b, z.b, w.b);
   ng_store(at + 2u * c, v.c, x.c, y.c, z.c, w.c);
   ng_store(at + 3u * c, v.d, x.d, y.d, z.d, w.d);
+#endif
 }
 
 // Octave k of the run: its term added to every pixel's sums; amplitude,

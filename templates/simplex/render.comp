@@ -376,8 +376,6 @@ void main() {
   ng_add_corner(slots.s4, 16.0, stepSquared, q0, q1, q2, q3);
 #endif
   uint quad = (row * ng_row_stride() + first) >> 2u;
-  ng_store_quad(quad, q0 * NG_SIMPLEX_SCALE);
-  ng_store_quad(quad + 1u, q1 * NG_SIMPLEX_SCALE);
-  ng_store_quad(quad + 2u, q2 * NG_SIMPLEX_SCALE);
-  ng_store_quad(quad + 3u, q3 * NG_SIMPLEX_SCALE);
+  ng_store_run16(quad, q0 * NG_SIMPLEX_SCALE, q1 * NG_SIMPLEX_SCALE, q2 * NG_SIMPLEX_SCALE,
+                 q3 * NG_SIMPLEX_SCALE);
 }

@@ -38,5 +38,8 @@ void main() {
   ivec4 originCell = ng_in_dimensions(ng_params.originCell);
   // Columns past the width fill the row's padding, which is not read back.
   uint quad = (row * ng_row_stride() + first) >> 2u;
-  for (uint i = 0u; i < 4u; ++i) ng_store_quad(quad + i, ng_quad(first + 4u * i, rowOffset, originCell));
+  ng_store_run16(quad, ng_quad(first, rowOffset, originCell),
+                 ng_quad(first + 4u, rowOffset, originCell),
+                 ng_quad(first + 8u, rowOffset, originCell),
+                 ng_quad(first + 12u, rowOffset, originCell));
 }

@@ -1069,11 +1069,18 @@ void ng_read_plane() { ng_params = ng_push_constants.plane; }
 // a buffer one lane and one component at a time, each behind a bounds test,
 // so every float costs a store of its own; with NG_WIDE_STORES (noisegen's
 // renderer on a device with shaderInt64) two floats leave as one 64-bit
-// integer, their bits unchanged: half the stores, the same bytes.
+// integer, their bits unchanged: half the stores, the same bytes. And since
+// each store is a loop over the lanes whose set-up (the lane's mask and the
+// buffer's bounds) is paid per store, two quads leave as one u64vec4 where
+// they are neighbours from an even quad on (ng_store_quad_pair): a run of 16
+// values is two stores (ng_store_run16; docs/performance.md, "Stores: a run
+// in two").
 // Needs: NG_WIDE_STORES (optional; then GL_ARB_gpu_shader_int64).
 
 #if defined(NG_WIDE_STORES)
 layout(std430, set = 0, binding = 0) writeonly buffer NgOutput { u64vec2 ng_pairs[]; };
+// The same buffer, 32 bytes at a time (quads 2i and 2i + 1).
+layout(std430, set = 0, binding = 0) writeonly buffer NgOutputPairs { u64vec4 ng_quad_pairs[]; };
 
 uint64_t ng_float_pair(float low, float high) {
   return packUint2x32(uvec2(floatBitsToUint(low), floatBitsToUint(high)));
@@ -1088,6 +1095,24 @@ void ng_store_quad(uint quad, vec4 values) {
 #else
   ng_quads[quad] = values;
 #endif
+}
+
+// Quads `quad` (even) and quad + 1.
+void ng_store_quad_pair(uint quad, vec4 low, vec4 high) {
+#if defined(NG_WIDE_STORES)
+  ng_quad_pairs[quad >> 1u] =
+      u64vec4(ng_float_pair(low.x, low.y), ng_float_pair(low.z, low.w),
+              ng_float_pair(high.x, high.y), ng_float_pair(high.z, high.w));
+#else
+  ng_store_quad(quad, low);
+  ng_store_quad(quad + 1u, high);
+#endif
+}
+
+// A run's 16 values from quad `quad` (even: runs start at whole runs).
+void ng_store_run16(uint quad, vec4 q0, vec4 q1, vec4 q2, vec4 q3) {
+  ng_store_quad_pair(quad, q0, q1);
+  ng_store_quad_pair(quad + 2u, q2, q3);
 }
 #line 1 "templates/main/render_shaped_runs.comp"
 // Render, shaped gradient noise (docs/shaping.md) in runs: NG_CHANNELS values
@@ -1181,23 +1206,20 @@ void ng_push(inout NgQuads q, float value) {
 // The front pixel's sum returns at the back with `term` added.
 void ng_accumulate(inout NgQuads q, float term) { ng_push(q, q.a.x + term); }
 
-// Four pixels' channels (v, x, y, z, w: the first NG_CHANNELS), interleaved
-// into NG_CHANNELS vec4s from quad `at` on.
+// Four pixels' channels (v, x, y, z, w: the first NG_CHANNELS, 2 to 5),
+// interleaved into NG_CHANNELS vec4s from quad `at` on; with 2 or 4 channels
+// they leave in pairs (`at` is even: a run starts at a whole run of 16
+// pixels). One channel's run is ng_store_run16's.
 void ng_store(uint at, vec4 v, vec4 x, vec4 y, vec4 z, vec4 w) {
-#if NG_CHANNELS == 1
-  ng_store_quad(at, v);
-#elif NG_CHANNELS == 2
-  ng_store_quad(at, vec4(v.x, x.x, v.y, x.y));
-  ng_store_quad(at + 1u, vec4(v.z, x.z, v.w, x.w));
+#if NG_CHANNELS == 2
+  ng_store_quad_pair(at, vec4(v.x, x.x, v.y, x.y), vec4(v.z, x.z, v.w, x.w));
 #elif NG_CHANNELS == 3
   ng_store_quad(at, vec4(v.x, x.x, y.x, v.y));
   ng_store_quad(at + 1u, vec4(x.y, y.y, v.z, x.z));
   ng_store_quad(at + 2u, vec4(y.z, v.w, x.w, y.w));
 #elif NG_CHANNELS == 4
-  ng_store_quad(at, vec4(v.x, x.x, y.x, z.x));
-  ng_store_quad(at + 1u, vec4(v.y, x.y, y.y, z.y));
-  ng_store_quad(at + 2u, vec4(v.z, x.z, y.z, z.z));
-  ng_store_quad(at + 3u, vec4(v.w, x.w, y.w, z.w));
+  ng_store_quad_pair(at, vec4(v.x, x.x, y.x, z.x), vec4(v.y, x.y, y.y, z.y));
+  ng_store_quad_pair(at + 2u, vec4(v.z, x.z, y.z, z.z), vec4(v.w, x.w, y.w, z.w));
 #else
   ng_store_quad(at, vec4(v.x, x.x, y.x, z.x));
   ng_store_quad(at + 1u, vec4(w.x, v.y, x.y, y.y));
@@ -1208,11 +1230,15 @@ void ng_store(uint at, vec4 v, vec4 x, vec4 y, vec4 z, vec4 w) {
 }
 
 void ng_store_run(uint at, NgQuads v, NgQuads x, NgQuads y, NgQuads z, NgQuads w) {
+#if NG_CHANNELS == 1
+  ng_store_run16(at, v.a, v.b, v.c, v.d);
+#else
   const uint c = uint(NG_CHANNELS);
   ng_store(at, v.a, x.a, y.a, z.a, w.a);
   ng_store(at + c, v.b, x.b, y.b, z.b, w.b);
   ng_store(at + 2u * c, v.c, x.c, y.c, z.c, w.c);
   ng_store(at + 3u * c, v.d, x.d, y.d, z.d, w.d);
+#endif
 }
 
 // Octave k of the run: its term added to every pixel's sums; amplitude,

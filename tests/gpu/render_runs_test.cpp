@@ -143,9 +143,10 @@ TEST(RenderRuns, AlongXPipelineWritesNanForObliqueRows) {
 }
 
 // NG_WIDE_STORES (templates/main/output.glsl: two floats as one 64-bit
-// integer, as noisegen's renderer stores on lavapipe) writes the bytes the
-// vec4 stores do, for every run main and channel count; emitted shaders keep
-// the vec4 stores unless asked.
+// integer and two neighbouring quads as one u64vec4, as noisegen's renderer
+// stores on lavapipe) writes the bytes the vec4 stores do, for every run main
+// and channel count (1 to 5); emitted shaders keep the vec4 stores unless
+// asked.
 TEST(RenderRuns, WideStoresWriteTheSameBytes) {
   ASSERT_TRUE(vulkan().shaderInt64());
   const char* const specs[] = {
@@ -158,6 +159,8 @@ TEST(RenderRuns, WideStoresWriteTheSameBytes) {
       "d3-corner-mod61-quintic-compute-fbm-o3-l2-g0.5-deriv",
       "d2-edge-perm-quintic-compute-turbulence-o4-l2-g0.5-marble-f0.75-a0.75-p16",
       "d1-corner-pcg-quintic-compute-ridged-o2-l2-g0.5-deriv",
+      // Five channels (4D with derivatives).
+      "d4-corner-mod61-quintic-compute-deriv",
   };
   for (const char* spec : specs) {
     const Variant variant = *parseVariant(spec);
