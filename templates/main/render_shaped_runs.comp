@@ -9,11 +9,11 @@
 //   16 pixels from the cell's row coefficients (templates/shaping/runs.glsl)
 //   as four vec4s, keeping those inside; the octave's term is then added to
 //   the sums, held as four vec4s per channel;
-// - a pixel at a time (ng_octave_pixel), for octaves whose cells span fewer
-//   pixels: one loop over the 16 pixels after the coarser octaves, each pixel
-//   setting every fine octave's cell up for itself; the pixels' sums pass
-//   through shift registers (each leaves at the front and returns at the back
-//   with the fine octaves' terms added).
+// - a pixel at a time (ng_octave_fine), for octaves whose cells span fewer
+//   pixels: an unrolled loop over the 16 pixels as soon as the octave is set
+//   up, each pixel setting the octave's cell up for itself; the pixels' sums
+//   pass through shift registers (each leaves at the front and returns at
+//   the back with the octave's term added), which unrolled are renames.
 // (lavapipe skips work only by leaving a loop: an `if` runs under a lane
 // mask, a loop's body runs at least once, and every value a loop carries
 // costs a select per pass; docs/performance.md.) Rows with y, z or w steps
