@@ -9,11 +9,13 @@
 //   16 pixels from the cell's row coefficients (templates/shaping/runs.glsl)
 //   as four vec4s, keeping those inside; the octave's term is then added to
 //   the sums, held as four vec4s per channel;
-// - a pixel at a time (ng_octave_fine), for octaves whose cells span fewer
-//   pixels: an unrolled loop over the 16 pixels as soon as the octave is set
-//   up, each pixel setting the octave's cell up for itself; the pixels' sums
-//   pass through shift registers (each leaves at the front and returns at
-//   the back with the octave's term added), which unrolled are renames.
+// - a pixel at a time (ng_octave_pixel), for octaves whose cells span fewer
+//   pixels: one unrolled loop over the 16 pixels after the coarser octaves,
+//   each pixel setting every fine octave's cell up for itself; the pixels'
+//   sums pass through shift registers (each leaves at the front and returns
+//   at the back with the fine octaves' terms added), which unrolled are
+//   renames. (A loop per fine octave counted a few instructions fewer and
+//   took LLVM two to three times as long to compile: docs/performance.md.)
 // (lavapipe skips work only by leaving a loop: an `if` runs under a lane
 // mask, a loop's body runs at least once, and every value a loop carries
 // costs a select per pass; docs/performance.md.) Rows with y, z or w steps
@@ -345,27 +347,6 @@ void ng_octave_pixel(NgOctave o, float x, inout float v, inout vec4 g) {
   v += o.amplitude * term;
   g += (o.amplitude * o.frequency) * slope;
 }
-
-// A finer octave over the run's 16 pixels, one at a time: each pixel's sums
-// leave the front of the shift registers and return at the back with the
-// octave's term added, so after 16 the order is restored. Unrolled, the
-// pushes are only renames.
-void ng_octave_fine(NgOctave o, NgQuads xs, inout NgQuads sum, inout NgQuads dx,
-                    inout NgQuads dy, inout NgQuads dz, inout NgQuads dw) {
-  [[unroll]] for (int i = 0; i < 16; ++i) {
-    vec4 quad = i < 4 ? xs.a : i < 8 ? xs.b : i < 12 ? xs.c : xs.d;
-    float v = sum.a.x;
-    vec4 g = vec4(dx.a.x, dy.a.x, dz.a.x, dw.a.x);
-    ng_octave_pixel(o, quad[i % 4], v, g);
-    ng_push(sum, v);
-#if NG_DERIVATIVES
-    ng_push(dx, g.x);
-    ng_push(dy, g.y);
-    ng_push(dz, g.z);
-    ng_push(dw, g.w);
-#endif
-  }
-}
 #endif
 
 // Octave k of a run along x (k a literal: each octave's frequency, shift and
@@ -379,7 +360,7 @@ void ng_octave_fine(NgOctave o, NgQuads xs, inout NgQuads sum, inout NgQuads dx,
     if (k < NG_FINE_FROM) {                                                                 \
       ng_octave_cells(octave, xs, sum, dx, dy, dz, dw);                                     \
     } else {                                                                                \
-      ng_octave_fine(octave, xs, sum, dx, dy, dz, dw);                                      \
+      fine[k] = octave;                                                                     \
     }                                                                                       \
     power = ng_next_power(power);                                                           \
     amplitude *= NG_RUN_GAIN;                                                               \
@@ -414,6 +395,7 @@ void main() {
                 ng_position(first + 14u, rowOffset).x, ng_position(first + 15u, rowOffset).x);
     // Each octave's frequency, shift and powers are constants once the
     // loop is unrolled; octaves from NG_FINE_FROM on wait for the pixel loop.
+    NgOctave fine[NG_RUN_OCTAVES];
     NG_OCTAVE_STEP(0)
 #if NG_RUN_OCTAVES > 1
     NG_OCTAVE_STEP(1)
@@ -460,6 +442,25 @@ void main() {
 #if NG_RUN_OCTAVES > 15
     NG_OCTAVE_STEP(15)
 #endif
+    // The finer octaves pixel by pixel, each pixel's sums from the front of
+    // the shift registers to the back. Unrolled, the shifts are renames.
+    if (NG_FINE_FROM < NG_RUN_OCTAVES) {
+      [[unroll]] for (uint i = 0u; i < 16u; ++i) {
+        float x = ng_position(first + i, rowOffset).x;
+        float v = sum.a.x;
+        vec4 g = vec4(dx.a.x, dy.a.x, dz.a.x, dw.a.x);
+        [[unroll]] for (int k = NG_FINE_FROM; k < NG_RUN_OCTAVES; ++k) {
+          ng_octave_pixel(fine[k], x, v, g);
+        }
+        ng_push(sum, v);
+#if NG_DERIVATIVES
+        ng_push(dx, g.x);
+        ng_push(dy, g.y);
+        ng_push(dz, g.z);
+        ng_push(dw, g.w);
+#endif
+      }
+    }
   } else
 #endif
   {
