@@ -1127,12 +1127,10 @@ void ng_store_run16(uint quad, vec4 q0, vec4 q1, vec4 q2, vec4 q3) {
 //   as four vec4s, keeping those inside; the octave's term is then added to
 //   the sums, held as four vec4s per channel;
 // - a pixel at a time (ng_octave_pixel), for octaves whose cells span fewer
-//   pixels: one unrolled loop over the 16 pixels after the coarser octaves,
-//   each pixel setting every fine octave's cell up for itself; the pixels'
-//   sums pass through shift registers (each leaves at the front and returns
-//   at the back with the fine octaves' terms added), which unrolled are
-//   renames. (A loop per fine octave counted a few instructions fewer and
-//   took LLVM two to three times as long to compile: docs/performance.md.)
+//   pixels: one loop over the 16 pixels after the coarser octaves, each pixel
+//   setting every fine octave's cell up for itself; the pixels' sums pass
+//   through shift registers (each leaves at the front and returns at the back
+//   with the fine octaves' terms added).
 // (lavapipe skips work only by leaving a loop: an `if` runs under a lane
 // mask, a loop's body runs at least once, and every value a loop carries
 // costs a select per pass; docs/performance.md.) Rows with y, z or w steps
@@ -1560,9 +1558,9 @@ void main() {
     NG_OCTAVE_STEP(15)
 #endif
     // The finer octaves pixel by pixel, each pixel's sums from the front of
-    // the shift registers to the back. Unrolled, the shifts are renames.
+    // the shift registers to the back.
     if (NG_FINE_FROM < NG_RUN_OCTAVES) {
-      [[unroll]] for (uint i = 0u; i < 16u; ++i) {
+      for (uint i = 0u; i < 16u; ++i) {
         float x = ng_position(first + i, rowOffset).x;
         float v = sum.a.x;
         vec4 g = vec4(dx.a.x, dy.a.x, dz.a.x, dw.a.x);
