@@ -11,6 +11,7 @@ namespace {
 
 constexpr std::uint32_t kObliqueRowsId = 0;
 constexpr std::uint32_t kFineFromId = 1;
+constexpr std::uint32_t kSharedUntilId = 2;
 
 // Below this many pixels per cell an octave costs less a pixel at a time
 // (each pixel sets its cell up) than a cell at a time (each cell evaluates
@@ -38,18 +39,28 @@ SpecializationConstant fineFrom() {
               std::to_string(static_cast<int>(kFinePixelsPerCell)) + ")"};
 }
 
+SpecializationConstant sharedUntil() {
+  return {kSharedUntilId, "NG_SHARED_UNTIL", "int", 0,
+          "pixel-at-a-time octaves before this one take the previous pixel's cell faces, one "
+          "face set up per pixel instead of two: valid while the octave's cells span a pixel or "
+          "more (|stepX.x| L^k <= 1), NaN where a plane breaks that; 0 (the default) shares "
+          "none, and noisegen picks the first octave whose cells span less than a pixel"};
+}
+
 // The octave count of a shaped variant's sum (1 without a fractal).
 int octaveCount(const Shaping& s) { return s.fractal == Fractal::none ? 1 : s.octaves; }
 
-// Octave k's frequency as render_shaped_runs.comp steps it: the float product
-// of k lacunarities.
-std::uint32_t firstFineOctave(const Shaping& s, float stepAlongX) {
+// The first octave whose cells span fewer than pixelsPerCell pixels along x
+// (|step| L^k pixelsPerCell > 1), the octave count if none does; octave k's
+// frequency as render_shaped_runs.comp steps it, the float product of k
+// lacunarities, so the shader's own test of the sharing octaves agrees.
+std::uint32_t firstOctaveFinerThan(const Shaping& s, float stepAlongX, float pixelsPerCell) {
   const float step = std::fabs(stepAlongX);
   const float lacunarity = static_cast<float>(s.lacunarity);
   float frequency = 1.0f;
   const int octaves = octaveCount(s);
   for (int k = 0; k < octaves; ++k) {
-    if (step * frequency * kFinePixelsPerCell > 1.0f) return static_cast<std::uint32_t>(k);
+    if (step * frequency * pixelsPerCell > 1.0f) return static_cast<std::uint32_t>(k);
     frequency *= lacunarity;
   }
   return static_cast<std::uint32_t>(octaves);
@@ -70,7 +81,7 @@ std::vector<SpecializationConstant> specializationConstants(const Variant& varia
                                                             ShaderForm form) {
   if (rendersRuns(variant, form, "templates/main/render.comp")) return {obliqueRows()};
   if (rendersRuns(variant, form, "templates/main/render_shaped_runs.comp")) {
-    return {obliqueRows(), fineFrom()};
+    return {obliqueRows(), fineFrom(), sharedUntil()};
   }
   return {};
 }
@@ -84,7 +95,9 @@ std::vector<std::uint32_t> specializationFor(const Variant& variant, ShaderForm 
     if (constant.id == kObliqueRowsId) {
       values.push_back(oblique ? 1u : 0u);
     } else if (constant.id == kFineFromId && !oblique && scaledAlongX(variant.shaping)) {
-      values.push_back(firstFineOctave(variant.shaping, stepX[0]));
+      values.push_back(firstOctaveFinerThan(variant.shaping, stepX[0], kFinePixelsPerCell));
+    } else if (constant.id == kSharedUntilId && !oblique && scaledAlongX(variant.shaping)) {
+      values.push_back(firstOctaveFinerThan(variant.shaping, stepX[0], 1.0f));
     } else {
       // Unused by the path the other constants select: the default, so that
       // no second pipeline of the same code is built.

@@ -26,14 +26,15 @@ struct SpecializationConstant {
 
 // The shader's constants in id order, ids 0, 1, ... (none for most shaders):
 // NG_OBLIQUE_ROWS in templates/main/render.comp and render_shaped_runs.comp,
-// NG_FINE_FROM in render_shaped_runs.comp.
+// NG_FINE_FROM and NG_SHARED_UNTIL in render_shaped_runs.comp.
 std::vector<SpecializationConstant> specializationConstants(const Variant& variant,
                                                             ShaderForm form);
 
 // One value per constant for a plane whose pixels step by stepX along a row
 // (components past variant.dim ignored): NG_OBLIQUE_ROWS true when the rows
 // have y, z or w steps, NG_FINE_FROM the first octave whose cells span
-// fewer than 2 pixels along x (the octave count if none does).
+// fewer than 2 pixels along x (the octave count if none does),
+// NG_SHARED_UNTIL the first whose cells span less than one.
 std::vector<std::uint32_t> specializationFor(const Variant& variant, ShaderForm form,
                                              std::span<const float, 4> stepX);
 

@@ -13,7 +13,9 @@
 //   pixels: one loop over the 16 pixels after the coarser octaves, each pixel
 //   setting every fine octave's cell up for itself; the pixels' sums pass
 //   through shift registers (each leaves at the front and returns at the back
-//   with the fine octaves' terms added).
+//   with the fine octaves' terms added). Octaves before NG_SHARED_UNTIL, whose
+//   cells span a pixel or more, keep the pixel before's faces and set up only
+//   the face ahead (ng_octave_pixel_shared).
 // (lavapipe skips work only by leaving a loop: an `if` runs under a lane
 // mask, a loop's body runs at least once, and every value a loop carries
 // costs a select per pass; docs/performance.md.) Rows with y, z or w steps
@@ -61,6 +63,14 @@ layout(constant_id = 0) const bool NG_OBLIQUE_ROWS = false;
 // same output; noisegen's renderer sets it per plane (gen/specialization.h),
 // and 0, the default, costs what one pixel per invocation would at most.
 layout(constant_id = 1) const int NG_FINE_FROM = 0;
+// Pixel-at-a-time octaves before this one take the previous pixel's cell
+// faces where they can: while an octave's cells span a pixel or more
+// (|stepX.x| L^k <= 1), the next pixel is in the same cell or the next one,
+// so it sets up one face, not two (ng_octave_pixel_shared). The default, 0,
+// shares none; noisegen sets it to the first octave whose cells span less
+// than a pixel. A plane where a sharing octave's cells span less than a
+// pixel is written as NaN, as an oblique row is.
+layout(constant_id = 2) const int NG_SHARED_UNTIL = 0;
 
 
 uint ng_row_pixels() { return (ng_params.width + 15u) & ~15u; }
@@ -345,6 +355,62 @@ void ng_octave_pixel(NgOctave o, float x, inout float v, inout vec4 g) {
   v += o.amplitude * term;
   g += (o.amplitude * o.frequency) * slope;
 }
+
+// A finer octave whose cells span a pixel or more: along the run each pixel
+// is in the cell of the pixel before or the next one along the row's
+// direction (+-1), so it keeps that pixel's faces or moves the one ahead
+// behind, and sets up only the face ahead. A step of two cells, which only
+// rounding at exactly one pixel per cell can make, counts as one: the
+// fraction carries the rest (just past 1 or below 0, where the row's
+// polynomial is the next cell's to rounding).
+// a where `second` is false, else b.
+NgFace ng_face_pick(bool second, NgFace a, NgFace b) {
+  NgFace r;
+  r.v = second ? b.v : a.v;
+#if NG_DERIVATIVES
+  r.dy = second ? b.dy : a.dy;
+  r.dz = second ? b.dz : a.dz;
+  r.dw = second ? b.dw : a.dw;
+#endif
+  return r;
+}
+
+struct NgShared {
+  float key;         // the cell of the pixel before
+  NgFace behind;     // its face against the direction of the row
+  NgFace ahead;      // and the one along it
+};
+
+NgShared ng_shared_start(NgOctave o, float x, float direction) {
+  float key;
+  ng_octave_x(x, o.frequency, o.shiftX, key);
+  NgShared s;
+  s.key = key - direction;
+  s.ahead = ng_face(ng_octave_cell_at(o, key), direction > 0.0 ? 0 : 1, o.frac, o.inner);
+  s.behind = s.ahead;
+  return s;
+}
+
+void ng_octave_pixel_shared(NgOctave o, float x, float direction, inout NgShared s,
+                            inout float v, inout vec4 g) {
+  float key;
+  float fx = ng_octave_x(x, o.frequency, o.shiftX, key);
+  bool moved = key != s.key;
+  float cellKey = moved ? s.key + direction : s.key;
+  fx += key - cellKey;
+  NgFace behind = ng_face_pick(moved, s.behind, s.ahead);
+  NgFace ahead =
+      ng_face(ng_octave_cell_at(o, cellKey), direction > 0.0 ? 1 : 0, o.frac, o.inner);
+  s.key = cellKey;
+  s.behind = behind;
+  s.ahead = ahead;
+  bool forward = direction > 0.0;
+  NgRow row = ng_row_of(ng_face_pick(forward, ahead, behind), ng_face_pick(forward, behind, ahead));
+  vec4 slope;
+  float term = ng_octave_term(row, fx, slope);
+  v += o.amplitude * term;
+  g += (o.amplitude * o.frequency) * slope;
+}
 #endif
 
 // Octave k of a run along x (k a literal: each octave's frequency, shift and
@@ -443,12 +509,24 @@ void main() {
     // The finer octaves pixel by pixel, each pixel's sums from the front of
     // the shift registers to the back.
     if (NG_FINE_FROM < NG_RUN_OCTAVES) {
+      // The sharing octaves' last key and faces, as if the pixel before the
+      // run were in the cell behind the first pixel's.
+      float direction = ng_params.stepX.x < 0.0 ? -1.0 : 1.0;
+      NgShared sharing[NG_RUN_OCTAVES];
+      [[unroll]] for (int k = NG_FINE_FROM; k < NG_SHARED_UNTIL && k < NG_RUN_OCTAVES; ++k) {
+        sharing[k] = ng_shared_start(fine[k], xs.a.x, direction);
+        refused = refused || abs(ng_params.stepX.x) * fine[k].frequency > 1.0;
+      }
       for (uint i = 0u; i < 16u; ++i) {
         float x = ng_position(first + i, rowOffset).x;
         float v = sum.a.x;
         vec4 g = vec4(dx.a.x, dy.a.x, dz.a.x, dw.a.x);
         [[unroll]] for (int k = NG_FINE_FROM; k < NG_RUN_OCTAVES; ++k) {
-          ng_octave_pixel(fine[k], x, v, g);
+          if (k < NG_SHARED_UNTIL) {
+            ng_octave_pixel_shared(fine[k], x, direction, sharing[k], v, g);
+          } else {
+            ng_octave_pixel(fine[k], x, v, g);
+          }
         }
         ng_push(sum, v);
 #if NG_DERIVATIVES

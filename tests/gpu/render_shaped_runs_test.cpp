@@ -296,6 +296,69 @@ TEST(RenderShapedRuns, DefaultPipelineMatchesTheReference) {
   }
 }
 
+// Octaves whose cells span a pixel or more take the previous pixel's faces
+// (NG_SHARED_UNTIL). At exactly one pixel per cell a pixel's cell can lie
+// two cells on from the last pixel's by rounding alone: many origins at 1/64
+// (octave 6) and 1/16 (octave 4), both directions. An emitted shader with
+// every octave sharing renders planes whose cells all span a pixel, and NaN
+// for one whose finest cells do not.
+TEST(RenderShapedRuns, SharedFacesMatchTheReference) {
+  Variant fbm = shaped(3, Hash::mod61, Fractal::fbm, 8);
+  fbm.shaping.derivatives = true;
+  Renderer automatic = runsRenderer(fbm);
+  for (double scale : {1.0 / 64.0, -1.0 / 16.0}) {
+    for (int i = 0; i < 6; ++i) {
+      Plane plane;
+      plane.width = 200;
+      plane.height = 3;
+      plane.origin = {-2.2 + 0.0137 * i, 5.1 + 0.31 * i, 0.3, 0.7};
+      plane.scale = std::abs(scale);
+      PlaneParams params = planeParams(plane, fbm.dim);
+      params.stepX.x = static_cast<float>(scale);
+      expectWithin(compareRender(automatic, fbm, params, plane.height), boundsFor(fbm),
+                   "scale " + std::to_string(scale) + ", origin " + std::to_string(i));
+    }
+  }
+
+  // One pixel per cell from a fraction one float below 1: x = 1.99999994
+  // rounds to 2.0, so pixel 1's cell is two on from pixel 0's.
+  Variant single = shaped(3, Hash::mod61, Fractal::none, 4);
+  single.shaping.derivatives = true;
+  Renderer one = runsRenderer(single);
+  Plane rounding;
+  rounding.width = 40;
+  rounding.height = 2;
+  rounding.origin = {-3.0 + (1.0 - std::ldexp(1.0, -24)), 5.1, 0.3, 0.7};
+  rounding.scale = 1.0;
+  const PlaneParams roundingParams = planeParams(rounding, single.dim);
+  ASSERT_EQ(roundingParams.originFrac.x + 1.0f, 2.0f);
+  expectWithin(compareRender(one, single, roundingParams, rounding.height), boundsFor(single),
+               "one pixel per cell, a cell skipped by rounding");
+
+  auto glsl = generateGlsl(fbm, GlslOptions{});
+  ASSERT_TRUE(glsl.ok()) << glsl.error().message;
+  const std::string defaultValue = "const int NG_SHARED_UNTIL = 0;";
+  const std::size_t at = glsl->source.find(defaultValue);
+  ASSERT_NE(at, std::string::npos);
+  std::string everyOctave = glsl->source;
+  everyOctave.replace(at, defaultValue.size(), "const int NG_SHARED_UNTIL = 8;");
+  auto spirv = compileCompute(everyOctave, glsl->name);
+  ASSERT_TRUE(spirv.ok()) << spirv.error().message;
+  auto sharing = Renderer::createFromSpirv(vulkan(), *spirv, fbm);
+  ASSERT_TRUE(sharing.ok()) << sharing.error().message;
+  Plane coarse;
+  coarse.width = 37;
+  coarse.height = 2;
+  coarse.origin = {-2.2, 5.1, 0.3, 0.7};
+  coarse.scale = 1.0 / 256.0;  // octave 7: 2 pixels per cell
+  expectWithin(compareRender(*sharing, fbm, planeParams(coarse, fbm.dim), coarse.height),
+               boundsFor(fbm), "every octave sharing, 1/256");
+  Plane fine = coarse;
+  fine.scale = 1.0 / 64.0;  // octave 7: half a pixel per cell
+  EXPECT_EQ(testing::nanCount(*sharing, planeParams(fine, fbm.dim), fine.height),
+            fine.width * fine.height * outputChannels(fbm.shaping, fbm.dim));
+}
+
 // Where the runs form does not apply, the pixel-per-invocation shader renders:
 // lacunarity 16 past 2^24 at the last octave, other families, the GPU form.
 TEST(RenderShapedRuns, OtherShapedVariantsKeepThePixelForm) {
