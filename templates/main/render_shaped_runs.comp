@@ -433,8 +433,15 @@ void ng_octave_pixel_shared(NgOctave o, float x, float direction, inout NgShared
 
 void main() {
   ng_read_plane();
-  uint row = gl_GlobalInvocationID.y;
-  uint first = gl_GlobalInvocationID.x * 16u;
+  // Invocations numbered rows first, as in render.comp: the lanes of one
+  // SIMD vector render the same 16 columns of neighbouring rows, so along x
+  // every lane meets an octave's cells at the same pixels, and the cells'
+  // loop runs as many passes as one run has cells, not as many as the
+  // vector's 8 neighbouring runs of one row have at most.
+  uint localRun = gl_LocalInvocationIndex / uint(NG_LOCAL_SIZE_Y);
+  uint localRow = gl_LocalInvocationIndex % uint(NG_LOCAL_SIZE_Y);
+  uint row = gl_WorkGroupID.y * uint(NG_LOCAL_SIZE_Y) + localRow;
+  uint first = (gl_WorkGroupID.x * uint(NG_LOCAL_SIZE_X) + localRun) * 16u;
   if (row >= ng_params.rows || first >= ng_params.width) return;
   vec4 rowOffset = ng_params.stepY * float(row + ng_params.firstRow);
   ivec4 originCell = ng_in_dimensions(ng_params.originCell);
