@@ -524,24 +524,30 @@ void main() {
         sharing[k] = ng_shared_start(fine[k], xs.a.x, direction);
         refused = refused || abs(ng_params.stepX.x) * fine[k].frequency > 1.0;
       }
-      for (uint i = 0u; i < 16u; ++i) {
-        float x = ng_position(first + i, rowOffset).x;
-        float v = sum.a.x;
-        vec4 g = vec4(dx.a.x, dy.a.x, dz.a.x, dw.a.x);
-        [[unroll]] for (int k = NG_FINE_FROM; k < NG_RUN_OCTAVES; ++k) {
-          if (k < NG_SHARED_UNTIL) {
-            ng_octave_pixel_shared(fine[k], x, direction, sharing[k], v, g);
-          } else {
-            ng_octave_pixel(fine[k], x, v, g);
+      // Two pixels per pass: the shift registers' moves and the selects of
+      // the values the loop carries come once per two pixels (four per pass
+      // counted more instructions, spilling: docs/performance.md).
+      for (uint pair = 0u; pair < 16u; pair += 2u) {
+        [[unroll]] for (uint j = 0u; j < 2u; ++j) {
+          uint i = pair + j;
+          float x = ng_position(first + i, rowOffset).x;
+          float v = sum.a.x;
+          vec4 g = vec4(dx.a.x, dy.a.x, dz.a.x, dw.a.x);
+          [[unroll]] for (int k = NG_FINE_FROM; k < NG_RUN_OCTAVES; ++k) {
+            if (k < NG_SHARED_UNTIL) {
+              ng_octave_pixel_shared(fine[k], x, direction, sharing[k], v, g);
+            } else {
+              ng_octave_pixel(fine[k], x, v, g);
+            }
           }
-        }
-        ng_push(sum, v);
+          ng_push(sum, v);
 #if NG_DERIVATIVES
-        ng_push(dx, g.x);
-        ng_push(dy, g.y);
-        ng_push(dz, g.z);
-        ng_push(dw, g.w);
+          ng_push(dx, g.x);
+          ng_push(dy, g.y);
+          ng_push(dz, g.z);
+          ng_push(dw, g.w);
 #endif
+        }
       }
     }
   } else
