@@ -17,6 +17,10 @@ constexpr std::uint32_t kSharedUntilId = 2;
 // (each pixel sets its cell up) than a cell at a time (each cell evaluates
 // all 16 pixels of the run): docs/performance.md measures it.
 constexpr float kFinePixelsPerCell = 2.0f;
+// Once some octave renders a pixel at a time, the pixel loop is paid for, and
+// an octave of fewer than 4 pixels per cell costs less in it (sharing faces)
+// than a cell at a time.
+constexpr float kJoinPixelsPerCell = 4.0f;
 
 bool rendersRuns(const Variant& variant, ShaderForm form, std::string_view main) {
   return form == ShaderForm::shader && mainTemplate(variant, form) == main;
@@ -34,9 +38,11 @@ SpecializationConstant fineFrom() {
           "pixel at a time; any value gives the same output, 0 (the default) costs at most what "
           "one pixel per invocation does, and noisegen picks the first octave whose cells span "
           "fewer than " +
-              std::to_string(static_cast<int>(kFinePixelsPerCell)) +
+              std::to_string(static_cast<int>(kJoinPixelsPerCell)) +
               " pixels along x (|stepX.x| L^k > 1/" +
-              std::to_string(static_cast<int>(kFinePixelsPerCell)) + ")"};
+              std::to_string(static_cast<int>(kJoinPixelsPerCell)) + ") if one spans fewer than " +
+              std::to_string(static_cast<int>(kFinePixelsPerCell)) +
+              ", else none (the octave count)"};
 }
 
 SpecializationConstant sharedUntil() {
@@ -95,7 +101,10 @@ std::vector<std::uint32_t> specializationFor(const Variant& variant, ShaderForm 
     if (constant.id == kObliqueRowsId) {
       values.push_back(oblique ? 1u : 0u);
     } else if (constant.id == kFineFromId && !oblique && scaledAlongX(variant.shaping)) {
-      values.push_back(firstOctaveFinerThan(variant.shaping, stepX[0], kFinePixelsPerCell));
+      std::uint32_t fine = firstOctaveFinerThan(variant.shaping, stepX[0], kFinePixelsPerCell);
+      if (fine < static_cast<std::uint32_t>(octaveCount(variant.shaping)))
+        fine = firstOctaveFinerThan(variant.shaping, stepX[0], kJoinPixelsPerCell);
+      values.push_back(fine);
     } else if (constant.id == kSharedUntilId && !oblique && scaledAlongX(variant.shaping)) {
       values.push_back(firstOctaveFinerThan(variant.shaping, stepX[0], 1.0f));
     } else {

@@ -33,8 +33,8 @@ std::vector<SpecializationConstant> specializationConstants(const Variant& varia
 // One value per constant for a plane whose pixels step by stepX along a row
 // (components past variant.dim ignored): NG_OBLIQUE_ROWS true when the rows
 // have y, z or w steps, NG_FINE_FROM the first octave whose cells span
-// fewer than 2 pixels along x (the octave count if none does),
-// NG_SHARED_UNTIL the first whose cells span less than one.
+// fewer than 4 pixels along x if one spans fewer than 2 (else the octave
+// count), NG_SHARED_UNTIL the first whose cells span less than one.
 std::vector<std::uint32_t> specializationFor(const Variant& variant, ShaderForm form,
                                              std::span<const float, 4> stepX);
 

@@ -58,10 +58,11 @@ layout(local_size_x = NG_LOCAL_SIZE_X, local_size_y = NG_LOCAL_SIZE_Y) in;
 layout(constant_id = 0) const bool NG_OBLIQUE_ROWS = false;
 // Octaves before this one render a cell at a time, the cell's row shared by
 // the pixels inside; the octaves from it on a pixel at a time, each pixel
-// setting its own cell up, which costs less once cells span a pixel or two
-// (and skips the cells between pixels further apart). Every value gives the
-// same output; noisegen's renderer sets it per plane (gen/specialization.h),
-// and 0, the default, costs what one pixel per invocation would at most.
+// setting its own cell up, which costs less once cells span a few pixels or
+// fewer (and skips the cells between pixels further apart). Every value
+// gives the same output; noisegen's renderer sets it per plane
+// (gen/specialization.h), and 0, the default, costs what one pixel per
+// invocation would at most.
 layout(constant_id = 1) const int NG_FINE_FROM = 0;
 // Pixel-at-a-time octaves before this one take the previous pixel's cell
 // faces where they can: while an octave's cells span a pixel or more

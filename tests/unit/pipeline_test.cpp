@@ -147,8 +147,8 @@ TEST(Templates, EveryRegistryTemplateIsEmbedded) {
 
 // The values the renderer gives a shader's specialization constants follow
 // the plane: NG_OBLIQUE_ROWS from the row's y, z, w steps, NG_FINE_FROM the
-// first octave whose cells span fewer than 2 pixels along x, NG_SHARED_UNTIL
-// the first whose cells span less than one.
+// first octave whose cells span fewer than 4 pixels along x if one spans
+// fewer than 2, NG_SHARED_UNTIL the first whose cells span less than one.
 TEST(Specialization, ValuesFollowThePlane) {
   const auto along = [](float x) { return std::array<float, 4>{x, 0.0f, 0.0f, 0.0f}; };
   const Variant plain = *parseVariant("d3-corner-mod61-quintic-compute");
@@ -167,9 +167,12 @@ TEST(Specialization, ValuesFollowThePlane) {
   EXPECT_EQ(constants[2].name, "NG_SHARED_UNTIL");
   EXPECT_EQ(constants[2].defaultValue, 0u);
   using Values = std::vector<std::uint32_t>;
-  // Octave k's cells span 64 / 2^k pixels: octave 6's one pixel, 7's half.
-  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 64)), (Values{0, 6, 7}));
-  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(-1.0f / 16)), (Values{0, 4, 5}));
+  // Octave k's cells span 64 / 2^k pixels: octave 5's two, 6's one, 7's half.
+  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 64)), (Values{0, 5, 7}));
+  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(-1.0f / 16)), (Values{0, 3, 5}));
+  // Six octaves at 1/64: octave 5 is the finest and renders a cell at a time.
+  const Variant six = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o6-l2-g0.5");
+  EXPECT_EQ(specializationFor(six, ShaderForm::shader, along(1.0f / 64)), (Values{0, 6, 6}));
   EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 1024)), (Values{0, 8, 8}));
   EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.7f)), (Values{0, 0, 0}));
   // Oblique rows and other lacunarities take the other path: the default.
