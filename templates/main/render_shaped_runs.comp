@@ -357,13 +357,6 @@ void ng_octave_pixel(NgOctave o, float x, inout float v, inout vec4 g) {
   g += (o.amplitude * o.frequency) * slope;
 }
 
-// A finer octave whose cells span a pixel or more: along the run each pixel
-// is in the cell of the pixel before or the next one along the row's
-// direction (+-1), so it keeps that pixel's faces or moves the one ahead
-// behind, and sets up only the face ahead. A step of two cells, which only
-// rounding at exactly one pixel per cell can make, counts as one: the
-// fraction carries the rest (just past 1 or below 0, where the row's
-// polynomial is the next cell's to rounding).
 // a where `second` is false, else b.
 NgFace ng_face_pick(bool second, NgFace a, NgFace b) {
   NgFace r;
@@ -376,12 +369,15 @@ NgFace ng_face_pick(bool second, NgFace a, NgFace b) {
   return r;
 }
 
+// What a sharing octave carries from pixel to pixel.
 struct NgShared {
-  float key;         // the cell of the pixel before
-  NgFace behind;     // its face against the direction of the row
-  NgFace ahead;      // and the one along it
+  float key;      // the cell of the pixel before
+  NgFace behind;  // its face against the direction of the row
+  NgFace ahead;   // and the one along it
 };
 
+// The state before the run's first pixel: as if the pixel before were in the
+// cell behind the first pixel's, whose face ahead is the first cell's behind.
 NgShared ng_shared_start(NgOctave o, float x, float direction) {
   float key;
   ng_octave_x(x, o.frequency, o.shiftX, key);
@@ -392,6 +388,13 @@ NgShared ng_shared_start(NgOctave o, float x, float direction) {
   return s;
 }
 
+// A finer octave whose cells span a pixel or more: along the run each pixel
+// is in the cell of the pixel before or the next one along the row's
+// direction (+-1), so it keeps that pixel's faces or moves the one ahead
+// behind, and sets up only the face ahead. A step of two cells, which only
+// rounding at exactly one pixel per cell can make, counts as one: the
+// fraction carries the rest (just past 1 or below 0, where the row's
+// polynomial is the next cell's to rounding).
 void ng_octave_pixel_shared(NgOctave o, float x, float direction, inout NgShared s,
                             inout float v, inout vec4 g) {
   float key;
@@ -406,7 +409,8 @@ void ng_octave_pixel_shared(NgOctave o, float x, float direction, inout NgShared
   s.behind = behind;
   s.ahead = ahead;
   bool forward = direction > 0.0;
-  NgRow row = ng_row_of(ng_face_pick(forward, ahead, behind), ng_face_pick(forward, behind, ahead));
+  NgRow row =
+      ng_row_of(ng_face_pick(forward, ahead, behind), ng_face_pick(forward, behind, ahead));
   vec4 slope;
   float term = ng_octave_term(row, fx, slope);
   v += o.amplitude * term;
