@@ -521,8 +521,8 @@ void main() {
     // The finer octaves pixel by pixel, each pixel's sums from the front of
     // the shift registers to the back.
     if (NG_FINE_FROM < NG_RUN_OCTAVES) {
-      // The sharing octaves' last key and faces, as if the pixel before the
-      // run were in the cell behind the first pixel's.
+      // The sharing octaves' state before the first pixel (ng_shared_start);
+      // a plane whose cells are finer than a sharing octave allows is refused.
       float direction = ng_params.stepX.x < 0.0 ? -1.0 : 1.0;
       NgShared sharing[NG_RUN_OCTAVES];
       [[unroll]] for (int k = NG_FINE_FROM; k < NG_SHARED_UNTIL && k < NG_RUN_OCTAVES; ++k) {

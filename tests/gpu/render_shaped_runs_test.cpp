@@ -297,11 +297,12 @@ TEST(RenderShapedRuns, DefaultPipelineMatchesTheReference) {
 }
 
 // Octaves whose cells span a pixel or more take the previous pixel's faces
-// (NG_SHARED_UNTIL). At exactly one pixel per cell a pixel's cell can lie
-// two cells on from the last pixel's by rounding alone: many origins at 1/64
-// (octave 6) and 1/16 (octave 4), both directions. An emitted shader with
-// every octave sharing renders planes whose cells all span a pixel, and NaN
-// for one whose finest cells do not.
+// (NG_SHARED_UNTIL): many origins at 1/64 (octaves 5 and 6 share) and -1/16
+// (octaves 3 and 4), both directions. At exactly one pixel per cell a
+// pixel's cell can lie two cells on from the last pixel's by rounding alone:
+// a plane built so that it does. An emitted shader with every octave sharing
+// renders planes whose cells all span a pixel, and NaN for one whose finest
+// cells do not.
 TEST(RenderShapedRuns, SharedFacesMatchTheReference) {
   Variant fbm = shaped(3, Hash::mod61, Fractal::fbm, 8);
   fbm.shaping.derivatives = true;
