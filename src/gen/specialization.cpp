@@ -12,6 +12,7 @@ namespace {
 constexpr std::uint32_t kObliqueRowsId = 0;
 constexpr std::uint32_t kFineFromId = 1;
 constexpr std::uint32_t kSharedUntilId = 2;
+constexpr std::uint32_t kPairedUntilId = 3;
 
 // Below this many pixels per cell an octave costs less a pixel at a time
 // (each pixel sets its cell up) than a cell at a time (each cell evaluates
@@ -19,8 +20,10 @@ constexpr std::uint32_t kSharedUntilId = 2;
 constexpr float kFinePixelsPerCell = 2.0f;
 // Once some octave renders a pixel at a time, the pixel loop is paid for, and
 // an octave of fewer than 4 pixels per cell costs less in it (sharing faces)
-// than a cell at a time.
+// than a cell at a time; with derivatives, whose four channels make each
+// pass over the run's pixels dearer, one of fewer than 8 (docs/performance.md).
 constexpr float kJoinPixelsPerCell = 4.0f;
+constexpr float kJoinPixelsPerCellWithDerivatives = 8.0f;
 
 bool rendersRuns(const Variant& variant, ShaderForm form, std::string_view main) {
   return form == ShaderForm::shader && mainTemplate(variant, form) == main;
@@ -40,7 +43,9 @@ SpecializationConstant fineFrom() {
           "fewer than " +
               std::to_string(static_cast<int>(kJoinPixelsPerCell)) +
               " pixels along x (|stepX.x| L^k > 1/" +
-              std::to_string(static_cast<int>(kJoinPixelsPerCell)) + ") if one spans fewer than " +
+              std::to_string(static_cast<int>(kJoinPixelsPerCell)) + "; " +
+              std::to_string(static_cast<int>(kJoinPixelsPerCellWithDerivatives)) +
+              " with derivatives) if one spans fewer than " +
               std::to_string(static_cast<int>(kFinePixelsPerCell)) +
               ", else none (the octave count)"};
 }
@@ -51,6 +56,14 @@ SpecializationConstant sharedUntil() {
           "face set up per pixel instead of two: valid while the octave's cells span a pixel or "
           "more (|stepX.x| L^k <= 1), NaN where a plane breaks that; 0 (the default) shares "
           "none, and noisegen picks the first octave whose cells span less than a pixel"};
+}
+
+SpecializationConstant pairedUntil() {
+  return {kPairedUntilId, "NG_PAIRED_UNTIL", "int", 0,
+          "sharing octaves before this one set up one face per pass of two pixels instead of "
+          "one per pixel: valid while the octave's cells span two pixels or more (|stepX.x| L^k "
+          "<= 1/2), NaN where a plane breaks that; 0 (the default) pairs none, and noisegen "
+          "picks the first octave whose cells span less than two pixels"};
 }
 
 // The octave count of a shaped variant's sum (1 without a fractal).
@@ -87,7 +100,7 @@ std::vector<SpecializationConstant> specializationConstants(const Variant& varia
                                                             ShaderForm form) {
   if (rendersRuns(variant, form, "templates/main/render.comp")) return {obliqueRows()};
   if (rendersRuns(variant, form, "templates/main/render_shaped_runs.comp")) {
-    return {obliqueRows(), fineFrom(), sharedUntil()};
+    return {obliqueRows(), fineFrom(), sharedUntil(), pairedUntil()};
   }
   return {};
 }
@@ -103,10 +116,14 @@ std::vector<std::uint32_t> specializationFor(const Variant& variant, ShaderForm 
     } else if (constant.id == kFineFromId && !oblique && scaledAlongX(variant.shaping)) {
       std::uint32_t fine = firstOctaveFinerThan(variant.shaping, stepX[0], kFinePixelsPerCell);
       if (fine < static_cast<std::uint32_t>(octaveCount(variant.shaping)))
-        fine = firstOctaveFinerThan(variant.shaping, stepX[0], kJoinPixelsPerCell);
+        fine = firstOctaveFinerThan(
+            variant.shaping, stepX[0],
+            variant.shaping.derivatives ? kJoinPixelsPerCellWithDerivatives : kJoinPixelsPerCell);
       values.push_back(fine);
     } else if (constant.id == kSharedUntilId && !oblique && scaledAlongX(variant.shaping)) {
       values.push_back(firstOctaveFinerThan(variant.shaping, stepX[0], 1.0f));
+    } else if (constant.id == kPairedUntilId && !oblique && scaledAlongX(variant.shaping)) {
+      values.push_back(firstOctaveFinerThan(variant.shaping, stepX[0], 2.0f));
     } else {
       // Unused by the path the other constants select: the default, so that
       // no second pipeline of the same code is built.

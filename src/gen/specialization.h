@@ -26,15 +26,17 @@ struct SpecializationConstant {
 
 // The shader's constants in id order, ids 0, 1, ... (none for most shaders):
 // NG_OBLIQUE_ROWS in templates/main/render.comp and render_shaped_runs.comp,
-// NG_FINE_FROM and NG_SHARED_UNTIL in render_shaped_runs.comp.
+// NG_FINE_FROM, NG_SHARED_UNTIL and NG_PAIRED_UNTIL in
+// render_shaped_runs.comp.
 std::vector<SpecializationConstant> specializationConstants(const Variant& variant,
                                                             ShaderForm form);
 
 // One value per constant for a plane whose pixels step by stepX along a row
 // (components past variant.dim ignored): NG_OBLIQUE_ROWS true when the rows
 // have y, z or w steps, NG_FINE_FROM the first octave whose cells span
-// fewer than 4 pixels along x if one spans fewer than 2 (else the octave
-// count), NG_SHARED_UNTIL the first whose cells span less than one.
+// fewer than 4 pixels along x (8 with derivatives) if one spans fewer than 2
+// (else the octave count), NG_SHARED_UNTIL the first whose cells span less
+// than one, NG_PAIRED_UNTIL the first whose cells span less than two.
 std::vector<std::uint32_t> specializationFor(const Variant& variant, ShaderForm form,
                                              std::span<const float, 4> stepX);
 

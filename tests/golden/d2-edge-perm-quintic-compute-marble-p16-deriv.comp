@@ -1098,7 +1098,9 @@ void ng_store_run16(uint quad, vec4 q0, vec4 q1, vec4 q2, vec4 q3) {
 //   through shift registers (each leaves at the front and returns at the back
 //   with the fine octaves' terms added). Octaves before NG_SHARED_UNTIL, whose
 //   cells span a pixel or more, keep the pixel before's faces and set up only
-//   the face ahead (ng_octave_pixel_shared).
+//   the face ahead (ng_octave_pixel_shared); those before NG_PAIRED_UNTIL,
+//   whose cells span two pixels or more, one face per two pixels
+//   (ng_octave_pair_shared).
 // (lavapipe skips work only by leaving a loop: an `if` runs under a lane
 // mask, a loop's body runs at least once, and every value a loop carries
 // costs a select per pass; docs/performance.md.) Rows with y, z or w steps
@@ -1155,6 +1157,13 @@ layout(constant_id = 1) const int NG_FINE_FROM = 0;
 // than a pixel. A plane where a sharing octave's cells span less than a
 // pixel is written as NaN, as an oblique row is.
 layout(constant_id = 2) const int NG_SHARED_UNTIL = 0;
+// Sharing octaves before this one set up one face per pass of the pixel loop,
+// which renders two pixels per pass: while an octave's cells span two pixels
+// or more (|stepX.x| L^k <= 1/2), a pass's second pixel is at most one cell on
+// from the pass before's last (ng_octave_pair_shared). The default, 0, pairs
+// none; noisegen sets it to the first octave whose cells span less than two
+// pixels. A plane where a pairing octave's cells span less is written as NaN.
+layout(constant_id = 3) const int NG_PAIRED_UNTIL = 0;
 
 
 uint ng_row_pixels() { return (ng_params.width + 15u) & ~15u; }
@@ -1471,6 +1480,18 @@ NgShared ng_shared_start(NgOctave o, float x, float direction) {
   return s;
 }
 
+// The term of a pixel at fraction fx of the cell whose faces against and
+// along the row's direction are `behind` and `ahead`, added to its sums.
+void ng_add_shared_term(NgOctave o, bool forward, NgFace behind, NgFace ahead, float fx,
+                        inout float v, inout vec4 g) {
+  NgRow row =
+      ng_row_of(ng_face_pick(forward, ahead, behind), ng_face_pick(forward, behind, ahead));
+  vec4 slope;
+  float term = ng_octave_term(row, fx, slope);
+  v += o.amplitude * term;
+  g += (o.amplitude * o.frequency) * slope;
+}
+
 // A finer octave whose cells span a pixel or more: along the run each pixel
 // is in the cell of the pixel before or the next one along the row's
 // direction (+-1), so it keeps that pixel's faces or moves the one ahead
@@ -1491,13 +1512,47 @@ void ng_octave_pixel_shared(NgOctave o, float x, float direction, inout NgShared
   s.key = cellKey;
   s.behind = behind;
   s.ahead = ahead;
+  ng_add_shared_term(o, direction > 0.0, behind, ahead, fx, v, g);
+}
+
+// A pairing octave's state before the run: the first pixel's cell and both
+// its faces (a pass's first pixel may then stay in it, its second move on).
+NgShared ng_paired_start(NgOctave o, float x, float direction) {
+  float key;
+  ng_octave_x(x, o.frequency, o.shiftX, key);
+  ivec4 cell = ng_octave_cell_at(o, key);
   bool forward = direction > 0.0;
-  NgRow row =
-      ng_row_of(ng_face_pick(forward, ahead, behind), ng_face_pick(forward, behind, ahead));
-  vec4 slope;
-  float term = ng_octave_term(row, fx, slope);
-  v += o.amplitude * term;
-  g += (o.amplitude * o.frequency) * slope;
+  NgShared s;
+  s.key = key;
+  s.behind = ng_face(cell, forward ? 0 : 1, o.frac, o.inner);
+  s.ahead = ng_face(cell, forward ? 1 : 0, o.frac, o.inner);
+  return s;
+}
+
+// A finer octave whose cells span two pixels or more, at a pass's two pixels
+// x0 and x1: from the pass before's last pixel to x1 is two pixels, a cell at
+// most, so the pass moves on one cell or none and sets up one face, the new
+// cell's ahead; x0 is in the old cell or the new one. Where rounding alone
+// (exactly two pixels per cell) puts a pixel two cells on, the fraction
+// carries the second, as in ng_octave_pixel_shared.
+void ng_octave_pair_shared(NgOctave o, float x0, float x1, float direction, inout NgShared s,
+                           inout float v0, inout vec4 g0, inout float v1, inout vec4 g1) {
+  float key0, key1;
+  float fx0 = ng_octave_x(x0, o.frequency, o.shiftX, key0);
+  float fx1 = ng_octave_x(x1, o.frequency, o.shiftX, key1);
+  bool moved = key1 != s.key;
+  float cellKey = moved ? s.key + direction : s.key;
+  bool forward = direction > 0.0;
+  NgFace behind = ng_face_pick(moved, s.behind, s.ahead);
+  NgFace ahead = ng_face(ng_octave_cell_at(o, cellKey), forward ? 1 : 0, o.frac, o.inner);
+  bool firstMoved = key0 != s.key;
+  ng_add_shared_term(o, forward, ng_face_pick(firstMoved, s.behind, behind),
+                     ng_face_pick(firstMoved, s.ahead, ahead),
+                     fx0 + (key0 - (firstMoved ? cellKey : s.key)), v0, g0);
+  ng_add_shared_term(o, forward, behind, ahead, fx1 + (key1 - cellKey), v1, g1);
+  s.key = cellKey;
+  s.behind = behind;
+  s.ahead = ahead;
 }
 #endif
 
@@ -1604,38 +1659,56 @@ void main() {
     // The finer octaves pixel by pixel, each pixel's sums from the front of
     // the shift registers to the back.
     if (NG_FINE_FROM < NG_RUN_OCTAVES) {
-      // The sharing octaves' state before the first pixel (ng_shared_start);
-      // a plane whose cells are finer than a sharing octave allows is refused.
+      // The sharing octaves' state before the first pixel (ng_shared_start,
+      // ng_paired_start); a plane whose cells are finer than a sharing or
+      // pairing octave allows is refused.
       float direction = ng_params.stepX.x < 0.0 ? -1.0 : 1.0;
       NgShared sharing[NG_RUN_OCTAVES];
-      [[unroll]] for (int k = NG_FINE_FROM; k < NG_SHARED_UNTIL && k < NG_RUN_OCTAVES; ++k) {
-        sharing[k] = ng_shared_start(fine[k], xs.a.x, direction);
-        refused = refused || abs(ng_params.stepX.x) * fine[k].frequency > 1.0;
+      [[unroll]] for (int k = NG_FINE_FROM;
+                      k < max(NG_SHARED_UNTIL, NG_PAIRED_UNTIL) && k < NG_RUN_OCTAVES; ++k) {
+        float span = abs(ng_params.stepX.x) * fine[k].frequency;
+        if (k < NG_PAIRED_UNTIL) {
+          sharing[k] = ng_paired_start(fine[k], xs.a.x, direction);
+          refused = refused || span > 0.5;
+        } else {
+          sharing[k] = ng_shared_start(fine[k], xs.a.x, direction);
+          refused = refused || span > 1.0;
+        }
       }
       // Two pixels per pass: the shift registers' moves and the selects of
       // the values the loop carries come once per two pixels (four per pass
-      // counted more instructions, spilling: docs/performance.md).
+      // counted more instructions, spilling: docs/performance.md), and a
+      // pairing octave sets up one face per pass.
       for (uint pair = 0u; pair < 16u; pair += 2u) {
-        [[unroll]] for (uint j = 0u; j < 2u; ++j) {
-          uint i = pair + j;
-          float x = ng_position(first + i, rowOffset).x;
-          float v = sum.a.x;
-          vec4 g = vec4(dx.a.x, dy.a.x, dz.a.x, dw.a.x);
-          [[unroll]] for (int k = NG_FINE_FROM; k < NG_RUN_OCTAVES; ++k) {
-            if (k < NG_SHARED_UNTIL) {
-              ng_octave_pixel_shared(fine[k], x, direction, sharing[k], v, g);
-            } else {
-              ng_octave_pixel(fine[k], x, v, g);
-            }
+        float x0 = ng_position(first + pair, rowOffset).x;
+        float x1 = ng_position(first + pair + 1u, rowOffset).x;
+        float v0 = sum.a.x;
+        float v1 = sum.a.y;
+        vec4 g0 = vec4(dx.a.x, dy.a.x, dz.a.x, dw.a.x);
+        vec4 g1 = vec4(dx.a.y, dy.a.y, dz.a.y, dw.a.y);
+        [[unroll]] for (int k = NG_FINE_FROM; k < NG_RUN_OCTAVES; ++k) {
+          if (k < NG_PAIRED_UNTIL) {
+            ng_octave_pair_shared(fine[k], x0, x1, direction, sharing[k], v0, g0, v1, g1);
+          } else if (k < NG_SHARED_UNTIL) {
+            ng_octave_pixel_shared(fine[k], x0, direction, sharing[k], v0, g0);
+            ng_octave_pixel_shared(fine[k], x1, direction, sharing[k], v1, g1);
+          } else {
+            ng_octave_pixel(fine[k], x0, v0, g0);
+            ng_octave_pixel(fine[k], x1, v1, g1);
           }
-          ng_push(sum, v);
-#if NG_DERIVATIVES
-          ng_push(dx, g.x);
-          ng_push(dy, g.y);
-          ng_push(dz, g.z);
-          ng_push(dw, g.w);
-#endif
         }
+        ng_push(sum, v0);
+        ng_push(sum, v1);
+#if NG_DERIVATIVES
+        ng_push(dx, g0.x);
+        ng_push(dx, g1.x);
+        ng_push(dy, g0.y);
+        ng_push(dy, g1.y);
+        ng_push(dz, g0.z);
+        ng_push(dz, g1.z);
+        ng_push(dw, g0.w);
+        ng_push(dw, g1.w);
+#endif
       }
     }
   } else

@@ -360,6 +360,73 @@ TEST(RenderShapedRuns, SharedFacesMatchTheReference) {
             fine.width * fine.height * outputChannels(fbm.shaping, fbm.dim));
 }
 
+// A renderer of the shader emitted for `variant` with the default of one
+// specialization constant replaced (a renderer built from SPIR-V gives the
+// constants no values of its own).
+Result<Renderer> withConstant(const Variant& variant, const std::string& name, int value) {
+  auto glsl = generateGlsl(variant, GlslOptions{});
+  if (!glsl) return glsl.error();
+  const std::string defaultValue = "const int " + name + " = 0;";
+  std::string source = glsl->source;
+  const std::size_t at = source.find(defaultValue);
+  if (at == std::string::npos) return runtimeError("no '" + defaultValue + "' in the shader");
+  source.replace(at, defaultValue.size(),
+                 "const int " + name + " = " + std::to_string(value) + ";");
+  auto spirv = compileCompute(source, glsl->name);
+  if (!spirv) return spirv.error();
+  return Renderer::createFromSpirv(vulkan(), *spirv, variant);
+}
+
+// Octaves whose cells span two pixels or more set up one face per pass of two
+// pixels (NG_PAIRED_UNTIL; the planes of SharedFacesMatchTheReference pair
+// octave 5 at 1/64 and octave 3 at -1/16). At exactly two pixels per cell a
+// pass's second pixel can lie two cells on from the pass before's last by
+// rounding alone: a plane built so that it does, with the octave pairing. An
+// emitted shader with every octave pairing renders planes whose cells all
+// span two pixels, either way along x, and NaN for one whose finest cells
+// span one.
+TEST(RenderShapedRuns, PairedFacesMatchTheReference) {
+  // Pixel 1 at x = 1 - 2^-24 (cell 0), pixel 3 at 2 - 2^-24, which rounds to
+  // 2.0 (cell 2).
+  Variant single = shaped(3, Hash::mod61, Fractal::none, 4);
+  single.shaping.derivatives = true;
+  auto pairing = withConstant(single, "NG_PAIRED_UNTIL", 1);
+  ASSERT_TRUE(pairing.ok()) << pairing.error().message;
+  Plane rounding;
+  rounding.width = 40;
+  rounding.height = 2;
+  rounding.origin = {-3.0 + (0.5 - std::ldexp(1.0, -24)), 5.1, 0.3, 0.7};
+  rounding.scale = 0.5;
+  const PlaneParams roundingParams = planeParams(rounding, single.dim);
+  ASSERT_LT(roundingParams.originFrac.x + 0.5f, 1.0f);
+  ASSERT_EQ(roundingParams.originFrac.x + 1.5f, 2.0f);
+  expectWithin(compareRender(*pairing, single, roundingParams, rounding.height), boundsFor(single),
+               "two pixels per cell, a cell skipped by rounding");
+
+  Variant fbm = shaped(3, Hash::mod61, Fractal::fbm, 8);
+  fbm.shaping.derivatives = true;
+  auto everyOctave = withConstant(fbm, "NG_PAIRED_UNTIL", 8);
+  ASSERT_TRUE(everyOctave.ok()) << everyOctave.error().message;
+  for (double scale : {1.0 / 512.0, -1.0 / 256.0}) {  // octave 7: 4 and 2 pixels per cell
+    Plane plane;
+    plane.width = 37;
+    plane.height = 2;
+    plane.origin = {-2.2, 5.1, 0.3, 0.7};
+    plane.scale = std::abs(scale);
+    PlaneParams params = planeParams(plane, fbm.dim);
+    params.stepX.x = static_cast<float>(scale);
+    expectWithin(compareRender(*everyOctave, fbm, params, plane.height), boundsFor(fbm),
+                 "every octave pairing, scale " + std::to_string(scale));
+  }
+  Plane fine;
+  fine.width = 37;
+  fine.height = 2;
+  fine.origin = {-2.2, 5.1, 0.3, 0.7};
+  fine.scale = 1.0 / 128.0;  // octave 7: one pixel per cell
+  EXPECT_EQ(testing::nanCount(*everyOctave, planeParams(fine, fbm.dim), fine.height),
+            fine.width * fine.height * outputChannels(fbm.shaping, fbm.dim));
+}
+
 // Where the runs form does not apply, the pixel-per-invocation shader renders:
 // lacunarity 16 past 2^24 at the last octave, other families, the GPU form.
 TEST(RenderShapedRuns, OtherShapedVariantsKeepThePixelForm) {

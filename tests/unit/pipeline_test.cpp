@@ -147,8 +147,10 @@ TEST(Templates, EveryRegistryTemplateIsEmbedded) {
 
 // The values the renderer gives a shader's specialization constants follow
 // the plane: NG_OBLIQUE_ROWS from the row's y, z, w steps, NG_FINE_FROM the
-// first octave whose cells span fewer than 4 pixels along x if one spans
-// fewer than 2, NG_SHARED_UNTIL the first whose cells span less than one.
+// first octave whose cells span fewer than 4 pixels along x (8 with
+// derivatives) if one spans fewer than 2, NG_SHARED_UNTIL the first whose
+// cells span less than one, NG_PAIRED_UNTIL the first whose cells span less
+// than two.
 TEST(Specialization, ValuesFollowThePlane) {
   const auto along = [](float x) { return std::array<float, 4>{x, 0.0f, 0.0f, 0.0f}; };
   const Variant plain = *parseVariant("d3-corner-mod61-quintic-compute");
@@ -161,28 +163,35 @@ TEST(Specialization, ValuesFollowThePlane) {
 
   const Variant fbm = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o8-l2-g0.5");
   const auto constants = specializationConstants(fbm, ShaderForm::shader);
-  ASSERT_EQ(constants.size(), 3u);
+  ASSERT_EQ(constants.size(), 4u);
   EXPECT_EQ(constants[1].name, "NG_FINE_FROM");
   EXPECT_EQ(constants[1].defaultValue, 0u);
   EXPECT_EQ(constants[2].name, "NG_SHARED_UNTIL");
   EXPECT_EQ(constants[2].defaultValue, 0u);
+  EXPECT_EQ(constants[3].name, "NG_PAIRED_UNTIL");
+  EXPECT_EQ(constants[3].defaultValue, 0u);
   using Values = std::vector<std::uint32_t>;
-  // Octave k's cells span 64 / 2^k pixels: octave 5's two, 6's one, 7's half.
-  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 64)), (Values{0, 5, 7}));
-  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(-1.0f / 16)), (Values{0, 3, 5}));
+  // Octave k's cells span 64 / 2^k pixels: octave 4's four, 5's two, 6's
+  // one, 7's half.
+  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 64)), (Values{0, 5, 7, 6}));
+  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(-1.0f / 16)), (Values{0, 3, 5, 4}));
+  // With derivatives octave 4 joins the pixel loop too.
+  const Variant slopes = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o8-l2-g0.5-deriv");
+  EXPECT_EQ(specializationFor(slopes, ShaderForm::shader, along(1.0f / 64)), (Values{0, 4, 7, 6}));
   // Six octaves at 1/64: octave 5 is the finest and renders a cell at a time.
   const Variant six = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o6-l2-g0.5");
-  EXPECT_EQ(specializationFor(six, ShaderForm::shader, along(1.0f / 64)), (Values{0, 6, 6}));
-  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 1024)), (Values{0, 8, 8}));
-  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.7f)), (Values{0, 0, 0}));
+  EXPECT_EQ(specializationFor(six, ShaderForm::shader, along(1.0f / 64)), (Values{0, 6, 6, 6}));
+  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 1024)), (Values{0, 8, 8, 8}));
+  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.7f)), (Values{0, 0, 0, 0}));
   // Oblique rows and other lacunarities take the other path: the default.
   EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, std::array<float, 4>{0.1f, 0, 0.2f, 0}),
-            (Values{1, 0, 0}));
+            (Values{1, 0, 0, 0}));
   const Variant three = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o8-l3-g0.5");
-  EXPECT_EQ(specializationFor(three, ShaderForm::shader, along(1.0f / 64)), (Values{0, 0, 0}));
+  EXPECT_EQ(specializationFor(three, ShaderForm::shader, along(1.0f / 64)), (Values{0, 0, 0, 0}));
   const Variant single = *parseVariant("d3-corner-mod61-quintic-compute-deriv");
-  EXPECT_EQ(specializationFor(single, ShaderForm::shader, along(0.5f)), (Values{0, 1, 1}));
-  EXPECT_EQ(specializationFor(single, ShaderForm::shader, along(2.0f)), (Values{0, 0, 0}));
+  EXPECT_EQ(specializationFor(single, ShaderForm::shader, along(0.5f)), (Values{0, 1, 1, 1}));
+  EXPECT_EQ(specializationFor(single, ShaderForm::shader, along(0.75f)), (Values{0, 0, 1, 0}));
+  EXPECT_EQ(specializationFor(single, ShaderForm::shader, along(2.0f)), (Values{0, 0, 0, 0}));
   const Variant value = *parseVariant("d3-value-mod61-quintic-compute-fbm-o4-l2-g0.5");
   EXPECT_TRUE(specializationConstants(value, ShaderForm::shader).empty());
 }
