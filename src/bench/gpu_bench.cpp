@@ -83,27 +83,6 @@ const char* positionSwizzle(int dim) {
   }
 }
 
-// The warm-up and the timed repeats around one callable returning a run's
-// time in milliseconds. `last` is true for the final timed run.
-template <typename RunOnce>
-Status timeRuns(Row& row, const BenchOptions& options, RunOnce runOnce) {
-  for (int i = 0; i < options.warmup; ++i) {
-    auto ms = runOnce(false);
-    if (!ms) return ms.error();
-  }
-  row.runMs.clear();
-  row.cpuRunMs.clear();
-  for (int i = 0; i < options.repeat; ++i) {
-    const double cpuStart = processCpuMilliseconds();
-    auto ms = runOnce(i + 1 == options.repeat);
-    if (!ms) return ms.error();
-    row.cpuRunMs.push_back(processCpuMilliseconds() - cpuStart);
-    row.runMs.push_back(*ms);
-  }
-  summarizeRow(row, samplesOf(options));
-  return okStatus();
-}
-
 }  // namespace
 
 Plane benchPlane(const BenchOptions& options) {
@@ -117,45 +96,88 @@ Plane benchPlane(const BenchOptions& options) {
 
 namespace {
 
-// Times `renderer` over the bench plane: GPU timestamps where the queue has
-// them, else the dispatches' wall time; the checksum comes from the last run.
-Status timeRenderer(Renderer& renderer, const vk::Context& context, const BenchOptions& options,
-                    Row& row) {
-  const bool timestamps = context.timestampPeriodNs() > 0;
-  row.timer = timestamps ? "timestamps" : "wall";
+// One run of the row's renderer over the bench plane. Timed, its time (GPU
+// timestamps where the queue has them, else the dispatches' wall time) and
+// the process's CPU time are appended to the row; `last`, the row's checksum
+// is taken from it.
+Status runOnce(GpuRow& gpu, const BenchOptions& options, bool timed, bool last) {
   const Plane plane = benchPlane(options);
+  const RenderTimings before = gpu.renderer.timings();
+  const double cpuStart = processCpuMilliseconds();
   double checksum = 0;
-  NG_TRY(timeRuns(row, options, [&](bool last) -> Result<double> {
-    const RenderTimings before = renderer.timings();
-    checksum = 0;
-    NG_TRY(renderer.render(plane, [&](int, int, std::span<const float> values) -> Status {
-      if (last) checksum += sum(values);
-      return okStatus();
-    }));
-    const RenderTimings& after = renderer.timings();
-    return timestamps ? after.gpuMs - before.gpuMs : after.dispatchWallMs - before.dispatchWallMs;
+  NG_TRY(gpu.renderer.render(plane, [&](int, int, std::span<const float> values) -> Status {
+    if (last) checksum += sum(values);
+    return okStatus();
   }));
-  row.checksum = checksum;
-  // After the runs: a shader with specialization constants builds its
-  // pipeline for the plane at the first render (Renderer::kernelFor).
-  row.pipelineMs = renderer.timings().pipelineMs;
+  const double cpuMs = processCpuMilliseconds() - cpuStart;
+  const RenderTimings& after = gpu.renderer.timings();
+  if (timed) {
+    gpu.row.cpuRunMs.push_back(cpuMs);
+    gpu.row.runMs.push_back(gpu.timestamps ? after.gpuMs - before.gpuMs
+                                           : after.dispatchWallMs - before.dispatchWallMs);
+  }
+  if (last) gpu.row.checksum = checksum;
   return okStatus();
+}
+
+// The row's warm-up runs (lavapipe compiles a pipeline's code at its first
+// dispatch, and a shader with specialization constants builds its pipeline
+// for the plane at the first render, Renderer::kernelFor).
+Status warmUp(GpuRow& gpu, const BenchOptions& options) {
+  for (int i = 0; i < options.warmup; ++i) NG_TRY(runOnce(gpu, options, false, false));
+  return okStatus();
+}
+
+GpuRow gpuRow(Renderer renderer, const vk::Context& context, Row row) {
+  const bool timestamps = context.timestampPeriodNs() > 0;
+  row.backend = Backend::gpu;
+  row.timer = timestamps ? "timestamps" : "wall";
+  return GpuRow{std::move(row), std::move(renderer), timestamps};
+}
+
+// The row's repeats back to back.
+Result<Row> timeAlone(GpuRow gpu, const BenchOptions& options) {
+  NG_TRY(warmUp(gpu, options));
+  for (int i = 0; i < options.repeat; ++i)
+    NG_TRY(runOnce(gpu, options, true, i + 1 == options.repeat));
+  return finishRow(std::move(gpu), options);
 }
 
 }  // namespace
 
-Result<Row> benchVariant(const vk::Context& context, const Variant& variant,
-                         const BenchOptions& options) {
+Row finishRow(GpuRow gpu, const BenchOptions& options) {
+  gpu.row.pipelineMs = gpu.renderer.timings().pipelineMs;
+  summarizeRow(gpu.row, samplesOf(options));
+  return std::move(gpu.row);
+}
+
+Result<GpuRow> prepareVariant(const vk::Context& context, const Variant& variant,
+                              const BenchOptions& options) {
   auto renderer =
       Renderer::create(context, variant, options.compile, {}, nullptr, options.renderForm);
   if (!renderer) return renderer.error();
   Row row;
   row.name = canonicalName(variant);
-  row.backend = Backend::gpu;
   row.dim = variant.dim;
   row.generateCompileMs = renderer->timings().generateMs + renderer->timings().compileMs;
-  NG_TRY(timeRenderer(*renderer, context, options, row));
-  return row;
+  return gpuRow(std::move(*renderer), context, std::move(row));
+}
+
+Result<Row> benchVariant(const vk::Context& context, const Variant& variant,
+                         const BenchOptions& options) {
+  auto gpu = prepareVariant(context, variant, options);
+  if (!gpu) return gpu.error();
+  return timeAlone(std::move(*gpu), options);
+}
+
+Result<std::vector<Row>> benchInterleaved(std::vector<GpuRow> rows, const BenchOptions& options) {
+  for (GpuRow& gpu : rows) NG_TRY(warmUp(gpu, options));
+  for (int i = 0; i < options.repeat; ++i) {
+    for (GpuRow& gpu : rows) NG_TRY(runOnce(gpu, options, true, i + 1 == options.repeat));
+  }
+  std::vector<Row> out;
+  for (GpuRow& gpu : rows) out.push_back(finishRow(std::move(gpu), options));
+  return out;
 }
 
 namespace {
@@ -253,11 +275,10 @@ Result<std::string> generateCustomGlsl(const CustomFunction& function, bool wide
   return out;
 }
 
-Result<Row> benchCustom(const vk::Context& context, const CustomFunction& function,
-                        const BenchOptions& options) {
+Result<GpuRow> prepareCustom(const vk::Context& context, const CustomFunction& function,
+                             const BenchOptions& options) {
   Row row;
   row.name = "custom:" + function.entry;
-  row.backend = Backend::gpu;
   row.dim = function.dim;
 
   auto start = Clock::now();
@@ -275,8 +296,14 @@ Result<Row> benchCustom(const vk::Context& context, const CustomFunction& functi
   variant.dim = function.dim;
   auto renderer = Renderer::createFromSpirv(context, *spirv, variant);
   if (!renderer) return renderer.error();
-  NG_TRY(timeRenderer(*renderer, context, options, row));
-  return row;
+  return gpuRow(std::move(*renderer), context, std::move(row));
+}
+
+Result<Row> benchCustom(const vk::Context& context, const CustomFunction& function,
+                        const BenchOptions& options) {
+  auto gpu = prepareCustom(context, function, options);
+  if (!gpu) return gpu.error();
+  return timeAlone(std::move(*gpu), options);
 }
 
 }  // namespace noisegen::bench

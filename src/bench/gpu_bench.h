@@ -2,7 +2,8 @@
 // user's GLSL function `float NAME(vecN p)` wrapped in the same render main.
 // Each is built once, run `warmup` times untimed (lavapipe compiles the
 // pipeline's code at its first dispatch), then `repeat` times, each run's GPU
-// time read from the dispatcher's timestamp queries.
+// time read from the dispatcher's timestamp queries: one row's runs back to
+// back, or all rows' in rounds (benchInterleaved).
 #pragma once
 
 #include <string>
@@ -11,6 +12,7 @@
 #include "compile/compile.h"
 #include "run/plane.h"
 #include "run/render_form.h"
+#include "run/renderer.h"
 #include "util/result.h"
 #include "variant/variant.h"
 #include "vk/context.h"
@@ -26,15 +28,39 @@ struct BenchOptions {
   // Registry variants' render shader (run/render_form.h); custom functions
   // always run in render.comp's layout of 16 pixels per invocation.
   RenderForm renderForm = RenderForm::automatic;
+  // The GPU rows timed in rounds (benchInterleaved), not one after another.
+  bool interleave = false;
 };
 
 // The plane every row samples, GPU and CPU alike: the render defaults (origin
 // (0, 0, 0.5, 0.5), 1/64 lattice unit per pixel), so 3D rows are the slice z = 0.5.
 Plane benchPlane(const BenchOptions& options);
 
-// Generates, compiles and times one registry variant.
+// A GPU row built and ready to time: its renderer, and its row, whose runs
+// fill as it is timed.
+struct GpuRow {
+  Row row;
+  Renderer renderer;
+  bool timestamps = false;  // the queue has timestamp queries (else wall time)
+};
+
+// Generates and compiles one registry variant.
+Result<GpuRow> prepareVariant(const vk::Context& context, const Variant& variant,
+                              const BenchOptions& options);
+
+// Generates, compiles and times one registry variant: its warm-up, then its
+// repeats back to back.
 Result<Row> benchVariant(const vk::Context& context, const Variant& variant,
                          const BenchOptions& options);
+
+// Times rows in rounds (bench --interleave): every row's warm-up, then
+// `repeat` rounds of one timed run of each row in turn, so that a slow
+// stretch of a shared machine falls on all of them alike and the rows' runs
+// of one round are neighbours in time. Rows in the order given.
+Result<std::vector<Row>> benchInterleaved(std::vector<GpuRow> rows, const BenchOptions& options);
+
+// The row of timed runs: pipeline time and the summaries.
+Row finishRow(GpuRow gpu, const BenchOptions& options);
 
 struct CustomFunction {
   std::string source;      // GLSL defining `float <entry>(vecN p)` (a #version line is ignored)
@@ -62,7 +88,11 @@ std::string customFunctionSource(const CustomFunction& function);
 // for a device with shaderInt64, so the harness costs what theirs does.
 Result<std::string> generateCustomGlsl(const CustomFunction& function, bool wideStores = false);
 
-// Compiles and times a custom function; its row is named "custom:<entry>".
+// Compiles a custom function; its row is named "custom:<entry>".
+Result<GpuRow> prepareCustom(const vk::Context& context, const CustomFunction& function,
+                             const BenchOptions& options);
+
+// Compiles and times a custom function, its repeats back to back.
 Result<Row> benchCustom(const vk::Context& context, const CustomFunction& function,
                         const BenchOptions& options);
 

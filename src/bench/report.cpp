@@ -98,6 +98,7 @@ std::string formatTable(const Report& report) {
   out += "noisegen " + report.noisegenVersion + " bench: " + std::to_string(report.width) + "x" +
          std::to_string(report.height) + " samples, warm-up " + std::to_string(report.warmup) +
          ", repeat " + std::to_string(report.repeat) +
+         (report.interleave ? " (GPU rows interleaved, a run of each per round)" : "") +
          (report.optimize ? ", SPIR-V optimized (-O)" : ", SPIR-V unoptimized") + ", render form " +
          report.renderForm + "\n";
   out += "device: " + report.deviceName + " (" + report.deviceType + "), driver " +
@@ -147,6 +148,7 @@ std::string toJson(const Report& report) {
   json["size"] = {{"width", report.width}, {"height", report.height}};
   json["warmup"] = report.warmup;
   json["repeat"] = report.repeat;
+  json["interleave"] = report.interleave;
   json["optimize"] = report.optimize;
   json["render_form"] = report.renderForm;
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
@@ -188,7 +190,7 @@ std::string toCsv(const Report& report) {
       "timer,"
       "generate_compile_ms,pipeline_ms,time_ms_median,time_ms_min,time_ms_max,"
       "samples_per_second_median,samples_per_second_min,samples_per_second_max,checksum,"
-      "cpu_ms_median,samples_per_cpu_second_median,render_form\n";
+      "cpu_ms_median,samples_per_cpu_second_median,render_form,interleave\n";
   const std::string machine =
       csvField(report.noisegenVersion) + "," + csvField(report.deviceName) + "," +
       csvField(report.driverName) + "," + csvField(report.driverInfo) + "," +
@@ -206,7 +208,7 @@ std::string toCsv(const Report& report) {
            "," + exact(row.samplesPerSecond.median) + "," + exact(row.samplesPerSecond.min) + "," +
            exact(row.samplesPerSecond.max) + "," + (row.checksum ? exact(*row.checksum) : "") +
            "," + exact(row.cpuMs.median) + "," + exact(row.samplesPerCpuSecond.median) + "," +
-           report.renderForm + "\n";
+           report.renderForm + "," + (report.interleave ? "1" : "0") + "\n";
   }
   return out;
 }

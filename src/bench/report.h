@@ -69,6 +69,9 @@ struct Report {
   int warmup = 0;
   int repeat = 0;
   bool optimize = false;
+  // The GPU rows timed in rounds, a run of each in turn (bench --interleave),
+  // rather than each row's runs back to back.
+  bool interleave = false;
   // The registry variants' render shader: "runs" or "gpu" (run/render_form.h).
   std::string renderForm = "runs";
   std::vector<Row> rows;

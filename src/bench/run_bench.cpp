@@ -45,6 +45,7 @@ Report reportHeader(const BenchRequest& request, const vk::DeviceInfo& device,
   report.warmup = request.options.warmup;
   report.repeat = request.options.repeat;
   report.optimize = request.options.compile.optimize;
+  report.interleave = request.options.interleave;
   return report;
 }
 
@@ -82,13 +83,37 @@ Result<Report> runBench(const BenchRequest& request, const RowProgress& progress
     report.rows.push_back(std::move(*row));
     return okStatus();
   };
-  for (const Variant& variant : request.variants) {
-    NG_TRY(add(canonicalName(variant),
-               [&] { return benchVariant(**context, variant, resolved.options); }));
-  }
-  if (request.custom) {
-    NG_TRY(add("custom:" + request.custom->entry,
-               [&] { return benchCustom(**context, *request.custom, resolved.options); }));
+  if (resolved.options.interleave) {
+    // Every GPU row built first (the progress counts builds), then timed in rounds.
+    std::vector<GpuRow> gpuRows;
+    const auto prepare = [&](const std::string& name, auto build) -> Status {
+      if (progress) progress(static_cast<int>(gpuRows.size()), total, name);
+      auto gpu = build();
+      if (!gpu) return gpu.error();
+      gpuRows.push_back(std::move(*gpu));
+      return okStatus();
+    };
+    for (const Variant& variant : request.variants) {
+      NG_TRY(prepare(canonicalName(variant),
+                     [&] { return prepareVariant(**context, variant, resolved.options); }));
+    }
+    if (request.custom) {
+      NG_TRY(prepare("custom:" + request.custom->entry,
+                     [&] { return prepareCustom(**context, *request.custom, resolved.options); }));
+    }
+    if (progress) progress(static_cast<int>(gpuRows.size()), total, "rounds of every GPU row");
+    auto rows = benchInterleaved(std::move(gpuRows), resolved.options);
+    if (!rows) return rows.error();
+    for (Row& row : *rows) report.rows.push_back(std::move(row));
+  } else {
+    for (const Variant& variant : request.variants) {
+      NG_TRY(add(canonicalName(variant),
+                 [&] { return benchVariant(**context, variant, resolved.options); }));
+    }
+    if (request.custom) {
+      NG_TRY(add("custom:" + request.custom->entry,
+                 [&] { return benchCustom(**context, *request.custom, resolved.options); }));
+    }
   }
   if (request.cpuPeers) {
     for (const CpuPeer& peer : cpuPeers()) {

@@ -66,6 +66,7 @@ Result<BenchRequest> benchRequestFromFields(const Fields& fields) {
   if (!warmup) return warmup.error();
   request.options.warmup = static_cast<int>(*warmup);
   request.options.compile.optimize = fields.given("optimize");
+  request.options.interleave = fields.given("interleave");
   auto form = renderFormFromFields(fields);
   if (!form) return form.error();
   request.options.renderForm = *form;

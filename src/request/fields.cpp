@@ -541,6 +541,17 @@ std::vector<FieldInfo> benchFields() {
        {bench},
        false},
       {"repeat", 0, "Bench", text, "N", "Timed runs per variant, 1 to 1000", "5", {bench}, false},
+      {"interleave",
+       0,
+       "Bench",
+       flag,
+       "",
+       "Time the GPU rows (variants, --custom) in rounds, one run of each per round after "
+       "every warm-up, instead of each row's runs back to back: a slow stretch of a shared "
+       "machine then falls on every row alike",
+       "",
+       {bench},
+       false},
       {"warmup",
        0,
        "Bench",

@@ -145,6 +145,7 @@ TEST(BenchReport, JsonHasTheSchemaFields) {
   EXPECT_EQ(json.at("size").at("height"), 10);
   EXPECT_EQ(json.at("warmup"), 1);
   EXPECT_EQ(json.at("repeat"), 3);
+  EXPECT_FALSE(json.at("interleave").get<bool>());
   EXPECT_FALSE(json.at("optimize").get<bool>());
   ASSERT_EQ(json.at("rows").size(), 2u);
   const auto& row = json.at("rows")[0];
@@ -173,6 +174,14 @@ TEST(BenchReport, CsvQuotesFieldsAndRepeatsTheMachine) {
         << all[i];
   }
   EXPECT_NE(all[1].find(",500000,"), std::string::npos) << all[1];
+  EXPECT_EQ(all[0].substr(all[0].size() - 11), ",interleave");
+  EXPECT_EQ(all[1].back(), '0');
+  Report interleaved = sampleReport();
+  interleaved.interleave = true;
+  EXPECT_EQ(lines(toCsv(interleaved))[1].back(), '1');
+  EXPECT_NE(formatTable(interleaved).find("interleaved"), std::string::npos);
+  EXPECT_EQ(formatTable(sampleReport()).find("interleaved"), std::string::npos);
+  EXPECT_TRUE(nlohmann::json::parse(toJson(interleaved)).at("interleave").get<bool>());
 }
 
 TEST(BenchMatrix, DefaultIsEveryPresetDimAndSplitThatValidates) {
@@ -271,6 +280,53 @@ TEST(BenchGpu, TinyRunOfTheDefaultVariantOnLavapipe) {
   auto cpu = benchCpuPeer(*peer, 1, tinyOptions());
   ASSERT_TRUE(cpu.ok());
   EXPECT_NEAR(*cpu->checksum, *row->checksum, 1e-3);
+}
+
+// Interleaved, every row gets its repeats and the same picture as alone: the
+// rows in the order given, a custom function among them.
+TEST(BenchGpu, InterleavedRowsKeepTheirOrderRunsAndPictures) {
+  const Variant plain = *parseVariant("d3-corner-mod61-quintic-compute");
+  const Variant fbm = *parseVariant("d2-corner-mod61-quintic-compute-fbm-o3-l2-g0.5");
+  BenchOptions options = tinyOptions();
+  options.repeat = 3;
+  options.interleave = true;
+  std::vector<GpuRow> rows;
+  for (const Variant& variant : {plain, fbm}) {
+    auto gpu = prepareVariant(vulkan(), variant, options);
+    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    EXPECT_TRUE(gpu->row.runMs.empty());  // built, not yet run
+    rows.push_back(std::move(*gpu));
+  }
+  const CustomFunction wave{"float wave(vec3 p) { return sin(p.x) * cos(p.y) * sin(p.z); }\n",
+                            "tests/wave.glsl", "wave", 3};
+  auto custom = prepareCustom(vulkan(), wave, options);
+  ASSERT_TRUE(custom.ok()) << custom.error().message;
+  rows.push_back(std::move(*custom));
+
+  auto timed = benchInterleaved(std::move(rows), options);
+  ASSERT_TRUE(timed.ok()) << timed.error().message;
+  ASSERT_EQ(timed->size(), 3u);
+  EXPECT_EQ((*timed)[0].name, canonicalName(plain));
+  EXPECT_EQ((*timed)[1].name, canonicalName(fbm));
+  EXPECT_EQ((*timed)[2].name, "custom:wave");
+  for (const Row& row : *timed) {
+    EXPECT_EQ(row.backend, Backend::gpu);
+    ASSERT_EQ(row.runMs.size(), 3u) << row.name;
+    ASSERT_EQ(row.cpuRunMs.size(), 3u) << row.name;
+    for (double ms : row.runMs) EXPECT_GT(ms, 0.0) << row.name;
+    EXPECT_GT(row.samplesPerSecond.median, 0.0) << row.name;
+    EXPECT_GT(row.pipelineMs, 0.0) << row.name;
+    ASSERT_TRUE(row.checksum.has_value()) << row.name;
+  }
+  options.interleave = false;
+  for (int i = 0; i < 2; ++i) {
+    auto alone = benchVariant(vulkan(), i == 0 ? plain : fbm, options);
+    ASSERT_TRUE(alone.ok()) << alone.error().message;
+    EXPECT_EQ(*alone->checksum, *(*timed)[i].checksum) << alone->name;
+  }
+  auto waveAlone = benchCustom(vulkan(), wave, options);
+  ASSERT_TRUE(waveAlone.ok()) << waveAlone.error().message;
+  EXPECT_EQ(*waveAlone->checksum, *(*timed)[2].checksum);
 }
 
 constexpr const char* kWave =
