@@ -126,6 +126,11 @@ NgInner ng_inner(ivec4 cell) {
 // y, z, w corner's inner hash.
 NgFace ng_face_corner(ivec4 cell, ivec4 c, vec4 f, NG_INNER_T inner) {
   ivec4 q = ng_periodic_corner(cell, c);
+#if NG_RUN_NESTED && defined(NG_HASH_MOD61) && defined(NG_GRADIENT_CORNER)
+  // The corner gradient reads only the hash's first digits: the last level
+  // gives them directly (ng_square_mod_top).
+  vec4 g = ng_grad_vector_of_top(ng_square_mod_top(ng_reduce_exact(q.x) + inner, uint(NG_DIM)));
+#else
 #if NG_RUN_NESTED
   // Through int: see hash/mod61.glsl (its chain gives whole floats).
   uint h = uint(int(ng_run_nest(q.x, inner)));
@@ -133,6 +138,7 @@ NgFace ng_face_corner(ivec4 cell, ivec4 c, vec4 f, NG_INNER_T inner) {
   uint h = ng_hash(q);
 #endif
   vec4 g = ng_grad_vector(h);
+#endif
   NgFace r;
   r.v = vec2(g.x, ng_dot(g * vec4(0.0, 1.0, 1.0, 1.0), f - vec4(c)));
 #if NG_DERIVATIVES

@@ -145,6 +145,19 @@ float ng_square_mod_exact(float x) {
   return t - 61.0 * floor(t * NG_INV61);
 }
 
+// The first k binary digits of (x^2 mod 61) / 61 for a whole x below 122,
+// ng_hash_top(ng_square_mod(x), k), without forming the remainder: the
+// float quotient x^2 / 61 is exact in its whole part (above), so its
+// fraction is the remainder over 61 off by under 3e-5, less than the 1/61
+// (times 2^-k) that separates (x^2 mod 61) 2^k / 61 from the next whole
+// number, and 0 or above when the remainder is 0
+// (tests/unit/hash_arithmetic_test.cpp checks every x and k <= 8). Two
+// instructions fewer per corner than the remainder and its digits.
+uint ng_square_mod_top(float x, uint k) {
+  float y = (x * x) * NG_INV61;
+  return uint(int(floor((y - floor(y)) * float(1u << k))));
+}
+
 uint ng_square_mod(uint x) { return uint(int(ng_square_mod_exact(float(int(x))))); }
 
 uint ng_hash(ivec4 q) {

@@ -146,6 +146,19 @@ float ng_square_mod_exact(float x) {
   return t - 61.0 * floor(t * NG_INV61);
 }
 
+// The first k binary digits of (x^2 mod 61) / 61 for a whole x below 122,
+// ng_hash_top(ng_square_mod(x), k), without forming the remainder: the
+// float quotient x^2 / 61 is exact in its whole part (above), so its
+// fraction is the remainder over 61 off by under 3e-5, less than the 1/61
+// (times 2^-k) that separates (x^2 mod 61) 2^k / 61 from the next whole
+// number, and 0 or above when the remainder is 0
+// (tests/unit/hash_arithmetic_test.cpp checks every x and k <= 8). Two
+// instructions fewer per corner than the remainder and its digits.
+uint ng_square_mod_top(float x, uint k) {
+  float y = (x * x) * NG_INV61;
+  return uint(int(floor((y - floor(y)) * float(1u << k))));
+}
+
 uint ng_square_mod(uint x) { return uint(int(ng_square_mod_exact(float(int(x))))); }
 
 uint ng_hash(ivec4 q) {
@@ -186,8 +199,8 @@ uint ng_hash_index(uint v, uint k) { return ng_hash_top(v, k); }
 // in the last bit (docs/splits.md, split table).
 float ng_sign_of_bit(uint t, uint bit) { return (t & (1u << bit)) != 0u ? -1.0 : 1.0; }
 
-vec4 ng_grad_vector(uint v) {
-  uint t = ng_hash_top(v, uint(NG_DIM));
+// The gradient of t = ng_hash_top(v, NG_DIM), v's first NG_DIM digits.
+vec4 ng_grad_vector_of_top(uint t) {
   vec4 g = vec4(ng_sign_of_bit(t, uint(NG_DIM - 1)), 0.0, 0.0, 0.0);
 #if NG_DIM >= 2
   g.y = ng_sign_of_bit(t, uint(NG_DIM - 2));
@@ -200,6 +213,8 @@ vec4 ng_grad_vector(uint v) {
 #endif
   return g;
 }
+
+vec4 ng_grad_vector(uint v) { return ng_grad_vector_of_top(ng_hash_top(v, uint(NG_DIM))); }
 // ---- templates/lattice.glsl
 // What every noise template shares: a corner's gradient and its dot product
 // with the offset from that corner. The dot product runs over the variant's

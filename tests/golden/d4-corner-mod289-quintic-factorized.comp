@@ -152,8 +152,8 @@ uint ng_hash_index(uint v, uint k) { return ng_hash_top(v, k); }
 // in the last bit (docs/splits.md, split table).
 float ng_sign_of_bit(uint t, uint bit) { return (t & (1u << bit)) != 0u ? -1.0 : 1.0; }
 
-vec4 ng_grad_vector(uint v) {
-  uint t = ng_hash_top(v, uint(NG_DIM));
+// The gradient of t = ng_hash_top(v, NG_DIM), v's first NG_DIM digits.
+vec4 ng_grad_vector_of_top(uint t) {
   vec4 g = vec4(ng_sign_of_bit(t, uint(NG_DIM - 1)), 0.0, 0.0, 0.0);
 #if NG_DIM >= 2
   g.y = ng_sign_of_bit(t, uint(NG_DIM - 2));
@@ -166,6 +166,8 @@ vec4 ng_grad_vector(uint v) {
 #endif
   return g;
 }
+
+vec4 ng_grad_vector(uint v) { return ng_grad_vector_of_top(ng_hash_top(v, uint(NG_DIM))); }
 #line 1 "templates/lattice.glsl"
 // What every noise template shares: a corner's gradient and its dot product
 // with the offset from that corner. The dot product runs over the variant's

@@ -98,6 +98,21 @@ TEST(HashArithmetic, HashTopEqualsTheDivisionForEveryHashAndDigitCount) {
   }
 }
 
+// ng_square_mod_top(x, k) of mod61.glsl: the digits from the quotient's
+// fraction, without the remainder.
+TEST(HashArithmetic, SquareModTopEqualsTheRemaindersDigitsForEverySumBelow122) {
+  for (std::uint32_t x = 0; x < 122; ++x) {
+    for (std::uint32_t k = 1; k <= 8; ++k) {
+      volatile float square = float(x) * float(x);
+      volatile float y = square * kInv61;
+      volatile float fraction = y - std::floor(y);
+      volatile float scaled = fraction * float(1u << k);
+      const auto digits = static_cast<std::uint32_t>(std::floor(scaled));
+      ASSERT_EQ(digits, ((x * x) % 61u << k) / 61u) << "x " << x << ", k " << k;
+    }
+  }
+}
+
 TEST(HashArithmetic, SignOfBitTestsTheSameBitAsTheShift) {
   for (std::uint32_t t = 0; t < 16u; ++t) {
     for (std::uint32_t bit = 0; bit < 4u; ++bit)
