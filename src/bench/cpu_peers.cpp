@@ -6,6 +6,7 @@
 #include <functional>
 #include <glm/gtc/noise.hpp>
 #include <glm/vec3.hpp>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -142,43 +143,44 @@ std::span<const CpuPeer> cpuPeers() { return kPeers; }
 
 int hardwareThreads() { return std::max(1, static_cast<int>(std::thread::hardware_concurrency())); }
 
-Result<Row> benchCpuPeer(const CpuPeer& peer, int threads, const BenchOptions& options) {
+Result<TimedRow> prepareCpuPeer(const CpuPeer& peer, int threads, const BenchOptions& options) {
   if (threads < 1) return usageError(field("cpu-peers") + ": thread count must be at least 1");
   const Plane plane = benchPlane(options);
   threads = std::min(threads, plane.height);
-  std::vector<float> image(std::size_t(plane.width) * std::size_t(plane.height));
-
-  const auto runOnce = [&] {
+  auto image =
+      std::make_shared<std::vector<float>>(std::size_t(plane.width) * std::size_t(plane.height));
+  TimedRow timed;
+  timed.row.name = "cpu:" + std::string(peer.name) + " (" + std::to_string(threads) +
+                   (threads == 1 ? " thread)" : " threads)");
+  timed.row.backend = Backend::cpu;
+  timed.row.dim = 3;
+  timed.row.threads = threads;
+  timed.row.timer = "wall";
+  const auto fillRows = peer.fillRows;
+  timed.run = [fillRows, plane, threads, image](Row& row, bool last) -> Result<double> {
     const auto start = Clock::now();
     std::vector<std::thread> workers;
     const auto rowOf = [&](int part) { return int(std::int64_t(plane.height) * part / threads); };
     for (int part = 1; part < threads; ++part) {
-      workers.emplace_back(peer.fillRows, std::cref(plane), rowOf(part), rowOf(part + 1),
-                           image.data());
+      workers.emplace_back(fillRows, std::cref(plane), rowOf(part), rowOf(part + 1), image->data());
     }
-    peer.fillRows(plane, 0, rowOf(1), image.data());
+    fillRows(plane, 0, rowOf(1), image->data());
     for (std::thread& worker : workers) worker.join();
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    if (last) {
+      double checksum = 0;
+      for (float value : *image) checksum += value;
+      row.checksum = checksum;
+    }
+    return ms;
   };
+  return timed;
+}
 
-  Row row;
-  row.name = "cpu:" + std::string(peer.name) + " (" + std::to_string(threads) +
-             (threads == 1 ? " thread)" : " threads)");
-  row.backend = Backend::cpu;
-  row.dim = 3;
-  row.threads = threads;
-  row.timer = "wall";
-  for (int i = 0; i < options.warmup; ++i) runOnce();
-  for (int i = 0; i < options.repeat; ++i) {
-    const double cpuStart = processCpuMilliseconds();
-    row.runMs.push_back(runOnce());
-    row.cpuRunMs.push_back(processCpuMilliseconds() - cpuStart);
-  }
-  summarizeRow(row, double(plane.width) * double(plane.height));
-  double checksum = 0;
-  for (float value : image) checksum += value;
-  row.checksum = checksum;
-  return row;
+Result<Row> benchCpuPeer(const CpuPeer& peer, int threads, const BenchOptions& options) {
+  auto timed = prepareCpuPeer(peer, threads, options);
+  if (!timed) return timed.error();
+  return timeAlone(std::move(*timed), options);
 }
 
 }  // namespace noisegen::bench

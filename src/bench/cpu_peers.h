@@ -10,6 +10,7 @@
 
 #include "bench/gpu_bench.h"
 #include "bench/report.h"
+#include "bench/timed_row.h"
 #include "util/result.h"
 
 namespace noisegen::bench {
@@ -27,7 +28,11 @@ std::span<const CpuPeer> cpuPeers();
 // std::thread::hardware_concurrency(), at least 1.
 int hardwareThreads();
 
-// Times one peer; the row is named "cpu:<name> (N thread[s])".
+// One peer ready to time (timed_row.h); the row is named
+// "cpu:<name> (N thread[s])".
+Result<TimedRow> prepareCpuPeer(const CpuPeer& peer, int threads, const BenchOptions& options);
+
+// Times one peer, its repeats back to back.
 Result<Row> benchCpuPeer(const CpuPeer& peer, int threads, const BenchOptions& options);
 
 }  // namespace noisegen::bench

@@ -5,7 +5,6 @@
 #include <cstring>
 #include <memory>
 
-#include "bench/cpu_time.h"
 #include "gen/embedded_templates.h"
 #include "gen/generate.h"
 #include "run/renderer.h"
@@ -19,10 +18,6 @@ using Clock = std::chrono::steady_clock;
 
 double millisecondsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-double samplesOf(const BenchOptions& options) {
-  return double(options.width) * double(options.height);
 }
 
 double sum(std::span<const float> values) {
@@ -96,63 +91,40 @@ Plane benchPlane(const BenchOptions& options) {
 
 namespace {
 
-// One run of the row's renderer over the bench plane. Timed, its time (GPU
-// timestamps where the queue has them, else the dispatches' wall time) and
-// the process's CPU time are appended to the row; `last`, the row's checksum
-// is taken from it.
-Status runOnce(GpuRow& gpu, const BenchOptions& options, bool timed, bool last) {
-  const Plane plane = benchPlane(options);
-  const RenderTimings before = gpu.renderer.timings();
-  const double cpuStart = processCpuMilliseconds();
-  double checksum = 0;
-  NG_TRY(gpu.renderer.render(plane, [&](int, int, std::span<const float> values) -> Status {
-    if (last) checksum += sum(values);
-    return okStatus();
-  }));
-  const double cpuMs = processCpuMilliseconds() - cpuStart;
-  const RenderTimings& after = gpu.renderer.timings();
-  if (timed) {
-    gpu.row.cpuRunMs.push_back(cpuMs);
-    gpu.row.runMs.push_back(gpu.timestamps ? after.gpuMs - before.gpuMs
-                                           : after.dispatchWallMs - before.dispatchWallMs);
-  }
-  if (last) gpu.row.checksum = checksum;
-  return okStatus();
-}
-
-// The row's warm-up runs (lavapipe compiles a pipeline's code at its first
-// dispatch, and a shader with specialization constants builds its pipeline
-// for the plane at the first render, Renderer::kernelFor).
-Status warmUp(GpuRow& gpu, const BenchOptions& options) {
-  for (int i = 0; i < options.warmup; ++i) NG_TRY(runOnce(gpu, options, false, false));
-  return okStatus();
-}
-
-GpuRow gpuRow(Renderer renderer, const vk::Context& context, Row row) {
+// A renderer's row: each run renders the bench plane, timed by the queue's
+// timestamp queries where it has them, else by the dispatches' wall time;
+// the last run's values give the checksum. A shader with specialization
+// constants builds its pipeline for the plane at the first render
+// (Renderer::kernelFor, in the warm-up), so the pipeline time is read after
+// the runs.
+TimedRow rendererRow(Renderer renderer, const vk::Context& context, const BenchOptions& options,
+                     Row row) {
   const bool timestamps = context.timestampPeriodNs() > 0;
   row.backend = Backend::gpu;
   row.timer = timestamps ? "timestamps" : "wall";
-  return GpuRow{std::move(row), std::move(renderer), timestamps};
-}
-
-// The row's repeats back to back.
-Result<Row> timeAlone(GpuRow gpu, const BenchOptions& options) {
-  NG_TRY(warmUp(gpu, options));
-  for (int i = 0; i < options.repeat; ++i)
-    NG_TRY(runOnce(gpu, options, true, i + 1 == options.repeat));
-  return finishRow(std::move(gpu), options);
+  auto shared = std::make_shared<Renderer>(std::move(renderer));
+  const Plane plane = benchPlane(options);
+  TimedRow timed;
+  timed.row = std::move(row);
+  timed.run = [shared, plane, timestamps](Row& out, bool last) -> Result<double> {
+    const RenderTimings before = shared->timings();
+    double checksum = 0;
+    NG_TRY(shared->render(plane, [&](int, int, std::span<const float> values) -> Status {
+      if (last) checksum += sum(values);
+      return okStatus();
+    }));
+    const RenderTimings& after = shared->timings();
+    if (last) out.checksum = checksum;
+    return timestamps ? after.gpuMs - before.gpuMs : after.dispatchWallMs - before.dispatchWallMs;
+  };
+  timed.finish = [shared](Row& out) { out.pipelineMs = shared->timings().pipelineMs; };
+  return timed;
 }
 
 }  // namespace
 
-Row finishRow(GpuRow gpu, const BenchOptions& options) {
-  gpu.row.pipelineMs = gpu.renderer.timings().pipelineMs;
-  summarizeRow(gpu.row, samplesOf(options));
-  return std::move(gpu.row);
-}
-
-Result<GpuRow> prepareVariant(const vk::Context& context, const Variant& variant,
-                              const BenchOptions& options) {
+Result<TimedRow> prepareVariant(const vk::Context& context, const Variant& variant,
+                                const BenchOptions& options) {
   auto renderer =
       Renderer::create(context, variant, options.compile, {}, nullptr, options.renderForm);
   if (!renderer) return renderer.error();
@@ -160,24 +132,14 @@ Result<GpuRow> prepareVariant(const vk::Context& context, const Variant& variant
   row.name = canonicalName(variant);
   row.dim = variant.dim;
   row.generateCompileMs = renderer->timings().generateMs + renderer->timings().compileMs;
-  return gpuRow(std::move(*renderer), context, std::move(row));
+  return rendererRow(std::move(*renderer), context, options, std::move(row));
 }
 
 Result<Row> benchVariant(const vk::Context& context, const Variant& variant,
                          const BenchOptions& options) {
-  auto gpu = prepareVariant(context, variant, options);
-  if (!gpu) return gpu.error();
-  return timeAlone(std::move(*gpu), options);
-}
-
-Result<std::vector<Row>> benchInterleaved(std::vector<GpuRow> rows, const BenchOptions& options) {
-  for (GpuRow& gpu : rows) NG_TRY(warmUp(gpu, options));
-  for (int i = 0; i < options.repeat; ++i) {
-    for (GpuRow& gpu : rows) NG_TRY(runOnce(gpu, options, true, i + 1 == options.repeat));
-  }
-  std::vector<Row> out;
-  for (GpuRow& gpu : rows) out.push_back(finishRow(std::move(gpu), options));
-  return out;
+  auto timed = prepareVariant(context, variant, options);
+  if (!timed) return timed.error();
+  return timeAlone(std::move(*timed), options);
 }
 
 namespace {
@@ -275,8 +237,8 @@ Result<std::string> generateCustomGlsl(const CustomFunction& function, bool wide
   return out;
 }
 
-Result<GpuRow> prepareCustom(const vk::Context& context, const CustomFunction& function,
-                             const BenchOptions& options) {
+Result<TimedRow> prepareCustom(const vk::Context& context, const CustomFunction& function,
+                               const BenchOptions& options) {
   Row row;
   row.name = "custom:" + function.entry;
   row.dim = function.dim;
@@ -296,14 +258,14 @@ Result<GpuRow> prepareCustom(const vk::Context& context, const CustomFunction& f
   variant.dim = function.dim;
   auto renderer = Renderer::createFromSpirv(context, *spirv, variant);
   if (!renderer) return renderer.error();
-  return gpuRow(std::move(*renderer), context, std::move(row));
+  return rendererRow(std::move(*renderer), context, options, std::move(row));
 }
 
 Result<Row> benchCustom(const vk::Context& context, const CustomFunction& function,
                         const BenchOptions& options) {
-  auto gpu = prepareCustom(context, function, options);
-  if (!gpu) return gpu.error();
-  return timeAlone(std::move(*gpu), options);
+  auto timed = prepareCustom(context, function, options);
+  if (!timed) return timed.error();
+  return timeAlone(std::move(*timed), options);
 }
 
 }  // namespace noisegen::bench

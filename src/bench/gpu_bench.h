@@ -3,12 +3,13 @@
 // Each is built once, run `warmup` times untimed (lavapipe compiles the
 // pipeline's code at its first dispatch), then `repeat` times, each run's GPU
 // time read from the dispatcher's timestamp queries: one row's runs back to
-// back, or all rows' in rounds (benchInterleaved).
+// back, or all rows' in rounds (timed_row.h).
 #pragma once
 
 #include <string>
 
 #include "bench/report.h"
+#include "bench/timed_row.h"
 #include "compile/compile.h"
 #include "run/plane.h"
 #include "run/render_form.h"
@@ -28,7 +29,7 @@ struct BenchOptions {
   // Registry variants' render shader (run/render_form.h); custom functions
   // always run in render.comp's layout of 16 pixels per invocation.
   RenderForm renderForm = RenderForm::automatic;
-  // The GPU rows timed in rounds (benchInterleaved), not one after another.
+  // Every row timed in rounds (timeInterleaved), not one after another.
   bool interleave = false;
 };
 
@@ -36,31 +37,14 @@ struct BenchOptions {
 // (0, 0, 0.5, 0.5), 1/64 lattice unit per pixel), so 3D rows are the slice z = 0.5.
 Plane benchPlane(const BenchOptions& options);
 
-// A GPU row built and ready to time: its renderer, and its row, whose runs
-// fill as it is timed.
-struct GpuRow {
-  Row row;
-  Renderer renderer;
-  bool timestamps = false;  // the queue has timestamp queries (else wall time)
-};
-
 // Generates and compiles one registry variant.
-Result<GpuRow> prepareVariant(const vk::Context& context, const Variant& variant,
-                              const BenchOptions& options);
+Result<TimedRow> prepareVariant(const vk::Context& context, const Variant& variant,
+                                const BenchOptions& options);
 
 // Generates, compiles and times one registry variant: its warm-up, then its
 // repeats back to back.
 Result<Row> benchVariant(const vk::Context& context, const Variant& variant,
                          const BenchOptions& options);
-
-// Times rows in rounds (bench --interleave): every row's warm-up, then
-// `repeat` rounds of one timed run of each row in turn, so that a slow
-// stretch of a shared machine falls on all of them alike and the rows' runs
-// of one round are neighbours in time. Rows in the order given.
-Result<std::vector<Row>> benchInterleaved(std::vector<GpuRow> rows, const BenchOptions& options);
-
-// The row of timed runs: pipeline time and the summaries.
-Row finishRow(GpuRow gpu, const BenchOptions& options);
 
 struct CustomFunction {
   std::string source;      // GLSL defining `float <entry>(vecN p)` (a #version line is ignored)
@@ -89,8 +73,8 @@ std::string customFunctionSource(const CustomFunction& function);
 Result<std::string> generateCustomGlsl(const CustomFunction& function, bool wideStores = false);
 
 // Compiles a custom function; its row is named "custom:<entry>".
-Result<GpuRow> prepareCustom(const vk::Context& context, const CustomFunction& function,
-                             const BenchOptions& options);
+Result<TimedRow> prepareCustom(const vk::Context& context, const CustomFunction& function,
+                               const BenchOptions& options);
 
 // Compiles and times a custom function, its repeats back to back.
 Result<Row> benchCustom(const vk::Context& context, const CustomFunction& function,

@@ -98,7 +98,7 @@ std::string formatTable(const Report& report) {
   out += "noisegen " + report.noisegenVersion + " bench: " + std::to_string(report.width) + "x" +
          std::to_string(report.height) + " samples, warm-up " + std::to_string(report.warmup) +
          ", repeat " + std::to_string(report.repeat) +
-         (report.interleave ? " (GPU rows interleaved, a run of each per round)" : "") +
+         (report.interleave ? " (rows interleaved, a run of each per round)" : "") +
          (report.optimize ? ", SPIR-V optimized (-O)" : ", SPIR-V unoptimized") + ", render form " +
          report.renderForm + "\n";
   out += "device: " + report.deviceName + " (" + report.deviceType + "), driver " +

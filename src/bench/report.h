@@ -69,7 +69,7 @@ struct Report {
   int warmup = 0;
   int repeat = 0;
   bool optimize = false;
-  // The GPU rows timed in rounds, a run of each in turn (bench --interleave),
+  // The rows timed in rounds, a run of each in turn (bench --interleave),
   // rather than each row's runs back to back.
   bool interleave = false;
   // The registry variants' render shader: "runs" or "gpu" (run/render_form.h).

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdlib>
+#include <functional>
 #include <optional>
 
 #include "bench/cpu_peers.h"
@@ -73,55 +74,53 @@ Result<Report> runBench(const BenchRequest& request, const RowProgress& progress
   const std::vector<int> threadCounts = report.hardwareThreads > 1
                                             ? std::vector<int>{1, report.hardwareThreads}
                                             : std::vector<int>{1};
-  const int total =
-      static_cast<int>(request.variants.size() + (request.custom ? 1 : 0) +
-                       (request.cpuPeers ? cpuPeers().size() * threadCounts.size() : 0));
-  const auto add = [&](const std::string& name, auto measure) -> Status {
-    if (progress) progress(static_cast<int>(report.rows.size()), total, name);
-    auto row = measure();
-    if (!row) return row.error();
-    report.rows.push_back(std::move(*row));
-    return okStatus();
+  // Every row as its name and how to build it, in the report's order.
+  struct Builder {
+    std::string name;
+    std::function<Result<TimedRow>()> build;
   };
-  if (resolved.options.interleave) {
-    // Every GPU row built first (the progress counts builds), then timed in rounds.
-    std::vector<GpuRow> gpuRows;
-    const auto prepare = [&](const std::string& name, auto build) -> Status {
-      if (progress) progress(static_cast<int>(gpuRows.size()), total, name);
-      auto gpu = build();
-      if (!gpu) return gpu.error();
-      gpuRows.push_back(std::move(*gpu));
-      return okStatus();
-    };
-    for (const Variant& variant : request.variants) {
-      NG_TRY(prepare(canonicalName(variant),
-                     [&] { return prepareVariant(**context, variant, resolved.options); }));
-    }
-    if (request.custom) {
-      NG_TRY(prepare("custom:" + request.custom->entry,
-                     [&] { return prepareCustom(**context, *request.custom, resolved.options); }));
-    }
-    if (progress) progress(static_cast<int>(gpuRows.size()), total, "rounds of every GPU row");
-    auto rows = benchInterleaved(std::move(gpuRows), resolved.options);
-    if (!rows) return rows.error();
-    for (Row& row : *rows) report.rows.push_back(std::move(row));
-  } else {
-    for (const Variant& variant : request.variants) {
-      NG_TRY(add(canonicalName(variant),
-                 [&] { return benchVariant(**context, variant, resolved.options); }));
-    }
-    if (request.custom) {
-      NG_TRY(add("custom:" + request.custom->entry,
-                 [&] { return benchCustom(**context, *request.custom, resolved.options); }));
-    }
+  std::vector<Builder> builders;
+  for (const Variant& variant : request.variants) {
+    builders.push_back({canonicalName(variant), [&, variant] {
+                          return prepareVariant(**context, variant, resolved.options);
+                        }});
+  }
+  if (request.custom) {
+    builders.push_back({"custom:" + request.custom->entry, [&] {
+                          return prepareCustom(**context, *request.custom, resolved.options);
+                        }});
   }
   if (request.cpuPeers) {
     for (const CpuPeer& peer : cpuPeers()) {
       for (int threads : threadCounts) {
-        NG_TRY(add("cpu:" + std::string(peer.name),
-                   [&] { return benchCpuPeer(peer, threads, request.options); }));
+        builders.push_back({"cpu:" + std::string(peer.name), [&, threads] {
+                              return prepareCpuPeer(peer, threads, request.options);
+                            }});
       }
     }
+  }
+  const int total = static_cast<int>(builders.size());
+  // Interleaved, every row is built before the first is timed (the progress
+  // counts builds); otherwise each is built and timed in turn.
+  std::vector<TimedRow> built;
+  for (const Builder& builder : builders) {
+    const int done = static_cast<int>(report.rows.size() + built.size());
+    if (progress) progress(done, total, builder.name);
+    auto timed = builder.build();
+    if (!timed) return timed.error();
+    if (resolved.options.interleave) {
+      built.push_back(std::move(*timed));
+      continue;
+    }
+    auto row = timeAlone(std::move(*timed), resolved.options);
+    if (!row) return row.error();
+    report.rows.push_back(std::move(*row));
+  }
+  if (resolved.options.interleave) {
+    if (progress) progress(total, total, "timing rounds of every row");
+    auto rows = timeInterleaved(std::move(built), resolved.options);
+    if (!rows) return rows.error();
+    for (Row& row : *rows) report.rows.push_back(std::move(row));
   }
   NG_TRY(writeReports(request, report));
   return report;

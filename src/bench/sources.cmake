@@ -2,6 +2,7 @@
 target_sources(noisegen_core PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/report.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cpu_time.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/timed_row.cpp
   ${CMAKE_CURRENT_LIST_DIR}/matrix.cpp
   ${CMAKE_CURRENT_LIST_DIR}/gpu_bench.cpp
   ${CMAKE_CURRENT_LIST_DIR}/cpu_peers.cpp

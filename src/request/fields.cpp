@@ -546,9 +546,9 @@ std::vector<FieldInfo> benchFields() {
        "Bench",
        flag,
        "",
-       "Time the GPU rows (variants, --custom) in rounds, one run of each per round after "
-       "every warm-up, instead of each row's runs back to back: a slow stretch of a shared "
-       "machine then falls on every row alike",
+       "Time the rows (variants, --custom, --cpu-peers) in rounds, one run of each per round "
+       "after every warm-up, instead of each row's runs back to back: a slow stretch of a "
+       "shared machine then falls on every row alike",
        "",
        {bench},
        false},

@@ -809,14 +809,14 @@ TEST_F(CliTest, CompareWritesTheFigure) {
   EXPECT_EQ(bigEndian32(png, 16), 8u + 4u * (32u + 8u));  // width
 }
 
-// bench --interleave times the GPU rows in rounds and says so in the table,
+// bench --interleave times the rows in rounds and says so in the table,
 // the JSON and the CSV; every row keeps its repeats.
 TEST_F(CliTest, BenchInterleaveSaysSoAndKeepsTheRepeats) {
   const auto r = run({"bench", "--interleave", "--spec", "d2-corner-mod61-quintic-compute",
                       "--spec", "d3-corner-mod61-quintic-compute", "--size", "32x32", "--repeat",
                       "3", "--json", "b.json", "--csv", "b.csv"});
   ASSERT_EQ(r.exitStatus, 0) << describe(r);
-  EXPECT_TRUE(contains(r.out, "repeat 3 (GPU rows interleaved")) << r.out;
+  EXPECT_TRUE(contains(r.out, "repeat 3 (rows interleaved")) << r.out;
   EXPECT_TRUE(contains(r.out, "d2-corner-mod61-quintic-compute")) << r.out;
   const std::string json = read("b.json");
   EXPECT_TRUE(contains(json, "\"interleave\": true")) << json;

@@ -283,41 +283,49 @@ TEST(BenchGpu, TinyRunOfTheDefaultVariantOnLavapipe) {
 }
 
 // Interleaved, every row gets its repeats and the same picture as alone: the
-// rows in the order given, a custom function among them.
+// rows in the order given, a custom function and a CPU peer among them.
 TEST(BenchGpu, InterleavedRowsKeepTheirOrderRunsAndPictures) {
   const Variant plain = *parseVariant("d3-corner-mod61-quintic-compute");
   const Variant fbm = *parseVariant("d2-corner-mod61-quintic-compute-fbm-o3-l2-g0.5");
   BenchOptions options = tinyOptions();
   options.repeat = 3;
   options.interleave = true;
-  std::vector<GpuRow> rows;
+  std::vector<TimedRow> rows;
   for (const Variant& variant : {plain, fbm}) {
-    auto gpu = prepareVariant(vulkan(), variant, options);
-    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
-    EXPECT_TRUE(gpu->row.runMs.empty());  // built, not yet run
-    rows.push_back(std::move(*gpu));
+    auto timed = prepareVariant(vulkan(), variant, options);
+    ASSERT_TRUE(timed.ok()) << timed.error().message;
+    EXPECT_TRUE(timed->row.runMs.empty());  // built, not yet run
+    rows.push_back(std::move(*timed));
   }
   const CustomFunction wave{"float wave(vec3 p) { return sin(p.x) * cos(p.y) * sin(p.z); }\n",
                             "tests/wave.glsl", "wave", 3};
   auto custom = prepareCustom(vulkan(), wave, options);
   ASSERT_TRUE(custom.ok()) << custom.error().message;
   rows.push_back(std::move(*custom));
+  const CpuPeer& peer = cpuPeers().front();
+  auto cpu = prepareCpuPeer(peer, 2, options);
+  ASSERT_TRUE(cpu.ok()) << cpu.error().message;
+  rows.push_back(std::move(*cpu));
 
-  auto timed = benchInterleaved(std::move(rows), options);
+  auto timed = timeInterleaved(std::move(rows), options);
   ASSERT_TRUE(timed.ok()) << timed.error().message;
-  ASSERT_EQ(timed->size(), 3u);
+  ASSERT_EQ(timed->size(), 4u);
   EXPECT_EQ((*timed)[0].name, canonicalName(plain));
   EXPECT_EQ((*timed)[1].name, canonicalName(fbm));
   EXPECT_EQ((*timed)[2].name, "custom:wave");
+  EXPECT_EQ((*timed)[3].name, "cpu:" + std::string(peer.name) + " (2 threads)");
   for (const Row& row : *timed) {
-    EXPECT_EQ(row.backend, Backend::gpu);
     ASSERT_EQ(row.runMs.size(), 3u) << row.name;
     ASSERT_EQ(row.cpuRunMs.size(), 3u) << row.name;
     for (double ms : row.runMs) EXPECT_GT(ms, 0.0) << row.name;
     EXPECT_GT(row.samplesPerSecond.median, 0.0) << row.name;
-    EXPECT_GT(row.pipelineMs, 0.0) << row.name;
     ASSERT_TRUE(row.checksum.has_value()) << row.name;
   }
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ((*timed)[i].backend, Backend::gpu);
+    EXPECT_GT((*timed)[i].pipelineMs, 0.0) << (*timed)[i].name;
+  }
+  EXPECT_EQ((*timed)[3].backend, Backend::cpu);
   options.interleave = false;
   for (int i = 0; i < 2; ++i) {
     auto alone = benchVariant(vulkan(), i == 0 ? plain : fbm, options);
@@ -327,6 +335,9 @@ TEST(BenchGpu, InterleavedRowsKeepTheirOrderRunsAndPictures) {
   auto waveAlone = benchCustom(vulkan(), wave, options);
   ASSERT_TRUE(waveAlone.ok()) << waveAlone.error().message;
   EXPECT_EQ(*waveAlone->checksum, *(*timed)[2].checksum);
+  auto peerAlone = benchCpuPeer(peer, 2, options);
+  ASSERT_TRUE(peerAlone.ok()) << peerAlone.error().message;
+  EXPECT_EQ(*peerAlone->checksum, *(*timed)[3].checksum);
 }
 
 constexpr const char* kWave =
