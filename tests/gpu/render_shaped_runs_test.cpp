@@ -296,6 +296,17 @@ TEST(RenderShapedRuns, DefaultPipelineMatchesTheReference) {
   }
 }
 
+// A plane of 40 x 2 pixels whose first pixel lies `fraction` into a cell
+// along x, its pixels `scale` lattice units apart: the rounding cases below.
+Plane roundingPlane(double fraction, double scale) {
+  Plane plane;
+  plane.width = 40;
+  plane.height = 2;
+  plane.origin = {-3.0 + fraction, 5.1, 0.3, 0.7};
+  plane.scale = scale;
+  return plane;
+}
+
 // Octaves whose cells span a pixel or more take the previous pixel's faces
 // (NG_SHARED_UNTIL): many origins at 1/64 (octaves 5 and 6 share) and -1/16
 // (octaves 3 and 4), both directions. At exactly one pixel per cell a
@@ -326,11 +337,7 @@ TEST(RenderShapedRuns, SharedFacesMatchTheReference) {
   Variant single = shaped(3, Hash::mod61, Fractal::none, 4);
   single.shaping.derivatives = true;
   Renderer one = runsRenderer(single);
-  Plane rounding;
-  rounding.width = 40;
-  rounding.height = 2;
-  rounding.origin = {-3.0 + (1.0 - std::ldexp(1.0, -24)), 5.1, 0.3, 0.7};
-  rounding.scale = 1.0;
+  const Plane rounding = roundingPlane(1.0 - std::ldexp(1.0, -24), 1.0);
   const PlaneParams roundingParams = planeParams(rounding, single.dim);
   ASSERT_EQ(roundingParams.originFrac.x + 1.0f, 2.0f);
   expectWithin(compareRender(one, single, roundingParams, rounding.height), boundsFor(single),
@@ -392,11 +399,7 @@ TEST(RenderShapedRuns, PairedFacesMatchTheReference) {
   single.shaping.derivatives = true;
   auto pairing = withConstant(single, "NG_PAIRED_UNTIL", 1);
   ASSERT_TRUE(pairing.ok()) << pairing.error().message;
-  Plane rounding;
-  rounding.width = 40;
-  rounding.height = 2;
-  rounding.origin = {-3.0 + (0.5 - std::ldexp(1.0, -24)), 5.1, 0.3, 0.7};
-  rounding.scale = 0.5;
+  const Plane rounding = roundingPlane(0.5 - std::ldexp(1.0, -24), 0.5);
   const PlaneParams roundingParams = planeParams(rounding, single.dim);
   ASSERT_LT(roundingParams.originFrac.x + 0.5f, 1.0f);
   ASSERT_EQ(roundingParams.originFrac.x + 1.5f, 2.0f);
