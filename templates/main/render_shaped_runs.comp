@@ -491,6 +491,53 @@ void ng_octave_pair_shared(NgOctave o, float x0, float x1, float direction, inou
     frequency *= NG_RUN_LACUNARITY;                                                         \
   }
 
+// The unrolled form of the fine octaves' pixel loop (below) while at most
+// this many octaves render a pixel at a time: 8 passes of 4 fine octaves
+// compile in about 0.3 s more than the loop on this project's machine, 11
+// in about 4 s more (docs/performance.md).
+#define NG_UNROLLED_FINE_OCTAVES 4
+
+// One pass of the fine octaves' pixel loop: pixels first + pair and the one
+// after, every fine octave's term added to their sums, which then return at
+// the back of the shift registers.
+#define NG_FINE_PASS(pair)                                                                   \
+  {                                                                                         \
+    float x0 = ng_position(first + pair, rowOffset).x;                                      \
+    float x1 = ng_position(first + pair + 1u, rowOffset).x;                                 \
+    float v0 = sum.a.x;                                                                     \
+    float v1 = sum.a.y;                                                                     \
+    vec4 g0 = vec4(dx.a.x, dy.a.x, dz.a.x, dw.a.x);                                         \
+    vec4 g1 = vec4(dx.a.y, dy.a.y, dz.a.y, dw.a.y);                                         \
+    [[unroll]] for (int k = NG_FINE_FROM; k < NG_RUN_OCTAVES; ++k) {                        \
+      if (k < NG_PAIRED_UNTIL) {                                                            \
+        ng_octave_pair_shared(fine[k], x0, x1, direction, sharing[k], v0, g0, v1, g1);      \
+      } else if (k < NG_SHARED_UNTIL) {                                                     \
+        ng_octave_pixel_shared(fine[k], x0, direction, sharing[k], v0, g0);                 \
+        ng_octave_pixel_shared(fine[k], x1, direction, sharing[k], v1, g1);                 \
+      } else {                                                                              \
+        ng_octave_pixel(fine[k], x0, v0, g0);                                               \
+        ng_octave_pixel(fine[k], x1, v1, g1);                                               \
+      }                                                                                     \
+    }                                                                                       \
+    ng_push(sum, v0);                                                                       \
+    ng_push(sum, v1);                                                                       \
+    NG_PUSH_GRADIENTS                                                                       \
+  }
+
+#if NG_DERIVATIVES
+#define NG_PUSH_GRADIENTS                                                                    \
+  ng_push(dx, g0.x);                                                                        \
+  ng_push(dx, g1.x);                                                                        \
+  ng_push(dy, g0.y);                                                                        \
+  ng_push(dy, g1.y);                                                                        \
+  ng_push(dz, g0.z);                                                                        \
+  ng_push(dz, g1.z);                                                                        \
+  ng_push(dw, g0.w);                                                                        \
+  ng_push(dw, g1.w);
+#else
+#define NG_PUSH_GRADIENTS
+#endif
+
 void main() {
   ng_read_plane();
   // Invocations numbered rows first, as in render.comp: the lanes of one
@@ -595,37 +642,16 @@ void main() {
       // Two pixels per pass: the shift registers' moves and the selects of
       // the values the loop carries come once per two pixels (four per pass
       // counted more instructions, spilling: docs/performance.md), and a
-      // pairing octave sets up one face per pass.
-      for (uint pair = 0u; pair < 16u; pair += 2u) {
-        float x0 = ng_position(first + pair, rowOffset).x;
-        float x1 = ng_position(first + pair + 1u, rowOffset).x;
-        float v0 = sum.a.x;
-        float v1 = sum.a.y;
-        vec4 g0 = vec4(dx.a.x, dy.a.x, dz.a.x, dw.a.x);
-        vec4 g1 = vec4(dx.a.y, dy.a.y, dz.a.y, dw.a.y);
-        [[unroll]] for (int k = NG_FINE_FROM; k < NG_RUN_OCTAVES; ++k) {
-          if (k < NG_PAIRED_UNTIL) {
-            ng_octave_pair_shared(fine[k], x0, x1, direction, sharing[k], v0, g0, v1, g1);
-          } else if (k < NG_SHARED_UNTIL) {
-            ng_octave_pixel_shared(fine[k], x0, direction, sharing[k], v0, g0);
-            ng_octave_pixel_shared(fine[k], x1, direction, sharing[k], v1, g1);
-          } else {
-            ng_octave_pixel(fine[k], x0, v0, g0);
-            ng_octave_pixel(fine[k], x1, v1, g1);
-          }
-        }
-        ng_push(sum, v0);
-        ng_push(sum, v1);
-#if NG_DERIVATIVES
-        ng_push(dx, g0.x);
-        ng_push(dx, g1.x);
-        ng_push(dy, g0.y);
-        ng_push(dy, g1.y);
-        ng_push(dz, g0.z);
-        ng_push(dz, g1.z);
-        ng_push(dw, g0.w);
-        ng_push(dw, g1.w);
-#endif
+      // pairing octave sets up one face per pass. With a few fine octaves
+      // the eight passes are written out: no loop, so nothing carried under
+      // a mask (12% fewer instructions for 8 octaves at the defaults); with
+      // more, lavapipe's compile time grows faster than the gain
+      // (NG_UNROLLED_FINE_OCTAVES). The choice is made per pipeline, once
+      // NG_FINE_FROM is known: the other loop is dead code.
+      if (NG_RUN_OCTAVES - NG_FINE_FROM <= NG_UNROLLED_FINE_OCTAVES) {
+        [[unroll]] for (uint pair = 0u; pair < 16u; pair += 2u) NG_FINE_PASS(pair)
+      } else {
+        for (uint pair = 0u; pair < 16u; pair += 2u) NG_FINE_PASS(pair)
       }
     }
   } else

@@ -169,6 +169,85 @@ NgFace ng_face_blend(NgFace a, NgFace b, float u, float du, int axis) {
   return r;
 }
 
+#if defined(NG_GRADIENT_CORNER) && !NG_DERIVATIVES
+// Corner gradients without derivatives: a face is linear in its corners'
+// gradients, with weights that stay the same along the row (the y, z, w
+// blend weights, and those times the corner's offsets), and each gradient
+// component is +-1. So a face is a sum of those weights, each with the sign
+// of a hash digit put in by flipping its sign bit: no gradient vector, no
+// products and no blends per face (the weights fold to once per octave and
+// run). The sums round differently from the blends, within the tolerances.
+
+// The first NG_DIM digits of corner c's hash (ng_grad_vector_of_top's t):
+// axis i is -1 where bit NG_DIM - 1 - i is set.
+uint ng_corner_top(ivec4 cell, ivec4 c, NG_INNER_T inner) {
+  ivec4 q = ng_periodic_corner(cell, c);
+#if NG_RUN_NESTED && defined(NG_HASH_MOD61)
+  return ng_square_mod_top(ng_reduce_exact(q.x) + inner, uint(NG_DIM));
+#elif NG_RUN_NESTED
+  return ng_hash_top(ng_run_nest(q.x, inner), uint(NG_DIM));
+#else
+  return ng_hash_top(ng_hash(q), uint(NG_DIM));
+#endif
+}
+
+// w with axis `axis`'s sign from digits t: -w where the axis's bit is set.
+float ng_signed(float w, uint t, int axis) {
+  uint bit = uint(NG_DIM - 1 - axis);
+  return uintBitsToFloat(floatBitsToUint(w) ^ ((t << (31u - bit)) & 0x80000000u));
+}
+
+// Corner c = (side, y, z, w)'s share of a face: its weight times g.x, and
+// times g . (f - c) over y, z, w; u the fades of f.
+vec2 ng_face_share(ivec4 cell, ivec4 c, vec4 f, vec4 u, NG_INNER_T inner) {
+  uint t = ng_corner_top(cell, c, inner);
+  vec4 d = f - vec4(c);
+  // c is a constant at every call: the weights' selects fold away.
+  vec4 weight = mix(vec4(1.0) - u, u, equal(c, ivec4(1)));
+  float w = weight.y * weight.z * weight.w;
+  vec2 share = vec2(ng_signed(w, t, 0), 0.0);
+#if NG_DIM >= 2
+  share.y = ng_signed(w * d.y, t, 1);
+#endif
+#if NG_DIM >= 3
+  share.y += ng_signed(w * d.z, t, 2);
+#endif
+#if NG_DIM >= 4
+  share.y += ng_signed(w * d.w, t, 3);
+#endif
+  return share;
+}
+
+NgFace ng_face(ivec4 cell, int side, vec4 f, NgInner inner) {
+  // Fades past NG_DIM stay 0: weight 1 - 0 on those axes.
+  vec4 u = vec4(0.0);
+#if NG_DIM >= 2
+  u.y = ng_fade(f.y);
+#endif
+#if NG_DIM >= 3
+  u.z = ng_fade(f.z);
+#endif
+#if NG_DIM >= 4
+  u.w = ng_fade(f.w);
+#endif
+  NgFace r;
+  r.v = ng_face_share(cell, ivec4(side, 0, 0, 0), f, u, inner.lo.x);
+#if NG_DIM >= 2
+  r.v += ng_face_share(cell, ivec4(side, 1, 0, 0), f, u, inner.lo.y);
+#endif
+#if NG_DIM >= 3
+  r.v += ng_face_share(cell, ivec4(side, 0, 1, 0), f, u, inner.lo.z);
+  r.v += ng_face_share(cell, ivec4(side, 1, 1, 0), f, u, inner.lo.w);
+#endif
+#if NG_DIM >= 4
+  r.v += ng_face_share(cell, ivec4(side, 0, 0, 1), f, u, inner.hi.x);
+  r.v += ng_face_share(cell, ivec4(side, 1, 0, 1), f, u, inner.hi.y);
+  r.v += ng_face_share(cell, ivec4(side, 0, 1, 1), f, u, inner.hi.z);
+  r.v += ng_face_share(cell, ivec4(side, 1, 1, 1), f, u, inner.hi.w);
+#endif
+  return r;
+}
+#else
 // Face `side` of a reduced cell: blended over y, then z, then w, as
 // noise/noise<N>.glsl blends.
 NgFace ng_face(ivec4 cell, int side, vec4 f, NgInner inner) {
@@ -197,6 +276,7 @@ NgFace ng_face(ivec4 cell, int side, vec4 f, NgInner inner) {
   return r;
 #endif
 }
+#endif
 
 // A cell's rows from its two faces.
 NgRow ng_row_of(NgFace low, NgFace high) {

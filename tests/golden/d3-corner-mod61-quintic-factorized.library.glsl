@@ -151,12 +151,15 @@ float ng_square_mod_exact(float x) {
 // float quotient x^2 / 61 is exact in its whole part (above), so its
 // fraction is the remainder over 61 off by under 3e-5, less than the 1/61
 // (times 2^-k) that separates (x^2 mod 61) 2^k / 61 from the next whole
-// number, and 0 or above when the remainder is 0
-// (tests/unit/hash_arithmetic_test.cpp checks every x and k <= 8). Two
-// instructions fewer per corner than the remainder and its digits.
+// number, and 0 or above when the remainder is 0. Scaled by 2^k first (the
+// constant times 2^k: the same product times 2^k, exactly), the quotient's
+// whole part is 2^k times x^2 div 61 plus those digits, so the digits are
+// its low k bits: one product, one conversion (truncation is floor here,
+// the product being positive) and a mask (tests/unit/hash_arithmetic_test.cpp
+// checks every x and k <= 8). A caller that shifts one digit to the top
+// bit (templates/shaping/runs.glsl) lets the compiler drop the mask.
 uint ng_square_mod_top(float x, uint k) {
-  float y = (x * x) * NG_INV61;
-  return uint(int(floor((y - floor(y)) * float(1u << k))));
+  return uint(int((x * x) * (NG_INV61 * float(1u << k)))) & ((1u << k) - 1u);
 }
 
 uint ng_square_mod(uint x) { return uint(int(ng_square_mod_exact(float(int(x))))); }

@@ -48,7 +48,8 @@ void setPeriod(Variant& variant, int period) {
 
 // Every octave count 1..16, the dimension, hash, fractal, derivatives and
 // period cycling through their values with it; then patterns, fractal none,
-// lacunarity 3 and 1.9, another gradient set and fade.
+// lacunarity 3 and 1.9, corner gradients without derivatives in 1D and 3D,
+// another gradient set and fade.
 std::vector<Variant> runMatrix() {
   std::vector<Variant> variants;
   for (int octaves = 1; octaves <= static_cast<int>(kOctaveRange.max); ++octaves) {
@@ -87,6 +88,11 @@ std::vector<Variant> runMatrix() {
   fractional.shaping.gain = 0.6;
   fractional.shaping.derivatives = true;
   variants.push_back(fractional);
+  // Corner gradients without derivatives in 1D and 3D (the odd octave
+  // counts above give 2D and 4D): faces summed from signed weights
+  // (templates/shaping/runs.glsl), with a nested and a full-word hash.
+  variants.push_back(shaped(1, Hash::mod61, Fractal::fbm, 6));
+  variants.push_back(shaped(3, Hash::pcg, Fractal::turbulence, 6));
   Variant improved = shaped(3, Hash::perm, Fractal::fbm, 3);
   improved.gradient = Gradient::edge;
   improved.fade = Fade::cubic;

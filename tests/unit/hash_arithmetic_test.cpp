@@ -98,17 +98,19 @@ TEST(HashArithmetic, HashTopEqualsTheDivisionForEveryHashAndDigitCount) {
   }
 }
 
-// ng_square_mod_top(x, k) of mod61.glsl: the digits from the quotient's
-// fraction, without the remainder.
+// ng_square_mod_top(x, k) of mod61.glsl: the digits as the low k bits of
+// the quotient scaled by 2^k (the constant scaled, one product, truncated),
+// without the remainder.
 TEST(HashArithmetic, SquareModTopEqualsTheRemaindersDigitsForEverySumBelow122) {
   for (std::uint32_t x = 0; x < 122; ++x) {
     for (std::uint32_t k = 1; k <= 8; ++k) {
       volatile float square = float(x) * float(x);
-      volatile float y = square * kInv61;
-      volatile float fraction = y - std::floor(y);
-      volatile float scaled = fraction * float(1u << k);
-      const auto digits = static_cast<std::uint32_t>(std::floor(scaled));
+      volatile float scaled = square * (kInv61 * float(1u << k));
+      const auto whole = static_cast<std::uint32_t>(static_cast<std::int32_t>(scaled));
+      const std::uint32_t digits = whole & ((1u << k) - 1u);
       ASSERT_EQ(digits, ((x * x) % 61u << k) / 61u) << "x " << x << ", k " << k;
+      // The whole part above the digits is the quotient x^2 div 61.
+      ASSERT_EQ(whole >> k, (x * x) / 61u) << "x " << x << ", k " << k;
     }
   }
 }
