@@ -14,10 +14,13 @@ constexpr std::uint32_t kFineFromId = 1;
 constexpr std::uint32_t kSharedUntilId = 2;
 constexpr std::uint32_t kPairedUntilId = 3;
 
-// Below this many pixels per cell an octave costs less a pixel at a time
-// (each pixel sets its cell up) than a cell at a time (each cell evaluates
-// all 16 pixels of the run): docs/performance.md measures it.
-constexpr float kFinePixelsPerCell = 2.0f;
+// Once an octave's cells span fewer than this many pixels, the pixel loop
+// pays for itself: each pixel sets its cell up, where a cell at a time
+// evaluates all 16 pixels of the run per cell (docs/performance.md: 2 before
+// the fine passes were written out and the corner faces summed; 8 since, 6
+// octaves 27.34 -> 23.52 million instructions, with derivatives 71.20 ->
+// 52.29, 5 with derivatives 50.15 -> 44.15).
+constexpr float kFinePixelsPerCell = 8.0f;
 // Once some octave renders a pixel at a time, the pixel loop is paid for, and
 // an octave of fewer than 4 pixels per cell costs less in it (sharing faces)
 // than a cell at a time; with derivatives, whose four channels make each

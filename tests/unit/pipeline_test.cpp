@@ -178,9 +178,13 @@ TEST(Specialization, ValuesFollowThePlane) {
   // With derivatives octave 4 joins the pixel loop too.
   const Variant slopes = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o8-l2-g0.5-deriv");
   EXPECT_EQ(specializationFor(slopes, ShaderForm::shader, along(1.0f / 64)), (Values{0, 4, 7, 6}));
-  // Six octaves at 1/64: octave 5 is the finest and renders a cell at a time.
+  // Six octaves at 1/64: octave 4 spans fewer than 8 pixels, so the pixel
+  // loop is taken, and octave 5 (two pixels) joins it, paired.
   const Variant six = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o6-l2-g0.5");
-  EXPECT_EQ(specializationFor(six, ShaderForm::shader, along(1.0f / 64)), (Values{0, 6, 6, 6}));
+  EXPECT_EQ(specializationFor(six, ShaderForm::shader, along(1.0f / 64)), (Values{0, 5, 6, 6}));
+  // Five with derivatives: octave 4 (four pixels) joins it.
+  const Variant five = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o5-l2-g0.5-deriv");
+  EXPECT_EQ(specializationFor(five, ShaderForm::shader, along(1.0f / 64)), (Values{0, 4, 5, 5}));
   EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 1024)), (Values{0, 8, 8, 8}));
   EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.7f)), (Values{0, 0, 0, 0}));
   // Oblique rows and other lacunarities take the other path: the default.
@@ -189,7 +193,7 @@ TEST(Specialization, ValuesFollowThePlane) {
   const Variant three = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o8-l3-g0.5");
   EXPECT_EQ(specializationFor(three, ShaderForm::shader, along(1.0f / 64)), (Values{0, 0, 0, 0}));
   const Variant single = *parseVariant("d3-corner-mod61-quintic-compute-deriv");
-  EXPECT_EQ(specializationFor(single, ShaderForm::shader, along(0.5f)), (Values{0, 1, 1, 1}));
+  EXPECT_EQ(specializationFor(single, ShaderForm::shader, along(0.5f)), (Values{0, 0, 1, 1}));
   EXPECT_EQ(specializationFor(single, ShaderForm::shader, along(0.75f)), (Values{0, 0, 1, 0}));
   EXPECT_EQ(specializationFor(single, ShaderForm::shader, along(2.0f)), (Values{0, 0, 0, 0}));
   const Variant value = *parseVariant("d3-value-mod61-quintic-compute-fbm-o4-l2-g0.5");
