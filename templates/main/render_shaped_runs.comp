@@ -492,9 +492,9 @@ void ng_octave_pair_shared(NgOctave o, float x0, float x1, float direction, inou
   }
 
 // The unrolled form of the fine octaves' pixel loop (below) while at most
-// this many octaves render a pixel at a time: 8 passes of 4 fine octaves
-// compile in about 0.3 s more than the loop on this project's machine, 11
-// in about 4 s more (docs/performance.md).
+// this many octaves render a pixel at a time: unrolled, 5 fine octaves
+// compiled in about 0.25 s more than the loop on this project's machine,
+// 11 in 4 s more or worse (docs/performance.md).
 #define NG_UNROLLED_FINE_OCTAVES 4
 
 // One pass of the fine octaves' pixel loop: pixels first + pair and the one
