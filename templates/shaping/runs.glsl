@@ -122,15 +122,30 @@ NgInner ng_inner(ivec4 cell) {
   return r;
 }
 
+#if defined(NG_GRADIENT_CORNER)
+// The first NG_DIM digits of corner c's hash (ng_grad_vector_of_top's t):
+// axis i is -1 where bit NG_DIM - 1 - i is set. A mod61 chain's last level
+// gives them directly (ng_square_mod_top).
+uint ng_corner_top(ivec4 cell, ivec4 c, NG_INNER_T inner) {
+  ivec4 q = ng_periodic_corner(cell, c);
+#if NG_RUN_NESTED && defined(NG_HASH_MOD61)
+  return ng_square_mod_top(ng_reduce_exact(q.x) + inner, uint(NG_DIM));
+#elif NG_RUN_NESTED
+  return ng_hash_top(ng_run_nest(q.x, inner), uint(NG_DIM));
+#else
+  return ng_hash_top(ng_hash(q), uint(NG_DIM));
+#endif
+}
+#endif
+
 // Corner c of a reduced cell (f relative to the cell's origin); `inner` its
 // y, z, w corner's inner hash.
 NgFace ng_face_corner(ivec4 cell, ivec4 c, vec4 f, NG_INNER_T inner) {
-  ivec4 q = ng_periodic_corner(cell, c);
-#if NG_RUN_NESTED && defined(NG_HASH_MOD61) && defined(NG_GRADIENT_CORNER)
-  // The corner gradient reads only the hash's first digits: the last level
-  // gives them directly (ng_square_mod_top).
-  vec4 g = ng_grad_vector_of_top(ng_square_mod_top(ng_reduce_exact(q.x) + inner, uint(NG_DIM)));
+#if defined(NG_GRADIENT_CORNER)
+  // The corner gradient reads only the hash's first digits.
+  vec4 g = ng_grad_vector_of_top(ng_corner_top(cell, c, inner));
 #else
+  ivec4 q = ng_periodic_corner(cell, c);
 #if NG_RUN_NESTED
   // Through int: see hash/mod61.glsl (its chain gives whole floats).
   uint h = uint(int(ng_run_nest(q.x, inner)));
@@ -177,19 +192,6 @@ NgFace ng_face_blend(NgFace a, NgFace b, float u, float du, int axis) {
 // of a hash digit put in by flipping its sign bit: no gradient vector, no
 // products and no blends per face (the weights fold to once per octave and
 // run). The sums round differently from the blends, within the tolerances.
-
-// The first NG_DIM digits of corner c's hash (ng_grad_vector_of_top's t):
-// axis i is -1 where bit NG_DIM - 1 - i is set.
-uint ng_corner_top(ivec4 cell, ivec4 c, NG_INNER_T inner) {
-  ivec4 q = ng_periodic_corner(cell, c);
-#if NG_RUN_NESTED && defined(NG_HASH_MOD61)
-  return ng_square_mod_top(ng_reduce_exact(q.x) + inner, uint(NG_DIM));
-#elif NG_RUN_NESTED
-  return ng_hash_top(ng_run_nest(q.x, inner), uint(NG_DIM));
-#else
-  return ng_hash_top(ng_hash(q), uint(NG_DIM));
-#endif
-}
 
 // w with axis `axis`'s sign from digits t: -w where the axis's bit is set.
 float ng_signed(float w, uint t, int axis) {
