@@ -8,6 +8,10 @@ function(noisegen_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE noisegen::core noisegen_warnings GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  # -O1 (after the build type's -O3, so it wins): the tests' own code is
+  # assertions around calls into noisegen::core, which keeps its -O3; at -O3
+  # the expanded gtest bodies took about 40% of the normal build's compile time.
+  target_compile_options(${name} PRIVATE -O1)
   gtest_discover_tests(${name}
     PROPERTIES LABELS "${ARG_LABELS}"
                ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache;NOISEGEN_TEMPLATE_DIR=${PROJECT_SOURCE_DIR}/templates"
