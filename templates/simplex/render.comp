@@ -322,47 +322,54 @@ void main() {
   // Each pass locates the segment starting at `end` and swaps one corner it
   // does not share; once it shares all, the run moves past it. (Each swap
   // brings one of its corners in, so a segment takes at most NG_DIM + 1
-  // passes; the bound on passes is never reached.)
-  for (int pass = 0; pass < 16 * (NG_DIM + 1) && end < 16.0; ++pass) {
-    NgSimplexPoint next = ng_pixel_point(first + uint(end), rowOffset, originCell, run);
-    NgVertices entering = ng_vertices(next);
-    NgVertices kept = ng_slot_vertices(slots);
-    // The first slot whose corner the segment lacks, and the first of the
-    // segment's corners no slot holds; how many slots must go.
-    int leaving = -1, leavingCount = 0;
-    int arriving = -1;
-#if NG_DIM >= 4
-    if (!ng_among(slots.s4.vertex, entering)) { leaving = 4; ++leavingCount; }
-    if (!ng_among(entering.v4, kept)) arriving = 4;
-#endif
-#if NG_DIM >= 3
-    if (!ng_among(slots.s3.vertex, entering)) { leaving = 3; ++leavingCount; }
-    if (!ng_among(entering.v3, kept)) arriving = 3;
-#endif
-#if NG_DIM >= 2
-    if (!ng_among(slots.s2.vertex, entering)) { leaving = 2; ++leavingCount; }
-    if (!ng_among(entering.v2, kept)) arriving = 2;
-#endif
-    if (!ng_among(slots.s1.vertex, entering)) { leaving = 1; ++leavingCount; }
-    if (!ng_among(entering.v1, kept)) arriving = 1;
-    if (!ng_among(slots.s0.vertex, entering)) { leaving = 0; ++leavingCount; }
-    if (!ng_among(entering.v0, kept)) arriving = 0;
-    // The leaving corner's kernel over its pixels (none when nothing
-    // leaves); the arriving corner takes its slot.
-    NgSlot gone = slots.s0;
-    gone = ng_pick(leaving == 1, gone, slots.s1);
-#if NG_DIM >= 2
-    gone = ng_pick(leaving == 2, gone, slots.s2);
-#endif
-#if NG_DIM >= 3
-    gone = ng_pick(leaving == 3, gone, slots.s3);
-#endif
-#if NG_DIM >= 4
-    gone = ng_pick(leaving == 4, gone, slots.s4);
-#endif
-    ng_add_corner(gone, leaving >= 0 ? end : gone.from, stepSquared, q0, q1, q2, q3);
-    ng_put(slots, leaving, ng_slot(next, max(arriving, 0), end, step));
-    end += leavingCount <= 1 ? ng_segment_length(next, rates) : 0.0;
+  // passes; the bound on passes is never reached.) The test comes after the
+  // body: lavapipe leaves a loop only at the end of a pass, so a test at the
+  // top would run the body once more under an empty mask after the last
+  // lane's last pass; behind the `if`, a vector none of whose runs leaves
+  // its first simplex still pays one pass, as a `for` would.
+  if (end < 16.0) {
+    int pass = 0;
+    do {
+      NgSimplexPoint next = ng_pixel_point(first + uint(end), rowOffset, originCell, run);
+      NgVertices entering = ng_vertices(next);
+      NgVertices kept = ng_slot_vertices(slots);
+      // The first slot whose corner the segment lacks, and the first of the
+      // segment's corners no slot holds; how many slots must go.
+      int leaving = -1, leavingCount = 0;
+      int arriving = -1;
+  #if NG_DIM >= 4
+      if (!ng_among(slots.s4.vertex, entering)) { leaving = 4; ++leavingCount; }
+      if (!ng_among(entering.v4, kept)) arriving = 4;
+  #endif
+  #if NG_DIM >= 3
+      if (!ng_among(slots.s3.vertex, entering)) { leaving = 3; ++leavingCount; }
+      if (!ng_among(entering.v3, kept)) arriving = 3;
+  #endif
+  #if NG_DIM >= 2
+      if (!ng_among(slots.s2.vertex, entering)) { leaving = 2; ++leavingCount; }
+      if (!ng_among(entering.v2, kept)) arriving = 2;
+  #endif
+      if (!ng_among(slots.s1.vertex, entering)) { leaving = 1; ++leavingCount; }
+      if (!ng_among(entering.v1, kept)) arriving = 1;
+      if (!ng_among(slots.s0.vertex, entering)) { leaving = 0; ++leavingCount; }
+      if (!ng_among(entering.v0, kept)) arriving = 0;
+      // The leaving corner's kernel over its pixels (none when nothing
+      // leaves); the arriving corner takes its slot.
+      NgSlot gone = slots.s0;
+      gone = ng_pick(leaving == 1, gone, slots.s1);
+  #if NG_DIM >= 2
+      gone = ng_pick(leaving == 2, gone, slots.s2);
+  #endif
+  #if NG_DIM >= 3
+      gone = ng_pick(leaving == 3, gone, slots.s3);
+  #endif
+  #if NG_DIM >= 4
+      gone = ng_pick(leaving == 4, gone, slots.s4);
+  #endif
+      ng_add_corner(gone, leaving >= 0 ? end : gone.from, stepSquared, q0, q1, q2, q3);
+      ng_put(slots, leaving, ng_slot(next, max(arriving, 0), end, step));
+      end += leavingCount <= 1 ? ng_segment_length(next, rates) : 0.0;
+    } while (++pass < 16 * (NG_DIM + 1) && end < 16.0);
   }
   ng_add_corner(slots.s0, 16.0, stepSquared, q0, q1, q2, q3);
   ng_add_corner(slots.s1, 16.0, stepSquared, q0, q1, q2, q3);

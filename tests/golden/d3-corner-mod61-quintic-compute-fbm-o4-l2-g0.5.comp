@@ -1380,8 +1380,10 @@ void ng_octave_pass(int k, uint first, vec4 rowOffset, ivec4 originCell, bool al
   NgFace high;
   // Segments of the run with the same cells on y, z and w: the whole run
   // along x, a pixel on oblique rows. Their cells, fractions and the
-  // corners' inner hashes there are set up once per segment.
-  while (column < first + 16u) {
+  // corners' inner hashes there are set up once per segment. Both loops
+  // test at the end of a pass: lavapipe leaves a loop only there, so a test
+  // at the top would run one more pass under an empty mask.
+  do {
     ivec4 segmentCell;
     vec4 segmentFrac;
     {
@@ -1424,11 +1426,12 @@ void ng_octave_pass(int k, uint first, vec4 rowOffset, ivec4 originCell, bool al
       // The next cell along x shares this one's face 1: one face to set up.
       bool sharesFace = alongX && column != first && ckX == lastX + 1;
       NgFace low = high;
-      for (int side = sharesFace ? 1 : 0; side < 2; ++side) {
+      int side = sharesFace ? 1 : 0;
+      do {
         NgFace face = ng_face(reduced, side, fk, inner);
         if (side == 0) low = face;
         high = face;
-      }
+      } while (++side < 2);
       lastX = ckX;
       NgRow rowInCell = ng_row_of(low, high);
       float keyHere = key;
@@ -1464,7 +1467,7 @@ void ng_octave_pass(int k, uint first, vec4 rowOffset, ivec4 originCell, bool al
 #endif
       } while (alongX && column < first + 16u && cellHere == cellX && keyHere == key);
     } while (alongX && column < first + 16u);
-  }
+  } while (column < first + 16u);
   power = ng_next_power(power);
 #if !defined(NG_FRACTAL_NONE)
   amplitude *= NG_GAIN;
@@ -1874,7 +1877,11 @@ void main() {
       if (NG_RUN_OCTAVES - NG_FINE_FROM <= NG_UNROLLED_FINE_OCTAVES) {
         [[unroll]] for (uint pair = 0u; pair < 16u; pair += 2u) NG_FINE_PASS(pair)
       } else {
-        for (uint pair = 0u; pair < 16u; pair += 2u) NG_FINE_PASS(pair)
+        uint pair = 0u;
+        do {
+          NG_FINE_PASS(pair)
+          pair += 2u;
+        } while (pair < 16u);
       }
     }
   } else
@@ -1894,7 +1901,8 @@ void main() {
 #if NG_PATTERN
   // The pattern of each pixel's sum, by the pixel's position.
   NgQuads red = ng_quads_zero(), green = red, blue = red;
-  for (uint column = first; column < first + 16u; ++column) {
+  uint column = first;
+  do {
     vec4 p = ng_position(column, rowOffset);
     vec4 whole = floor(p);
     vec3 colour = ng_pattern(originCell + ivec4(whole), p - whole, sum.a.x / NG_RUN_NORM);
@@ -1902,7 +1910,7 @@ void main() {
     ng_push(red, colour.r);
     ng_push(green, colour.g);
     ng_push(blue, colour.b);
-  }
+  } while (++column < first + 16u);
   ng_refuse_oblique(refused, red);
   ng_refuse_oblique(refused, green);
   ng_refuse_oblique(refused, blue);

@@ -505,7 +505,8 @@ void main() {
   } else {
     // The run's values pass through q0..q3 as a shift register: each new
     // value enters at q3.w, so after 16 samples the first is at q0.x.
-    while (column < first + 16u) {
+    // Tested at the end (a test at the top costs lavapipe a 17th pass).
+    do {
       vec4 p = ng_position(column, rowOffset);
       vec4 whole = floor(p);
       ivec4 cell = originCell + ivec4(whole);
@@ -515,7 +516,7 @@ void main() {
       q2 = vec4(q2.yzw, q3.x);
       q3 = vec4(q3.yzw, value);
       ++column;
-    }
+    } while (column < first + 16u);
   }
   uint quad = (row * ng_row_stride() + first) >> 2u;
   ng_store_run16(quad, q0, q1, q2, q3);
