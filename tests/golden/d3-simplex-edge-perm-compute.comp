@@ -538,11 +538,12 @@ void ng_store_run16(uint quad, vec4 q0, vec4 q1, vec4 q2, vec4 q3) {
 // current simplex: its lattice point, its row polynomials (set up once, when
 // the corner enters) and the pixel it entered at. A new segment replaces the
 // corners it does not share, one per pass of the loop: the corner that
-// leaves adds its kernel to the pixels of its interval, the one that enters
-// is hashed. At the end of the run the corners left add theirs. So each
-// corner the run meets is hashed once and its kernel evaluated once over the
-// 16 pixels (about five per run at 64 pixels per lattice unit in 3D, where
-// a fresh set per segment needed about eight). lavapipe runs every
+// leaves adds its kernel to the pixels of its interval (to all 16 where
+// kernels end with their simplices: NG_KERNEL_ENDS_WITH_SIMPLICES), the one
+// that enters is hashed. At the end of the run the corners left add theirs.
+// So each corner the run meets is hashed once and its kernel evaluated once
+// over the 16 pixels (about five per run at 64 pixels per lattice unit in
+// 3D, where a fresh set per segment needed about eight). lavapipe runs every
 // instruction for all lanes and leaves a loop only when every lane is done;
 // the lanes are numbered rows first, so they cross faces at nearly the same
 // pixels. The skew of the integer cell is exact once per run and then
@@ -784,24 +785,37 @@ void ng_put(inout NgSlots k, int replace, NgSlot entering) {
 #endif
 }
 
+// Where r^2 is at most the squared distance from a corner to the opposite
+// faces of its simplices (0.5 with this skew in 2D-4D, 1 on 1D's integer
+// lattice: docs/variants.md, "simplex"; tests/unit/simplex_star_test.cpp), a
+// corner's kernel is 0 outside its simplices, so the pixels of the run in
+// simplices without the corner get 0 from it anyway and its kernel needs no
+// interval. With Gustavson's 0.6 in 3D and 4D a kernel reaches past its
+// simplices, and only the pixels of the corner's interval may take it.
+const bool NG_KERNEL_ENDS_WITH_SIMPLICES =
+    NG_DIM == 1 ? NG_SIMPLEX_R2 <= 1.0 : NG_SIMPLEX_R2 <= 0.5;
+
+// The pixels k from `from` to `until` - 1 (step(e, k) is 1 where k >= e),
+// or, where a kernel ends with its simplices, every pixel if that interval
+// is not empty.
+vec4 ng_corner_interval(vec4 k, float from, float until) {
+  if (NG_KERNEL_ENDS_WITH_SIMPLICES) return vec4(until > from ? 1.0 : 0.0);
+  return step(vec4(from), k) - step(vec4(until), k);
+}
+
 // A corner's kernel over the run's pixels from its `from` to `until` - 1,
 // added to the four vec4s of the run.
 void ng_add_corner(NgSlot s, float until, float stepSquared, inout vec4 q0, inout vec4 q1,
                    inout vec4 q2, inout vec4 q3) {
   const vec4 k0 = vec4(0.0, 1.0, 2.0, 3.0);
-  // step(e, k) is 1 where k >= e: the pixels from `from` to `until` - 1.
   vec4 k = k0;
-  q0 += ng_corner_kernel(s.row, stepSquared, k - s.from) *
-        (step(vec4(s.from), k) - step(vec4(until), k));
+  q0 += ng_corner_kernel(s.row, stepSquared, k - s.from) * ng_corner_interval(k, s.from, until);
   k = k0 + 4.0;
-  q1 += ng_corner_kernel(s.row, stepSquared, k - s.from) *
-        (step(vec4(s.from), k) - step(vec4(until), k));
+  q1 += ng_corner_kernel(s.row, stepSquared, k - s.from) * ng_corner_interval(k, s.from, until);
   k = k0 + 8.0;
-  q2 += ng_corner_kernel(s.row, stepSquared, k - s.from) *
-        (step(vec4(s.from), k) - step(vec4(until), k));
+  q2 += ng_corner_kernel(s.row, stepSquared, k - s.from) * ng_corner_interval(k, s.from, until);
   k = k0 + 12.0;
-  q3 += ng_corner_kernel(s.row, stepSquared, k - s.from) *
-        (step(vec4(s.from), k) - step(vec4(until), k));
+  q3 += ng_corner_kernel(s.row, stepSquared, k - s.from) * ng_corner_interval(k, s.from, until);
 }
 
 void main() {
