@@ -119,6 +119,22 @@ std::string outputFile(const Variant& v, ShaderForm form) {
   return runMain(v, form) ? "templates/main/output.glsl" : "";
 }
 
+// Simplex noise's run main (simplex/render.comp) reads its row polynomials
+// and one of two ways to cross a run: walking face by face where kernels
+// end with their simplices, exactly located segments where they reach past
+// them (a pixel there must get the simplex the reference finds).
+bool simplexRunMain(const Variant& v, ShaderForm form) {
+  return mainFile(v, form) == "templates/simplex/render.comp";
+}
+std::string simplexRowsFile(const Variant& v, ShaderForm form) {
+  return simplexRunMain(v, form) ? "templates/simplex/run_rows.glsl" : "";
+}
+std::string simplexRunFile(const Variant& v, ShaderForm form) {
+  if (!simplexRunMain(v, form)) return "";
+  return simplexKernelEndsWithItsSimplices(v) ? "templates/simplex/run_walk.glsl"
+                                              : "templates/simplex/run_segments.glsl";
+}
+
 std::string mainFile(const Variant& v, ShaderForm form) {
   const FormInfo& row = info(form);
   if (shapedRunsForm(v, form)) return "templates/main/render_shaped_runs.comp";
@@ -149,6 +165,8 @@ constexpr std::array kSlots{
     AssemblySlot{"bake texels", bakeTexelFile},
     AssemblySlot{"plane", planeFile},
     AssemblySlot{"output", outputFile},
+    AssemblySlot{"simplex rows", simplexRowsFile},
+    AssemblySlot{"simplex run", simplexRunFile},
     AssemblySlot{"main", mainFile},
 };
 

@@ -74,6 +74,8 @@ std::string familyDefines(const Variant& variant) {
     out += "#define NG_SIMPLEX_R2 " + glslFloat(kernel.radiusSquared[index]) + "\n";
     out += "#define NG_SIMPLEX_SCALE " + glslFloat(kernel.scale[index]) + "\n";
     out += "#define NG_SIMPLEX_REVERSED " + std::string(hash.xInnermost ? "1" : "0") + "\n";
+    out += "#define NG_SIMPLEX_KERNEL_ENDS " +
+           std::string(simplexKernelEndsWithItsSimplices(variant) ? "1" : "0") + "\n";
   }
   if (variant.family == Family::cellular) {
     const Cellular& c = variant.cellular;

@@ -579,6 +579,13 @@ const FamilyGradient* familyGradient(const Variant& variant) {
   return nullptr;
 }
 
+bool simplexKernelEndsWithItsSimplices(const Variant& variant) {
+  const FamilyGradient* row = familyGradient(variant);
+  if (variant.family != Family::simplex || row == nullptr) return false;
+  const double faceDistanceSquared = variant.dim == 1 ? 1.0 : 0.5;
+  return row->radiusSquared[static_cast<std::size_t>(variant.dim - 1)] <= faceDistanceSquared;
+}
+
 std::string_view gradientTemplate(const Variant& variant) {
   const FamilyGradient* row = familyGradient(variant);
   if (row == nullptr) return "";

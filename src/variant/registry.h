@@ -322,6 +322,13 @@ bool meets(const HashInfo& hash, SplitNeed need);
 // does not take it (or has no gradients).
 const FamilyGradient* familyGradient(const Variant& variant);
 
+// Whether a simplex variant's kernel is 0 outside its corner's simplices:
+// r^2 at most the squared distance from a corner to the faces opposite it,
+// 0.5 on the skewed lattice in 2D-4D and 1 on 1D's integers (docs/
+// variants.md, "simplex"; tests/unit/simplex_star_test.cpp). Gustavson's
+// 0.6 in 3D and 4D reaches past them. False for the other families.
+bool simplexKernelEndsWithItsSimplices(const Variant& variant);
+
 // The gradient template and reference the variant reads ("" / nullptr for a
 // family without gradients).
 std::string_view gradientTemplate(const Variant& variant);

@@ -26,6 +26,7 @@
 #define NG_SIMPLEX_R2 0.5
 #define NG_SIMPLEX_SCALE 130.0
 #define NG_SIMPLEX_REVERSED 0
+#define NG_SIMPLEX_KERNEL_ENDS 1
 #define NG_ENTRY ng_noise2
 #define NG_ENTRY_CELL ng_noise2_cell
 // ---- templates/fade.glsl

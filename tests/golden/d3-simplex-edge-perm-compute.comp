@@ -21,6 +21,7 @@
 #define NG_SIMPLEX_R2 0.6
 #define NG_SIMPLEX_SCALE 32.0
 #define NG_SIMPLEX_REVERSED 1
+#define NG_SIMPLEX_KERNEL_ENDS 0
 #define NG_LOCAL_SIZE_X 16
 #define NG_LOCAL_SIZE_Y 16
 #define NG_EVAL_LOCAL_SIZE 64
@@ -521,48 +522,14 @@ void ng_store_run16(uint quad, vec4 q0, vec4 q1, vec4 q2, vec4 q3) {
   ng_store_quad_pair(quad, q0, q1);
   ng_store_quad_pair(quad + 2u, q2, q3);
 }
-#line 1 "templates/simplex/render.comp"
-// Render, simplex noise: render.comp's plane, its runs of 16 pixels per
-// invocation and its four vec4 stores, with row coefficients of its own.
-// Along a row the point moves by the constant step D, so each simplex corner
-// c's offset is d + j D (j pixels on), its kernel factor
-// r^2 - |d + j D|^2 = A + j (B + j C) and its g . (d + j D) = E + j H: per
-// pixel only the polynomials are left, no locating and no hashing.
-// Rows cross simplices at irregular points, so a run is cut into segments:
-// each segment locates its first pixel exactly (ng_simplex_locate_skewed, as
-// for a single point) and computes from the row's affine skewed coordinates
-// how many pixels stay inside it (ng_segment_length). Neighbouring segments
-// share corners (a row leaves a simplex through a face, and the simplices
-// around a corner form a convex set, so the pixels in simplices of corner c
-// are one interval of the run). The run keeps one slot per corner of the
-// current simplex: its lattice point, its row polynomials (set up once, when
-// the corner enters) and the pixel it entered at. A new segment replaces the
-// corners it does not share, one per pass of the loop: the corner that
-// leaves adds its kernel to the pixels of its interval (to all 16 where
-// kernels end with their simplices: NG_KERNEL_ENDS_WITH_SIMPLICES), the one
-// that enters is hashed. At the end of the run the corners left add theirs.
-// So each corner the run meets is hashed once and its kernel evaluated once
-// over the 16 pixels (about five per run at 64 pixels per lattice unit in
-// 3D, where a fresh set per segment needed about eight). lavapipe runs every
-// instruction for all lanes and leaves a loop only when every lane is done;
-// the lanes are numbered rows first, so they cross faces at nearly the same
-// pixels. The skew of the integer cell is exact once per run and then
-// carried in float (the cell moves by a few units within a run).
-// Needs: NG_LOCAL_SIZE_X, NG_LOCAL_SIZE_Y, NG_COLUMNS_PER_INVOCATION,
-// ng_in_dimensions(), ng_dot(), ng_simplex_locate_skewed(),
-// ng_simplex_step(), ng_simplex_offset(), ng_simplex_hash(), ng_grad_vector().
-
-#if NG_COLUMNS_PER_INVOCATION != 16
-#error "render.comp passes each run through four vec4s"
-#endif
-
-layout(local_size_x = NG_LOCAL_SIZE_X, local_size_y = NG_LOCAL_SIZE_Y) in;
-
-// The plane: ng_params (templates/main/plane.glsl, read first in main).
-
-// Row j of the band starts at float j * ng_row_stride().
-
-uint ng_row_stride() { return (ng_params.width + 15u) & ~15u; }
+#line 1 "templates/simplex/run_rows.glsl"
+// Simplex noise's runs, the parts both ways of crossing a run share
+// (templates/simplex/render.comp): a pixel located exactly, how the row's
+// step moves the simplices' faces, and a corner's kernel along the row as
+// polynomials in the pixel index, added to the run's 16 values.
+// Needs: ng_params, ng_in_dimensions(), ng_dot(), ng_cell_sum(),
+// ng_simplex_locate_skewed(), ng_simplex_step(), ng_simplex_offset(),
+// ng_simplex_hash(), ng_grad_vector(), NG_SIMPLEX_KERNEL_ENDS.
 
 // The skew of the run's first cell, F s0 = whole0 + a0, is computed exactly
 // once (ng_skew_cell); a later cell of the run differs from it by a small
@@ -583,18 +550,13 @@ NgSimplexPoint ng_pixel_point(uint column, vec4 rowOffset, ivec4 originCell, NgR
   return ng_simplex_locate_skewed(cell, p - whole, run.whole + int(carry), t - carry);
 }
 
-// A point is kept in a segment only if it lies this far (in lattice units of
-// the skewed coordinates) inside every face of the simplex: float rounding of
-// d0 is about 1e-7, so a pixel the row-coefficient count keeps is in the
-// simplex that locating it alone would find. A pixel nearer a face than this
-// starts a segment of its own.
-const float NG_SEGMENT_MARGIN = 1e-5;
 const float NG_NEVER = 1e30;
 
 // How the row's step moves the simplex's faces, the same for every pixel:
 // the skewed offset u = d0 + F sum(d0) changes by w = D + F sum(D) per pixel
-// (it leaves the simplex when a component reaches 0 or 1), and the difference
-// d0_i - d0_k of two axes by D_i - D_k (the ranks swap when it changes sign).
+// (the first corner moves when a component reaches 0 or 1), and the
+// difference d0_i - d0_k of two axes by D_i - D_k (their ranks swap when it
+// changes sign).
 struct NgRowRates {
   vec4 w;         // per-pixel change of u
   vec4 wInverse;  // 1 / |w|, 0 where w = 0
@@ -631,44 +593,7 @@ NgRowRates ng_row_rates(vec4 stepX) {
   return r;
 }
 
-// Pixels (fractional) until the difference of two axes' offsets, now diff,
-// reaches 0 moving at rate per pixel; never if it moves away from 0.
-float ng_pair_exit(float diff, float rate, float inverse, float never) {
-  // i < k ranks i above k while d0_i >= d0_k: a falling difference crosses
-  // from >= 0, a rising one from < 0.
-  float distance = rate < 0.0 ? diff : -diff;
-  return distance < 0.0 ? NG_NEVER : (distance - NG_SEGMENT_MARGIN) * inverse + never;
-}
-
-// How many pixels, from the one located as s (>= 1: the located pixel
-// itself), stay inside s's simplex by the margin.
-float ng_segment_length(NgSimplexPoint s, NgRowRates r) {
-  vec4 d0 = s.d0;
-  vec4 u = ng_in_dimensions(d0 + NG_SIMPLEX_F * (((d0.x + d0.y) + d0.z) + d0.w));
-  // A rising component leaves through 1, a falling one through 0.
-  vec4 distance = mix(u, 1.0 - u, greaterThanEqual(r.w, vec4(0.0)));
-  vec4 exits = (distance - NG_SEGMENT_MARGIN) * r.wInverse + r.wNever;
-  float first = exits.x;
-#if NG_DIM >= 2
-  first = min(first, exits.y);
-  first = min(first, ng_pair_exit(d0.x - d0.y, r.pairRate.x, r.pairInverse.x, r.pairNever.x));
-#endif
-#if NG_DIM >= 3
-  first = min(first, exits.z);
-  first = min(first, ng_pair_exit(d0.x - d0.z, r.pairRate.y, r.pairInverse.y, r.pairNever.y));
-  first = min(first, ng_pair_exit(d0.y - d0.z, r.pairRate.z, r.pairInverse.z, r.pairNever.z));
-#endif
-#if NG_DIM >= 4
-  first = min(first, exits.w);
-  first = min(first, ng_pair_exit(d0.x - d0.w, r.pairRate.w, r.pairInverse.w, r.pairNever.w));
-  first = min(first, ng_pair_exit(d0.y - d0.w, r.pairRateW.x, r.pairInverseW.x, r.pairNeverW.x));
-  first = min(first, ng_pair_exit(d0.z - d0.w, r.pairRateW.y, r.pairInverseW.y, r.pairNeverW.y));
-#endif
-  // Pixels j < first are inside; j = 0 is, by locating it.
-  return max(ceil(min(first, 16.0)), 1.0);
-}
-
-// One corner along the segment: t = r^2 - |d + j D|^2 = a + j (b + j c) and
+// One corner along the run: t = r^2 - |d + j D|^2 = a + j (b + j c) and
 // g . (d + j D) = e + j h, for four pixels j at once.
 struct NgCornerRow {
   float a, b, e, h;
@@ -708,7 +633,8 @@ NgSlot ng_pick(bool second, NgSlot a, NgSlot b) {
   return r;
 }
 
-// Corner m of the simplex located as s, entering at pixel `at`.
+// Corner m of the simplex s, entering at pixel `at` (s.d0: the offset of
+// pixel `at` from the simplex's first corner).
 NgSlot ng_slot(NgSimplexPoint s, int m, float at, vec4 step) {
   NgSlot slot;
   slot.vertex = s.base + ng_simplex_step(s, m);
@@ -716,6 +642,102 @@ NgSlot ng_slot(NgSimplexPoint s, int m, float at, vec4 step) {
                            s.d0 + ng_simplex_offset(s, m), step);
   slot.from = at;
   return slot;
+}
+
+// The slots of the current simplex (those past NG_DIM + 1 are never read).
+struct NgSlots {
+  NgSlot s0, s1, s2, s3, s4;
+};
+
+// Where a corner's kernel is 0 outside its simplices (NG_SIMPLEX_KERNEL_ENDS:
+// r^2 at most the squared distance from a corner to the faces opposite it,
+// 0.5 with this skew in 2D-4D and 1 on 1D's integer lattice; docs/
+// variants.md, "simplex"; tests/unit/simplex_star_test.cpp), the pixels of
+// the run outside its simplices get 0 from it anyway, so it needs no
+// interval: such kernels take the walk (run_walk.glsl), which adds each
+// corner it meets to all 16 pixels. With Gustavson's 0.6 in 3D and 4D a
+// kernel reaches past its simplices, and only the pixels of the corner's
+// interval may take it: k from `from` to `until` - 1 (step(e, k) is 1 where
+// k >= e).
+vec4 ng_corner_interval(vec4 k, float from, float until) {
+#if NG_SIMPLEX_KERNEL_ENDS
+  return vec4(1.0);
+#else
+  return step(vec4(from), k) - step(vec4(until), k);
+#endif
+}
+
+// A corner's kernel over the run's pixels from its `from` to `until` - 1,
+// added to the four vec4s of the run.
+void ng_add_corner(NgSlot s, float until, float stepSquared, inout vec4 q0, inout vec4 q1,
+                   inout vec4 q2, inout vec4 q3) {
+  const vec4 k0 = vec4(0.0, 1.0, 2.0, 3.0);
+  vec4 k = k0;
+  q0 += ng_corner_kernel(s.row, stepSquared, k - s.from) * ng_corner_interval(k, s.from, until);
+  k = k0 + 4.0;
+  q1 += ng_corner_kernel(s.row, stepSquared, k - s.from) * ng_corner_interval(k, s.from, until);
+  k = k0 + 8.0;
+  q2 += ng_corner_kernel(s.row, stepSquared, k - s.from) * ng_corner_interval(k, s.from, until);
+  k = k0 + 12.0;
+  q3 += ng_corner_kernel(s.row, stepSquared, k - s.from) * ng_corner_interval(k, s.from, until);
+}
+#line 1 "templates/simplex/run_segments.glsl"
+// Simplex noise's runs where kernels reach past their simplices
+// (Gustavson's r^2 = 0.6 in 3D and 4D; templates/simplex/render.comp): the
+// run is cut into segments, one per simplex it crosses. Each segment locates
+// its first pixel exactly (ng_pixel_point, as for a single point) and counts
+// from the row's affine skewed coordinates how many pixels stay inside it
+// (ng_segment_length), so every pixel gets the simplex that locating it
+// alone would find, ties included: a pixel given the wrong one would be off
+// by up to about 3e-3 here. The run keeps one slot per corner of the current
+// simplex: its lattice point, its row polynomials (set up once, when the
+// corner enters) and the pixel it entered at. A new segment replaces the
+// corners it does not share, one per pass of the loop: the corner that
+// leaves adds its kernel to the pixels of its interval, the one that enters
+// is hashed. At the end of the run the corners left add theirs.
+// Needs: templates/simplex/run_rows.glsl.
+
+// A point is kept in a segment only if it lies this far (in lattice units of
+// the skewed coordinates) inside every face of the simplex: float rounding of
+// d0 is about 1e-7, so a pixel the row-coefficient count keeps is in the
+// simplex that locating it alone would find. A pixel nearer a face than this
+// starts a segment of its own.
+const float NG_SEGMENT_MARGIN = 1e-5;
+// Pixels (fractional) until the difference of two axes' offsets, now diff,
+// reaches 0 moving at rate per pixel; never if it moves away from 0.
+float ng_pair_exit(float diff, float rate, float inverse, float never) {
+  // i < k ranks i above k while d0_i >= d0_k: a falling difference crosses
+  // from >= 0, a rising one from < 0.
+  float distance = rate < 0.0 ? diff : -diff;
+  return distance < 0.0 ? NG_NEVER : (distance - NG_SEGMENT_MARGIN) * inverse + never;
+}
+
+// How many pixels, from the one located as s (>= 1: the located pixel
+// itself), stay inside s's simplex by the margin.
+float ng_segment_length(NgSimplexPoint s, NgRowRates r) {
+  vec4 d0 = s.d0;
+  vec4 u = ng_in_dimensions(d0 + NG_SIMPLEX_F * (((d0.x + d0.y) + d0.z) + d0.w));
+  // A rising component leaves through 1, a falling one through 0.
+  vec4 distance = mix(u, 1.0 - u, greaterThanEqual(r.w, vec4(0.0)));
+  vec4 exits = (distance - NG_SEGMENT_MARGIN) * r.wInverse + r.wNever;
+  float first = exits.x;
+#if NG_DIM >= 2
+  first = min(first, exits.y);
+  first = min(first, ng_pair_exit(d0.x - d0.y, r.pairRate.x, r.pairInverse.x, r.pairNever.x));
+#endif
+#if NG_DIM >= 3
+  first = min(first, exits.z);
+  first = min(first, ng_pair_exit(d0.x - d0.z, r.pairRate.y, r.pairInverse.y, r.pairNever.y));
+  first = min(first, ng_pair_exit(d0.y - d0.z, r.pairRate.z, r.pairInverse.z, r.pairNever.z));
+#endif
+#if NG_DIM >= 4
+  first = min(first, exits.w);
+  first = min(first, ng_pair_exit(d0.x - d0.w, r.pairRate.w, r.pairInverse.w, r.pairNever.w));
+  first = min(first, ng_pair_exit(d0.y - d0.w, r.pairRateW.x, r.pairInverseW.x, r.pairNeverW.x));
+  first = min(first, ng_pair_exit(d0.z - d0.w, r.pairRateW.y, r.pairInverseW.y, r.pairNeverW.y));
+#endif
+  // Pixels j < first are inside; j = 0 is, by locating it.
+  return max(ceil(min(first, 16.0)), 1.0);
 }
 
 // The corners' lattice points of the simplex located as s (past NG_DIM + 1
@@ -747,11 +769,6 @@ bool ng_among(ivec4 v, NgVertices w) {
   return ng_same(v, w.v0) || ng_same(v, w.v1) || ng_same(v, w.v2) || ng_same(v, w.v3) ||
          ng_same(v, w.v4);
 }
-
-// The slots of the current simplex (those past NG_DIM + 1 are never read).
-struct NgSlots {
-  NgSlot s0, s1, s2, s3, s4;
-};
 
 NgVertices ng_slot_vertices(NgSlots k) {
   NgVertices w;
@@ -785,63 +802,11 @@ void ng_put(inout NgSlots k, int replace, NgSlot entering) {
 #endif
 }
 
-// Where r^2 is at most the squared distance from a corner to the opposite
-// faces of its simplices (0.5 with this skew in 2D-4D, 1 on 1D's integer
-// lattice: docs/variants.md, "simplex"; tests/unit/simplex_star_test.cpp), a
-// corner's kernel is 0 outside its simplices, so the pixels of the run in
-// simplices without the corner get 0 from it anyway and its kernel needs no
-// interval. With Gustavson's 0.6 in 3D and 4D a kernel reaches past its
-// simplices, and only the pixels of the corner's interval may take it.
-const bool NG_KERNEL_ENDS_WITH_SIMPLICES =
-    NG_DIM == 1 ? NG_SIMPLEX_R2 <= 1.0 : NG_SIMPLEX_R2 <= 0.5;
-
-// The pixels k from `from` to `until` - 1 (step(e, k) is 1 where k >= e),
-// or, where a kernel ends with its simplices, every pixel if that interval
-// is not empty.
-vec4 ng_corner_interval(vec4 k, float from, float until) {
-  if (NG_KERNEL_ENDS_WITH_SIMPLICES) return vec4(until > from ? 1.0 : 0.0);
-  return step(vec4(from), k) - step(vec4(until), k);
-}
-
-// A corner's kernel over the run's pixels from its `from` to `until` - 1,
-// added to the four vec4s of the run.
-void ng_add_corner(NgSlot s, float until, float stepSquared, inout vec4 q0, inout vec4 q1,
-                   inout vec4 q2, inout vec4 q3) {
-  const vec4 k0 = vec4(0.0, 1.0, 2.0, 3.0);
-  vec4 k = k0;
-  q0 += ng_corner_kernel(s.row, stepSquared, k - s.from) * ng_corner_interval(k, s.from, until);
-  k = k0 + 4.0;
-  q1 += ng_corner_kernel(s.row, stepSquared, k - s.from) * ng_corner_interval(k, s.from, until);
-  k = k0 + 8.0;
-  q2 += ng_corner_kernel(s.row, stepSquared, k - s.from) * ng_corner_interval(k, s.from, until);
-  k = k0 + 12.0;
-  q3 += ng_corner_kernel(s.row, stepSquared, k - s.from) * ng_corner_interval(k, s.from, until);
-}
-
-void main() {
-  ng_read_plane();
-  // The workgroup's runs and rows as the dispatch lays them out, but its
-  // invocations in order of rows first: lavapipe packs consecutive
-  // invocations into one SIMD vector, and the runs of neighbouring rows
-  // cross simplex faces at nearly the same pixels, so the lanes of a vector
-  // need fewer passes than neighbouring runs of one row would.
-  uint localRun = gl_LocalInvocationIndex / uint(NG_LOCAL_SIZE_Y);
-  uint localRow = gl_LocalInvocationIndex % uint(NG_LOCAL_SIZE_Y);
-  uint row = gl_WorkGroupID.y * uint(NG_LOCAL_SIZE_Y) + localRow;
-  uint first = (gl_WorkGroupID.x * uint(NG_LOCAL_SIZE_X) + localRun) * 16u;
-  if (row >= ng_params.rows || first >= ng_params.width) return;
-  vec4 rowOffset = ng_params.stepY * float(row + ng_params.firstRow);
-  ivec4 originCell = ng_in_dimensions(ng_params.originCell);
-  vec4 step = ng_in_dimensions(ng_params.stepX);
-  float stepSquared = ng_dot(step, step);
-  NgRowRates rates = ng_row_rates(step);
-  vec4 p0 = ng_in_dimensions(ng_params.originFrac +
-                             ng_params.stepX * float(first + ng_params.firstColumn) + rowOffset);
-  NgRunSkew run;
-  run.sum = ng_cell_sum(originCell + ivec4(floor(p0)));
-  ng_skew_cell(run.sum, run.whole, run.a);
+// The run's 16 values, from its first pixel located as s.
+void ng_simplex_run(uint first, vec4 rowOffset, ivec4 originCell, NgRunSkew run, NgSimplexPoint s,
+                    NgRowRates rates, vec4 step, float stepSquared, inout vec4 q0, inout vec4 q1,
+                    inout vec4 q2, inout vec4 q3) {
   // The first segment's corners.
-  NgSimplexPoint s = ng_pixel_point(first, rowOffset, originCell, run);
   NgSlots slots;
   slots.s0 = ng_slot(s, 0, 0.0, step);
   slots.s1 = ng_slot(s, 1, 0.0, step);
@@ -855,7 +820,6 @@ void main() {
 #if NG_DIM >= 4
   slots.s4 = ng_slot(s, 4, 0.0, step);
 #endif
-  vec4 q0 = vec4(0.0), q1 = vec4(0.0), q2 = vec4(0.0), q3 = vec4(0.0);
   float end = ng_segment_length(s, rates);
   // Each pass locates the segment starting at `end` and swaps one corner it
   // does not share; once it shares all, the run moves past it. (Each swap
@@ -920,6 +884,70 @@ void main() {
 #if NG_DIM >= 4
   ng_add_corner(slots.s4, 16.0, stepSquared, q0, q1, q2, q3);
 #endif
+}
+#line 1 "templates/simplex/render.comp"
+// Render, simplex noise: render.comp's plane, its runs of 16 pixels per
+// invocation and its four vec4 stores, with row coefficients of its own.
+// Along a row the point moves by the constant step D, so each simplex corner
+// c's offset is d + j D (j pixels on), its kernel factor
+// r^2 - |d + j D|^2 = A + j (B + j C) and its g . (d + j D) = E + j H: per
+// pixel only the polynomials are left, no locating and no hashing
+// (templates/simplex/run_rows.glsl). Rows cross simplices at irregular
+// points, so each run locates its first pixel exactly
+// (ng_simplex_locate_skewed, as for a single point) and then finds the
+// corners it meets in one of two ways (ng_simplex_run): where kernels end
+// with their simplices it walks from simplex to simplex through the faces
+// the row crosses (templates/simplex/run_walk.glsl); where they reach past
+// them (Gustavson's r^2 = 0.6 in 3D and 4D) every pixel must get exactly
+// the simplex the reference finds, and it cuts the run into segments, each
+// located exactly (templates/simplex/run_segments.glsl). Either way each
+// corner the run meets is hashed once and its kernel evaluated once over the
+// 16 pixels (about five per run at 64 pixels per lattice unit in 3D).
+// lavapipe runs every instruction for all lanes and leaves a loop only when
+// every lane is done; the lanes are numbered rows first, so they cross faces
+// at nearly the same pixels. The skew of the integer cell is exact once per
+// run and then carried in float (the cell moves by a few units within a run).
+// Needs: NG_LOCAL_SIZE_X, NG_LOCAL_SIZE_Y, NG_COLUMNS_PER_INVOCATION,
+// ng_simplex_run() and what run_rows.glsl needs.
+
+#if NG_COLUMNS_PER_INVOCATION != 16
+#error "render.comp passes each run through four vec4s"
+#endif
+
+layout(local_size_x = NG_LOCAL_SIZE_X, local_size_y = NG_LOCAL_SIZE_Y) in;
+
+// The plane: ng_params (templates/main/plane.glsl, read first in main).
+
+// Row j of the band starts at float j * ng_row_stride().
+
+uint ng_row_stride() { return (ng_params.width + 15u) & ~15u; }
+
+void main() {
+  ng_read_plane();
+  // The workgroup's runs and rows as the dispatch lays them out, but its
+  // invocations in order of rows first: lavapipe packs consecutive
+  // invocations into one SIMD vector, and the runs of neighbouring rows
+  // cross simplex faces at nearly the same pixels, so the lanes of a vector
+  // need fewer passes than neighbouring runs of one row would.
+  uint localRun = gl_LocalInvocationIndex / uint(NG_LOCAL_SIZE_Y);
+  uint localRow = gl_LocalInvocationIndex % uint(NG_LOCAL_SIZE_Y);
+  uint row = gl_WorkGroupID.y * uint(NG_LOCAL_SIZE_Y) + localRow;
+  uint first = (gl_WorkGroupID.x * uint(NG_LOCAL_SIZE_X) + localRun) * 16u;
+  if (row >= ng_params.rows || first >= ng_params.width) return;
+  vec4 rowOffset = ng_params.stepY * float(row + ng_params.firstRow);
+  ivec4 originCell = ng_in_dimensions(ng_params.originCell);
+  vec4 step = ng_in_dimensions(ng_params.stepX);
+  float stepSquared = ng_dot(step, step);
+  NgRowRates rates = ng_row_rates(step);
+  vec4 p0 = ng_in_dimensions(ng_params.originFrac +
+                             ng_params.stepX * float(first + ng_params.firstColumn) + rowOffset);
+  NgRunSkew run;
+  run.sum = ng_cell_sum(originCell + ivec4(floor(p0)));
+  ng_skew_cell(run.sum, run.whole, run.a);
+  vec4 q0 = vec4(0.0), q1 = vec4(0.0), q2 = vec4(0.0), q3 = vec4(0.0);
+  NgSimplexPoint start = ng_pixel_point(first, rowOffset, originCell, run);
+  ng_simplex_run(first, rowOffset, originCell, run, start, rates, step, stepSquared, q0, q1, q2,
+                 q3);
   uint quad = (row * ng_row_stride() + first) >> 2u;
   ng_store_run16(quad, q0 * NG_SIMPLEX_SCALE, q1 * NG_SIMPLEX_SCALE, q2 * NG_SIMPLEX_SCALE,
                  q3 * NG_SIMPLEX_SCALE);

@@ -197,5 +197,44 @@ TEST(FamiliesGpu, SimplexRunSegmentsMatchTheReference) {
   std::printf("simplex run segments: max |gpu - cpu| = %.3g\n", worst);
 }
 
+// The default plane (origin (0, 0, 0.5, 0.5)) puts pixels exactly on
+// simplex faces: on row j, pixel j has equal x and y offsets. Where kernels
+// reach past their simplices (r^2 = 0.6) such a pixel must get the simplex
+// the reference's tie rule gives it, or it is off by up to about 3e-3; the
+// exactly located segments of templates/simplex/run_segments.glsl do that
+// (a walk through the faces, as run_walk.glsl does where kernels end with
+// their simplices, does not: 1.7e-3 at 1/64, 8.7e-4 at 0.003). At 0.5 and 1
+// lattice units per pixel float and double break some ties differently, so
+// those scales are left out, and at 0.37 the plane is cut to keep |p| below
+// 32 (FamiliesGpu.SimplexRunSegmentsMatchTheReference says why).
+TEST(FamiliesGpu, SimplexRunsGiveFacePixelsTheReferenceSimplex) {
+  for (const char* name : {"d3-simplex-edge-perm-compute", "d4-simplex-edge-perm-compute",
+                           "d4-simplex-ashima-mod289-compute", "d3-simplex-ashima-mod289-compute",
+                           "d2-simplex-edge-perm-compute", "d3-simplex-corner-pcg-compute"}) {
+    auto variant = parseVariant(name);
+    ASSERT_TRUE(variant.ok()) << name;
+    auto renderer = Renderer::create(vulkan(), *variant);
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    for (const double scale : {1.0 / 64.0, 0.003, 0.37}) {
+      Plane plane;
+      plane.width = scale < 0.1 ? 301 : 80;
+      plane.height = 77;
+      plane.origin = {0.0, 0.0, 0.5, 0.5};
+      plane.scale = scale;
+      const PlaneParams params = planeParams(plane, variant->dim);
+      const std::vector<float> values = renderAll(*renderer, plane);
+      double worst = 0.0;
+      for (int j = 0; j < plane.height; ++j) {
+        for (int i = 0; i < plane.width; ++i) {
+          const double expected = ref::noise(*variant, samplePoint(params, i, j));
+          worst = std::max(worst,
+                           std::abs(double(values[std::size_t(j * plane.width + i)]) - expected));
+        }
+      }
+      EXPECT_LE(worst, testing::toleranceFor(variant->dim)) << name << " at scale " << scale;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace noisegen

@@ -52,6 +52,44 @@ TEST(Generate, ReadsOnlyTheTemplatesOfTheVariant) {
   EXPECT_EQ(std::find(names.begin(), names.end(), "templates/hash/mod61.glsl"), names.end());
 }
 
+// Simplex noise's runs walk through the faces where kernels end with their
+// simplices (r^2 = 0.5 in 2D-4D, 1 in 1D) and cut exactly located segments
+// where they reach past them (Gustavson's 0.6 in 3D/4D, webgl-noise's in
+// 4D); the preamble says which, and only the run's own file is read.
+TEST(Generate, SimplexRunsWalkWhereKernelsEndWithTheirSimplices) {
+  const struct {
+    const char* name;
+    bool walks;
+  } cases[] = {
+      {"d1-simplex-corner-pcg-compute", true},    {"d2-simplex-edge-perm-compute", true},
+      {"d3-simplex-edge-perm-compute", false},    {"d4-simplex-edge-perm-compute", false},
+      {"d3-simplex-ashima-mod289-compute", true}, {"d4-simplex-ashima-mod289-compute", false},
+      {"d3-simplex-corner-mod61-compute", true},  {"d4-simplex-corner-pcg-compute", true}};
+  for (const auto& c : cases) {
+    auto variant = parseVariant(c.name);
+    ASSERT_TRUE(variant.ok()) << c.name;
+    EXPECT_EQ(simplexKernelEndsWithItsSimplices(*variant), c.walks) << c.name;
+    const auto names = templatesFor(*variant, ShaderForm::shader);
+    const auto has = [&](std::string_view file) {
+      return std::find(names.begin(), names.end(), file) != names.end();
+    };
+    EXPECT_TRUE(has("templates/simplex/run_rows.glsl")) << c.name;
+    EXPECT_EQ(has("templates/simplex/run_walk.glsl"), c.walks) << c.name;
+    EXPECT_EQ(has("templates/simplex/run_segments.glsl"), !c.walks) << c.name;
+    auto glsl = generateGlsl(*variant, ShaderForm::shader);
+    ASSERT_TRUE(glsl.ok()) << c.name;
+    EXPECT_NE(
+        glsl->source.find(std::string("#define NG_SIMPLEX_KERNEL_ENDS ") + (c.walks ? "1" : "0")),
+        std::string::npos)
+        << c.name;
+  }
+  // Shaped simplex noise is evaluated per pixel and reads neither.
+  auto shaped = parseVariant("d3-simplex-corner-pcg-compute-fbm-o4-l2-g0.5");
+  ASSERT_TRUE(shaped.ok());
+  const auto names = templatesFor(*shaped, ShaderForm::shader);
+  EXPECT_EQ(std::find(names.begin(), names.end(), "templates/simplex/run_rows.glsl"), names.end());
+}
+
 TEST(Generate, OutputIsByteIdenticalAcrossRuns) {
   for (const Variant& variant : allVariants()) {
     auto first = generateGlsl(variant, ShaderForm::shader);
