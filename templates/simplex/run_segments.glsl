@@ -86,6 +86,11 @@ bool ng_among(ivec4 v, NgVertices w) {
          ng_same(v, w.v4);
 }
 
+// The slots of the current simplex (those past NG_DIM + 1 are never read).
+struct NgSlots {
+  NgSlot s0, s1, s2, s3, s4;
+};
+
 NgVertices ng_slot_vertices(NgSlots k) {
   NgVertices w;
   w.v0 = k.s0.vertex;

@@ -632,11 +632,6 @@ NgSlot ng_slot(NgSimplexPoint s, int m, float at, vec4 step) {
   return slot;
 }
 
-// The slots of the current simplex (those past NG_DIM + 1 are never read).
-struct NgSlots {
-  NgSlot s0, s1, s2, s3, s4;
-};
-
 // Where a corner's kernel is 0 outside its simplices (NG_SIMPLEX_KERNEL_ENDS:
 // r^2 at most the squared distance from a corner to the faces opposite it,
 // 0.5 with this skew in 2D-4D and 1 on 1D's integer lattice; docs/
@@ -803,20 +798,17 @@ void ng_simplex_run(uint first, vec4 rowOffset, ivec4 originCell, NgRunSkew run,
   NgWalk w;
   w.moved = ivec4(0);
   w.rank = start.rank;
-  // The first simplex's corners, added at the end (the same pixels as each
-  // later corner's: all 16).
-  NgSlots slots;
-  slots.s0 = ng_walk_corner(start, w, 0, 0.0, step);
-  slots.s1 = ng_walk_corner(start, w, 1, 0.0, step);
-  slots.s2 = slots.s3 = slots.s4 = slots.s0;
+  // The first simplex's corners.
+  ng_add_corner(ng_walk_corner(start, w, 0, 0.0, step), 16.0, stepSquared, q0, q1, q2, q3);
+  ng_add_corner(ng_walk_corner(start, w, 1, 0.0, step), 16.0, stepSquared, q0, q1, q2, q3);
 #if NG_DIM >= 2
-  slots.s2 = ng_walk_corner(start, w, 2, 0.0, step);
+  ng_add_corner(ng_walk_corner(start, w, 2, 0.0, step), 16.0, stepSquared, q0, q1, q2, q3);
 #endif
 #if NG_DIM >= 3
-  slots.s3 = ng_walk_corner(start, w, 3, 0.0, step);
+  ng_add_corner(ng_walk_corner(start, w, 3, 0.0, step), 16.0, stepSquared, q0, q1, q2, q3);
 #endif
 #if NG_DIM >= 4
-  slots.s4 = ng_walk_corner(start, w, 4, 0.0, step);
+  ng_add_corner(ng_walk_corner(start, w, 4, 0.0, step), 16.0, stepSquared, q0, q1, q2, q3);
 #endif
   // The code of each axis's cell face (the row's direction decides it).
   ivec4 cubeCode =
@@ -845,17 +837,6 @@ void ng_simplex_run(uint first, vec4 rowOffset, ivec4 originCell, NgRunSkew run,
       exit = ng_walk_exit(start, w, rates, cubeCode);
     } while (++pass < crossings && exit.time <= 15.0);
   }
-  ng_add_corner(slots.s0, 16.0, stepSquared, q0, q1, q2, q3);
-  ng_add_corner(slots.s1, 16.0, stepSquared, q0, q1, q2, q3);
-#if NG_DIM >= 2
-  ng_add_corner(slots.s2, 16.0, stepSquared, q0, q1, q2, q3);
-#endif
-#if NG_DIM >= 3
-  ng_add_corner(slots.s3, 16.0, stepSquared, q0, q1, q2, q3);
-#endif
-#if NG_DIM >= 4
-  ng_add_corner(slots.s4, 16.0, stepSquared, q0, q1, q2, q3);
-#endif
 }
 #line 1 "templates/simplex/render.comp"
 // Render, simplex noise: render.comp's plane, its runs of 16 pixels per

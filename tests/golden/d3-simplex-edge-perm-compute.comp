@@ -644,11 +644,6 @@ NgSlot ng_slot(NgSimplexPoint s, int m, float at, vec4 step) {
   return slot;
 }
 
-// The slots of the current simplex (those past NG_DIM + 1 are never read).
-struct NgSlots {
-  NgSlot s0, s1, s2, s3, s4;
-};
-
 // Where a corner's kernel is 0 outside its simplices (NG_SIMPLEX_KERNEL_ENDS:
 // r^2 at most the squared distance from a corner to the faces opposite it,
 // 0.5 with this skew in 2D-4D and 1 on 1D's integer lattice; docs/
@@ -769,6 +764,11 @@ bool ng_among(ivec4 v, NgVertices w) {
   return ng_same(v, w.v0) || ng_same(v, w.v1) || ng_same(v, w.v2) || ng_same(v, w.v3) ||
          ng_same(v, w.v4);
 }
+
+// The slots of the current simplex (those past NG_DIM + 1 are never read).
+struct NgSlots {
+  NgSlot s0, s1, s2, s3, s4;
+};
 
 NgVertices ng_slot_vertices(NgSlots k) {
   NgVertices w;
