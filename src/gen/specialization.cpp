@@ -13,6 +13,14 @@ constexpr std::uint32_t kObliqueRowsId = 0;
 constexpr std::uint32_t kFineFromId = 1;
 constexpr std::uint32_t kSharedUntilId = 2;
 constexpr std::uint32_t kPairedUntilId = 3;
+// The simplex walk's only constant (templates/simplex/run_walk.glsl).
+constexpr std::uint32_t kLongStepsId = 0;
+
+// Beyond this many lattice units per pixel the simplex walk also crosses
+// simplices between pixels (about four faces per lattice unit in 3D, each
+// crossing about a corner's cost), and locating each pixel on its own costs
+// less (docs/performance.md, "Simplex: a walk through the faces").
+constexpr float kSimplexLongStep = 0.5f;
 
 // Once an octave's cells span fewer than this many pixels, the pixel loop
 // pays for itself: each pixel sets its cell up, where a cell at a time
@@ -69,6 +77,21 @@ SpecializationConstant pairedUntil() {
           "picks the first octave whose cells span less than two pixels"};
 }
 
+SpecializationConstant longSteps() {
+  return {kLongStepsId, "NG_LONG_STEPS", "bool", 0,
+          "false: a run walks from simplex to simplex through the faces its row crosses, its "
+          "passes growing with the step; true: each pixel is located and summed on its own; the "
+          "values agree to float rounding, and noisegen picks true where a pixel's step is longer "
+          "than half a lattice unit (kSimplexLongStep)"};
+}
+
+// Simplex noise's run main with the walk (both render forms).
+bool walksSimplexRuns(const Variant& variant, ShaderForm form) {
+  return (form == ShaderForm::shader || form == ShaderForm::gpuShader) &&
+         mainTemplate(variant, form) == "templates/simplex/render.comp" &&
+         simplexKernelEndsWithItsSimplices(variant);
+}
+
 // The octave count of a shaped variant's sum (1 without a fractal).
 int octaveCount(const Shaping& s) { return s.fractal == Fractal::none ? 1 : s.octaves; }
 
@@ -102,6 +125,7 @@ bool scaledAlongX(const Shaping& s) {
 std::vector<SpecializationConstant> specializationConstants(const Variant& variant,
                                                             ShaderForm form) {
   if (rendersRuns(variant, form, "templates/main/render.comp")) return {obliqueRows()};
+  if (walksSimplexRuns(variant, form)) return {longSteps()};
   if (rendersRuns(variant, form, "templates/main/render_shaped_runs.comp")) {
     return {obliqueRows(), fineFrom(), sharedUntil(), pairedUntil()};
   }
@@ -110,6 +134,11 @@ std::vector<SpecializationConstant> specializationConstants(const Variant& varia
 
 std::vector<std::uint32_t> specializationFor(const Variant& variant, ShaderForm form,
                                              std::span<const float, 4> stepX) {
+  if (walksSimplexRuns(variant, form)) {
+    float squared = 0.0f;
+    for (int axis = 0; axis < variant.dim; ++axis) squared += stepX[axis] * stepX[axis];
+    return {squared > kSimplexLongStep * kSimplexLongStep ? 1u : 0u};
+  }
   bool oblique = false;
   for (int axis = 1; axis < variant.dim; ++axis) oblique = oblique || stepX[axis] != 0.0f;
   std::vector<std::uint32_t> values;

@@ -5,8 +5,8 @@
 // r^2 - |d + j D|^2 = A + j (B + j C) and its g . (d + j D) = E + j H: per
 // pixel only the polynomials are left, no locating and no hashing
 // (templates/simplex/run_rows.glsl). Rows cross simplices at irregular
-// points, so each run locates its first pixel exactly
-// (ng_simplex_locate_skewed, as for a single point) and then finds the
+// points, so each run locates its first pixel exactly (ng_simplex_locate,
+// as for a single point, the cell's skew from a 64-bit F) and then finds the
 // corners it meets in one of two ways (ng_simplex_run): where kernels end
 // with their simplices it walks from simplex to simplex through the faces
 // the row crosses (templates/simplex/run_walk.glsl); where they reach past
@@ -17,8 +17,7 @@
 // 16 pixels (about five per run at 64 pixels per lattice unit in 3D).
 // lavapipe runs every instruction for all lanes and leaves a loop only when
 // every lane is done; the lanes are numbered rows first, so they cross faces
-// at nearly the same pixels. The skew of the integer cell is exact once per
-// run and then carried in float (the cell moves by a few units within a run).
+// at nearly the same pixels.
 // Needs: NG_LOCAL_SIZE_X, NG_LOCAL_SIZE_Y, NG_COLUMNS_PER_INVOCATION,
 // ng_simplex_run() and what run_rows.glsl needs.
 
@@ -51,16 +50,10 @@ void main() {
   vec4 step = ng_in_dimensions(ng_params.stepX);
   float stepSquared = ng_dot(step, step);
   NgRowRates rates = ng_row_rates(step);
-  vec4 p0 = ng_in_dimensions(ng_params.originFrac +
-                             ng_params.stepX * float(first + ng_params.firstColumn) + rowOffset);
-  NgRunSkew run;
-  run.sum = ng_cell_sum(originCell + ivec4(floor(p0)));
-  ng_skew_cell(run.sum, run.whole, run.a);
   vec4 q0 = vec4(0.0), q1 = vec4(0.0), q2 = vec4(0.0), q3 = vec4(0.0);
-  NgSimplexPoint start = ng_pixel_point(first, rowOffset, originCell, run);
-  ng_simplex_run(first, rowOffset, originCell, run, start, rates, step, stepSquared, q0, q1, q2,
+  NgSimplexPoint start = ng_pixel_point(first, rowOffset, originCell);
+  ng_simplex_run(first, rowOffset, originCell, start, rates, step, stepSquared, q0, q1, q2,
                  q3);
   uint quad = (row * ng_row_stride() + first) >> 2u;
-  ng_store_run16(quad, q0 * NG_SIMPLEX_SCALE, q1 * NG_SIMPLEX_SCALE, q2 * NG_SIMPLEX_SCALE,
-                 q3 * NG_SIMPLEX_SCALE);
+  ng_store_run16(quad, q0, q1, q2, q3);
 }

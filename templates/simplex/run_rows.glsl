@@ -3,26 +3,18 @@
 // step moves the simplices' faces, and a corner's kernel along the row as
 // polynomials in the pixel index, added to the run's 16 values.
 // Needs: ng_params, ng_in_dimensions(), ng_dot(), ng_cell_sum(),
-// ng_simplex_locate_skewed(), ng_simplex_step(), ng_simplex_offset(),
+// ng_simplex_locate(), ng_simplex_step(), ng_simplex_offset(),
 // ng_simplex_hash(), ng_grad_vector(), NG_SIMPLEX_KERNEL_ENDS.
 
-// The skew of the run's first cell, F s0 = whole0 + a0, is computed exactly
-// once (ng_skew_cell); a later cell of the run differs from it by a small
-// integer d, and F (s0 + d) = whole0 + a0 + F d.
-struct NgRunSkew {
-  int sum;
-  int whole;
-  float a;
-};
-
-NgSimplexPoint ng_pixel_point(uint column, vec4 rowOffset, ivec4 originCell, NgRunSkew run) {
+// Pixel `column` of the row at rowOffset, located exactly (its cell's skew
+// from the 64-bit fixed-point F, ng_simplex_locate: about 0.05 million
+// instructions per 512x512 render per call in a run, where carrying the run's
+// first skew in float loses the simplex once a run spans thousands of cells).
+NgSimplexPoint ng_pixel_point(uint column, vec4 rowOffset, ivec4 originCell) {
   vec4 p = ng_in_dimensions(ng_params.originFrac +
                             ng_params.stepX * float(column + ng_params.firstColumn) + rowOffset);
   vec4 whole = floor(p);
-  ivec4 cell = originCell + ivec4(whole);
-  float t = run.a + NG_SIMPLEX_F * float(ng_cell_sum(cell) - run.sum);
-  float carry = floor(t);
-  return ng_simplex_locate_skewed(cell, p - whole, run.whole + int(carry), t - carry);
+  return ng_simplex_locate(originCell + ivec4(whole), p - whole);
 }
 
 const float NG_NEVER = 1e30;
@@ -150,4 +142,12 @@ void ng_add_corner(NgSlot s, float until, float stepSquared, inout vec4 q0, inou
   q2 += ng_corner_kernel(s.row, stepSquared, k - s.from) * ng_corner_interval(k, s.from, until);
   k = k0 + 12.0;
   q3 += ng_corner_kernel(s.row, stepSquared, k - s.from) * ng_corner_interval(k, s.from, until);
+}
+
+// The run's sums times the noise's scale: its 16 values.
+void ng_scale_run(inout vec4 q0, inout vec4 q1, inout vec4 q2, inout vec4 q3) {
+  q0 *= NG_SIMPLEX_SCALE;
+  q1 *= NG_SIMPLEX_SCALE;
+  q2 *= NG_SIMPLEX_SCALE;
+  q3 *= NG_SIMPLEX_SCALE;
 }

@@ -123,8 +123,9 @@ void ng_put(inout NgSlots k, int replace, NgSlot entering) {
 #endif
 }
 
-// The run's 16 values, from its first pixel located as s.
-void ng_simplex_run(uint first, vec4 rowOffset, ivec4 originCell, NgRunSkew run, NgSimplexPoint s,
+// Adds the run's 16 values to q0-q3 (zero on entry), from its first pixel
+// located as s.
+void ng_simplex_run(uint first, vec4 rowOffset, ivec4 originCell, NgSimplexPoint s,
                     NgRowRates rates, vec4 step, float stepSquared, inout vec4 q0, inout vec4 q1,
                     inout vec4 q2, inout vec4 q3) {
   // The first segment's corners.
@@ -153,7 +154,7 @@ void ng_simplex_run(uint first, vec4 rowOffset, ivec4 originCell, NgRunSkew run,
   if (end < 16.0) {
     int pass = 0;
     do {
-      NgSimplexPoint next = ng_pixel_point(first + uint(end), rowOffset, originCell, run);
+      NgSimplexPoint next = ng_pixel_point(first + uint(end), rowOffset, originCell);
       NgVertices entering = ng_vertices(next);
       NgVertices kept = ng_slot_vertices(slots);
       // The first slot whose corner the segment lacks, and the first of the
@@ -205,4 +206,5 @@ void ng_simplex_run(uint first, vec4 rowOffset, ivec4 originCell, NgRunSkew run,
 #if NG_DIM >= 4
   ng_add_corner(slots.s4, 16.0, stepSquared, q0, q1, q2, q3);
 #endif
+  ng_scale_run(q0, q1, q2, q3);
 }

@@ -123,11 +123,38 @@ NgSlot ng_walk_corner(NgSimplexPoint start, NgWalk w, int m, float at, vec4 step
   return ng_slot(s, m, at, step);
 }
 
-// The run's 16 values, from its first pixel located as `start` (the
-// segments' form reads the run's position too).
-void ng_simplex_run(uint first, vec4 rowOffset, ivec4 originCell, NgRunSkew run,
+// Set per plane (src/gen/specialization.cpp): true where a pixel's step
+// is longer than half a lattice unit. There the walk would also cross
+// simplices between pixels, about four faces per lattice unit in 3D and
+// each crossing about a corner's cost, and each pixel located and summed on
+// its own costs less; the values agree to float rounding.
+layout(constant_id = 0) const bool NG_LONG_STEPS = false;
+
+// Each pixel on its own, as ng_simplex() finds it.
+void ng_pixel_by_pixel(uint first, vec4 rowOffset, ivec4 originCell,
+                       NgSimplexPoint start, inout vec4 q0, inout vec4 q1, inout vec4 q2,
+                       inout vec4 q3) {
+  const vec4 k0 = vec4(0.0, 1.0, 2.0, 3.0);
+  for (uint j = 0u; j < 16u; ++j) {
+    NgSimplexPoint s = j == 0u ? start : ng_pixel_point(first + j, rowOffset, originCell);
+    float v = ng_simplex_sum(s, ng_simplex_corners(s)).v;
+    vec4 k = vec4(float(j));
+    q0 += v * vec4(equal(k0, k));
+    q1 += v * vec4(equal(k0 + 4.0, k));
+    q2 += v * vec4(equal(k0 + 8.0, k));
+    q3 += v * vec4(equal(k0 + 12.0, k));
+  }
+}
+
+// Adds the run's 16 values to q0-q3 (zero on entry), from its first pixel
+// located as `start`.
+void ng_simplex_run(uint first, vec4 rowOffset, ivec4 originCell,
                     NgSimplexPoint start, NgRowRates rates, vec4 step, float stepSquared,
                     inout vec4 q0, inout vec4 q1, inout vec4 q2, inout vec4 q3) {
+  if (NG_LONG_STEPS) {
+    ng_pixel_by_pixel(first, rowOffset, originCell, start, q0, q1, q2, q3);
+    return;
+  }
   NgWalk w;
   w.moved = ivec4(0);
   w.rank = start.rank;
@@ -153,10 +180,10 @@ void ng_simplex_run(uint first, vec4 rowOffset, ivec4 originCell, NgRunSkew run,
   // meets the run at most 15 |rate| + 1 times, so `crossings` (the ten
   // families of 4D, and two for rounding) bounds the passes: a guard, the
   // walk ends at pixel 15 first. Beyond about half a lattice unit per pixel
-  // the walk also crosses simplices between pixels, and its passes grow
-  // with the step. The test comes after the body: lavapipe leaves a loop
-  // only at the end of a pass, so a test at the top would run the body once
-  // more under an empty mask.
+  // the walk also crosses simplices between pixels and its passes grow with
+  // the step (NG_LONG_STEPS takes such planes pixel by pixel). The test comes
+  // after the body: lavapipe leaves a loop only at the end of a pass, so a
+  // test at the top would run the body once more under an empty mask.
   vec4 rates4 = abs(rates.w) + abs(rates.pairRate);
   vec2 ratesW = abs(rates.pairRateW);
   int crossings =
@@ -170,4 +197,5 @@ void ng_simplex_run(uint first, vec4 rowOffset, ivec4 originCell, NgRunSkew run,
       exit = ng_walk_exit(start, w, rates, cubeCode);
     } while (++pass < crossings && exit.time <= 15.0);
   }
+  ng_scale_run(q0, q1, q2, q3);
 }

@@ -516,26 +516,18 @@ void ng_store_run16(uint quad, vec4 q0, vec4 q1, vec4 q2, vec4 q3) {
 // step moves the simplices' faces, and a corner's kernel along the row as
 // polynomials in the pixel index, added to the run's 16 values.
 // Needs: ng_params, ng_in_dimensions(), ng_dot(), ng_cell_sum(),
-// ng_simplex_locate_skewed(), ng_simplex_step(), ng_simplex_offset(),
+// ng_simplex_locate(), ng_simplex_step(), ng_simplex_offset(),
 // ng_simplex_hash(), ng_grad_vector(), NG_SIMPLEX_KERNEL_ENDS.
 
-// The skew of the run's first cell, F s0 = whole0 + a0, is computed exactly
-// once (ng_skew_cell); a later cell of the run differs from it by a small
-// integer d, and F (s0 + d) = whole0 + a0 + F d.
-struct NgRunSkew {
-  int sum;
-  int whole;
-  float a;
-};
-
-NgSimplexPoint ng_pixel_point(uint column, vec4 rowOffset, ivec4 originCell, NgRunSkew run) {
+// Pixel `column` of the row at rowOffset, located exactly (its cell's skew
+// from the 64-bit fixed-point F, ng_simplex_locate: about 0.05 million
+// instructions per 512x512 render per call in a run, where carrying the run's
+// first skew in float loses the simplex once a run spans thousands of cells).
+NgSimplexPoint ng_pixel_point(uint column, vec4 rowOffset, ivec4 originCell) {
   vec4 p = ng_in_dimensions(ng_params.originFrac +
                             ng_params.stepX * float(column + ng_params.firstColumn) + rowOffset);
   vec4 whole = floor(p);
-  ivec4 cell = originCell + ivec4(whole);
-  float t = run.a + NG_SIMPLEX_F * float(ng_cell_sum(cell) - run.sum);
-  float carry = floor(t);
-  return ng_simplex_locate_skewed(cell, p - whole, run.whole + int(carry), t - carry);
+  return ng_simplex_locate(originCell + ivec4(whole), p - whole);
 }
 
 const float NG_NEVER = 1e30;
@@ -664,6 +656,14 @@ void ng_add_corner(NgSlot s, float until, float stepSquared, inout vec4 q0, inou
   k = k0 + 12.0;
   q3 += ng_corner_kernel(s.row, stepSquared, k - s.from) * ng_corner_interval(k, s.from, until);
 }
+
+// The run's sums times the noise's scale: its 16 values.
+void ng_scale_run(inout vec4 q0, inout vec4 q1, inout vec4 q2, inout vec4 q3) {
+  q0 *= NG_SIMPLEX_SCALE;
+  q1 *= NG_SIMPLEX_SCALE;
+  q2 *= NG_SIMPLEX_SCALE;
+  q3 *= NG_SIMPLEX_SCALE;
+}
 #line 1 "templates/simplex/run_walk.glsl"
 // Simplex noise's runs where kernels end with their simplices
 // (NG_SIMPLEX_KERNEL_ENDS; templates/simplex/render.comp): from its first
@@ -790,11 +790,38 @@ NgSlot ng_walk_corner(NgSimplexPoint start, NgWalk w, int m, float at, vec4 step
   return ng_slot(s, m, at, step);
 }
 
-// The run's 16 values, from its first pixel located as `start` (the
-// segments' form reads the run's position too).
-void ng_simplex_run(uint first, vec4 rowOffset, ivec4 originCell, NgRunSkew run,
+// Set per plane (src/gen/specialization.cpp): true where a pixel's step
+// is longer than half a lattice unit. There the walk would also cross
+// simplices between pixels, about four faces per lattice unit in 3D and
+// each crossing about a corner's cost, and each pixel located and summed on
+// its own costs less; the values agree to float rounding.
+layout(constant_id = 0) const bool NG_LONG_STEPS = false;
+
+// Each pixel on its own, as ng_simplex() finds it.
+void ng_pixel_by_pixel(uint first, vec4 rowOffset, ivec4 originCell,
+                       NgSimplexPoint start, inout vec4 q0, inout vec4 q1, inout vec4 q2,
+                       inout vec4 q3) {
+  const vec4 k0 = vec4(0.0, 1.0, 2.0, 3.0);
+  for (uint j = 0u; j < 16u; ++j) {
+    NgSimplexPoint s = j == 0u ? start : ng_pixel_point(first + j, rowOffset, originCell);
+    float v = ng_simplex_sum(s, ng_simplex_corners(s)).v;
+    vec4 k = vec4(float(j));
+    q0 += v * vec4(equal(k0, k));
+    q1 += v * vec4(equal(k0 + 4.0, k));
+    q2 += v * vec4(equal(k0 + 8.0, k));
+    q3 += v * vec4(equal(k0 + 12.0, k));
+  }
+}
+
+// Adds the run's 16 values to q0-q3 (zero on entry), from its first pixel
+// located as `start`.
+void ng_simplex_run(uint first, vec4 rowOffset, ivec4 originCell,
                     NgSimplexPoint start, NgRowRates rates, vec4 step, float stepSquared,
                     inout vec4 q0, inout vec4 q1, inout vec4 q2, inout vec4 q3) {
+  if (NG_LONG_STEPS) {
+    ng_pixel_by_pixel(first, rowOffset, originCell, start, q0, q1, q2, q3);
+    return;
+  }
   NgWalk w;
   w.moved = ivec4(0);
   w.rank = start.rank;
@@ -820,10 +847,10 @@ void ng_simplex_run(uint first, vec4 rowOffset, ivec4 originCell, NgRunSkew run,
   // meets the run at most 15 |rate| + 1 times, so `crossings` (the ten
   // families of 4D, and two for rounding) bounds the passes: a guard, the
   // walk ends at pixel 15 first. Beyond about half a lattice unit per pixel
-  // the walk also crosses simplices between pixels, and its passes grow
-  // with the step. The test comes after the body: lavapipe leaves a loop
-  // only at the end of a pass, so a test at the top would run the body once
-  // more under an empty mask.
+  // the walk also crosses simplices between pixels and its passes grow with
+  // the step (NG_LONG_STEPS takes such planes pixel by pixel). The test comes
+  // after the body: lavapipe leaves a loop only at the end of a pass, so a
+  // test at the top would run the body once more under an empty mask.
   vec4 rates4 = abs(rates.w) + abs(rates.pairRate);
   vec2 ratesW = abs(rates.pairRateW);
   int crossings =
@@ -837,6 +864,7 @@ void ng_simplex_run(uint first, vec4 rowOffset, ivec4 originCell, NgRunSkew run,
       exit = ng_walk_exit(start, w, rates, cubeCode);
     } while (++pass < crossings && exit.time <= 15.0);
   }
+  ng_scale_run(q0, q1, q2, q3);
 }
 #line 1 "templates/simplex/render.comp"
 // Render, simplex noise: render.comp's plane, its runs of 16 pixels per
@@ -846,8 +874,8 @@ void ng_simplex_run(uint first, vec4 rowOffset, ivec4 originCell, NgRunSkew run,
 // r^2 - |d + j D|^2 = A + j (B + j C) and its g . (d + j D) = E + j H: per
 // pixel only the polynomials are left, no locating and no hashing
 // (templates/simplex/run_rows.glsl). Rows cross simplices at irregular
-// points, so each run locates its first pixel exactly
-// (ng_simplex_locate_skewed, as for a single point) and then finds the
+// points, so each run locates its first pixel exactly (ng_simplex_locate,
+// as for a single point, the cell's skew from a 64-bit F) and then finds the
 // corners it meets in one of two ways (ng_simplex_run): where kernels end
 // with their simplices it walks from simplex to simplex through the faces
 // the row crosses (templates/simplex/run_walk.glsl); where they reach past
@@ -858,8 +886,7 @@ void ng_simplex_run(uint first, vec4 rowOffset, ivec4 originCell, NgRunSkew run,
 // 16 pixels (about five per run at 64 pixels per lattice unit in 3D).
 // lavapipe runs every instruction for all lanes and leaves a loop only when
 // every lane is done; the lanes are numbered rows first, so they cross faces
-// at nearly the same pixels. The skew of the integer cell is exact once per
-// run and then carried in float (the cell moves by a few units within a run).
+// at nearly the same pixels.
 // Needs: NG_LOCAL_SIZE_X, NG_LOCAL_SIZE_Y, NG_COLUMNS_PER_INVOCATION,
 // ng_simplex_run() and what run_rows.glsl needs.
 
@@ -892,16 +919,10 @@ void main() {
   vec4 step = ng_in_dimensions(ng_params.stepX);
   float stepSquared = ng_dot(step, step);
   NgRowRates rates = ng_row_rates(step);
-  vec4 p0 = ng_in_dimensions(ng_params.originFrac +
-                             ng_params.stepX * float(first + ng_params.firstColumn) + rowOffset);
-  NgRunSkew run;
-  run.sum = ng_cell_sum(originCell + ivec4(floor(p0)));
-  ng_skew_cell(run.sum, run.whole, run.a);
   vec4 q0 = vec4(0.0), q1 = vec4(0.0), q2 = vec4(0.0), q3 = vec4(0.0);
-  NgSimplexPoint start = ng_pixel_point(first, rowOffset, originCell, run);
-  ng_simplex_run(first, rowOffset, originCell, run, start, rates, step, stepSquared, q0, q1, q2,
+  NgSimplexPoint start = ng_pixel_point(first, rowOffset, originCell);
+  ng_simplex_run(first, rowOffset, originCell, start, rates, step, stepSquared, q0, q1, q2,
                  q3);
   uint quad = (row * ng_row_stride() + first) >> 2u;
-  ng_store_run16(quad, q0 * NG_SIMPLEX_SCALE, q1 * NG_SIMPLEX_SCALE, q2 * NG_SIMPLEX_SCALE,
-                 q3 * NG_SIMPLEX_SCALE);
+  ng_store_run16(quad, q0, q1, q2, q3);
 }

@@ -236,5 +236,42 @@ TEST(FamiliesGpu, SimplexRunsGiveFacePixelsTheReferenceSimplex) {
   }
 }
 
+// Where the walk would cross simplices between pixels, the renderer takes
+// each pixel on its own (NG_LONG_STEPS, over half a lattice unit per
+// pixel): just under and just over that step, and far over it (1000 units,
+// where the walk would cross tens of thousands of faces per run and a run
+// spans thousands of cells, so each pixel's cell is skewed exactly), the
+// walk's variants and the segments' (r^2 = 0.6) agree with the reference.
+TEST(FamiliesGpu, SimplexRunsMatchTheReferenceAtLongSteps) {
+  for (const char* name : {"d3-simplex-ashima-mod289-compute", "d2-simplex-edge-perm-compute",
+                           "d4-simplex-corner-pcg-compute", "d1-simplex-corner-pcg-compute",
+                           "d3-simplex-edge-perm-compute", "d4-simplex-ashima-mod289-compute"}) {
+    auto variant = parseVariant(name);
+    ASSERT_TRUE(variant.ok()) << name;
+    auto renderer = Renderer::create(vulkan(), *variant);
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    for (const double scale : {0.49, 0.51, 1000.0}) {
+      Plane plane;
+      plane.width = 37;
+      plane.height = 5;
+      plane.origin = {0.3717, -1.2113, 0.4567, -0.8123};
+      plane.scale = scale;
+      const PlaneParams params = planeParams(plane, variant->dim);
+      const std::vector<float> values = renderAll(*renderer, plane);
+      double worst = 0.0;
+      for (int j = 0; j < plane.height; ++j) {
+        for (int i = 0; i < plane.width; ++i) {
+          const double expected = ref::noise(*variant, samplePoint(params, i, j));
+          worst = std::max(worst,
+                           std::abs(double(values[std::size_t(j * plane.width + i)]) - expected));
+        }
+      }
+      // At 1000 units a pixel's float position is good to about 3e-5 of a
+      // unit, and the reference evaluates that same float position.
+      EXPECT_LE(worst, testing::toleranceFor(variant->dim)) << name << " at scale " << scale;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace noisegen

@@ -238,5 +238,32 @@ TEST(Specialization, ValuesFollowThePlane) {
   EXPECT_TRUE(specializationConstants(value, ShaderForm::shader).empty());
 }
 
+// Simplex runs that walk through the faces take each pixel on its own once
+// a pixel's step is longer than half a lattice unit (NG_LONG_STEPS): the
+// step's length over the variant's axes. The exactly located segments (r^2
+// = 0.6) have no constant.
+TEST(Specialization, SimplexWalkGoesPixelByPixelForLongSteps) {
+  using Values = std::vector<std::uint32_t>;
+  for (const ShaderForm form : {ShaderForm::shader, ShaderForm::gpuShader}) {
+    const Variant walk = *parseVariant("d3-simplex-ashima-mod289-compute");
+    const auto constants = specializationConstants(walk, form);
+    ASSERT_EQ(constants.size(), 1u);
+    EXPECT_EQ(constants[0].name, "NG_LONG_STEPS");
+    EXPECT_EQ(constants[0].defaultValue, 0u);
+    EXPECT_EQ(specializationFor(walk, form, std::array<float, 4>{1.0f / 64, 0, 0, 0}), Values{0});
+    EXPECT_EQ(specializationFor(walk, form, std::array<float, 4>{0.49f, 0, 0, 0}), Values{0});
+    EXPECT_EQ(specializationFor(walk, form, std::array<float, 4>{-0.51f, 0, 0, 0}), Values{1});
+    EXPECT_EQ(specializationFor(walk, form, std::array<float, 4>{0.3f, 0.3f, 0.3f, 0}), Values{1});
+    // A 2D variant reads only x and y.
+    const Variant flat = *parseVariant("d2-simplex-corner-pcg-compute");
+    EXPECT_EQ(specializationFor(flat, form, std::array<float, 4>{0.3f, 0.3f, 0.9f, 0}), Values{0});
+    EXPECT_TRUE(
+        specializationConstants(*parseVariant("d3-simplex-edge-perm-compute"), form).empty());
+  }
+  EXPECT_TRUE(specializationConstants(*parseVariant("d3-simplex-ashima-mod289-compute"),
+                                      ShaderForm::library)
+                  .empty());
+}
+
 }  // namespace
 }  // namespace noisegen
