@@ -41,6 +41,21 @@ std::vector<float> renderAll(Renderer& renderer, const Plane& plane) {
   return out;
 }
 
+// The largest |gpu - cpu| over the plane's pixels.
+double worstError(Renderer& renderer, const Variant& variant, const Plane& plane) {
+  const PlaneParams params = planeParams(plane, variant.dim);
+  const std::vector<float> values = renderAll(renderer, plane);
+  double worst = 0.0;
+  for (int j = 0; j < plane.height; ++j) {
+    for (int i = 0; i < plane.width; ++i) {
+      const double expected = ref::noise(variant, samplePoint(params, i, j));
+      worst =
+          std::max(worst, std::abs(double(values[std::size_t(j * plane.width + i)]) - expected));
+    }
+  }
+  return worst;
+}
+
 // A webgl-noise user who swaps its snoise for noisegen's `ashima` preset
 // gets the same picture: within 2e-6 on the same device.
 TEST(FamiliesGpu, AshimaPresetMatchesWebglNoiseOnTheSameDevice) {
@@ -109,17 +124,7 @@ TEST(FamiliesGpu, RendersFarFromTheOriginMatchTheReference) {
     // Gustavson's r^2 = 0.6 in 3D).
     plane.origin = {123456789.3717, -987654321.2113, 500000000.4567, -300000000.8123};
     plane.scale = 1.0 / 15.3;
-    const PlaneParams params = planeParams(plane, variant->dim);
-    const std::vector<float> values = renderAll(*renderer, plane);
-    double worst = 0.0;
-    for (int j = 0; j < plane.height; ++j) {
-      for (int i = 0; i < plane.width; ++i) {
-        const double expected = ref::noise(*variant, samplePoint(params, i, j));
-        worst =
-            std::max(worst, std::abs(double(values[std::size_t(j * plane.width + i)]) - expected));
-      }
-    }
-    EXPECT_LE(worst, testing::toleranceFor(variant->dim)) << name;
+    EXPECT_LE(worstError(*renderer, *variant, plane), testing::toleranceFor(variant->dim)) << name;
   }
 }
 
@@ -221,16 +226,7 @@ TEST(FamiliesGpu, SimplexRunsGiveFacePixelsTheReferenceSimplex) {
       plane.height = 77;
       plane.origin = {0.0, 0.0, 0.5, 0.5};
       plane.scale = scale;
-      const PlaneParams params = planeParams(plane, variant->dim);
-      const std::vector<float> values = renderAll(*renderer, plane);
-      double worst = 0.0;
-      for (int j = 0; j < plane.height; ++j) {
-        for (int i = 0; i < plane.width; ++i) {
-          const double expected = ref::noise(*variant, samplePoint(params, i, j));
-          worst = std::max(worst,
-                           std::abs(double(values[std::size_t(j * plane.width + i)]) - expected));
-        }
-      }
+      const double worst = worstError(*renderer, *variant, plane);
       EXPECT_LE(worst, testing::toleranceFor(variant->dim)) << name << " at scale " << scale;
     }
   }
@@ -256,16 +252,7 @@ TEST(FamiliesGpu, SimplexRunsMatchTheReferenceAtLongSteps) {
       plane.height = 5;
       plane.origin = {0.3717, -1.2113, 0.4567, -0.8123};
       plane.scale = scale;
-      const PlaneParams params = planeParams(plane, variant->dim);
-      const std::vector<float> values = renderAll(*renderer, plane);
-      double worst = 0.0;
-      for (int j = 0; j < plane.height; ++j) {
-        for (int i = 0; i < plane.width; ++i) {
-          const double expected = ref::noise(*variant, samplePoint(params, i, j));
-          worst = std::max(worst,
-                           std::abs(double(values[std::size_t(j * plane.width + i)]) - expected));
-        }
-      }
+      const double worst = worstError(*renderer, *variant, plane);
       // At 1000 units a pixel's float position is good to about 3e-5 of a
       // unit, and the reference evaluates that same float position.
       EXPECT_LE(worst, testing::toleranceFor(variant->dim)) << name << " at scale " << scale;
