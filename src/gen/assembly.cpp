@@ -188,6 +188,10 @@ std::string mainTemplate(const Variant& variant, ShaderForm form) {
   return mainFile(variant, form);
 }
 
+std::string simplexRunTemplate(const Variant& variant, ShaderForm form) {
+  return simplexRunFile(variant, form);
+}
+
 std::vector<std::string> templatesFor(const Variant& variant, ShaderForm form) {
   std::vector<std::string> out;
   for (const AssemblySlot& slot : kSlots) {

@@ -34,6 +34,10 @@ bool shapedRuns(const Variant& variant);
 // templates/main/render.comp for the run form of plain lattice noise.
 std::string mainTemplate(const Variant& variant, ShaderForm form);
 
+// Simplex noise's way across a run (templates/simplex/run_walk.glsl or
+// run_segments.glsl) where the form renders with simplex/render.comp, else "".
+std::string simplexRunTemplate(const Variant& variant, ShaderForm form);
+
 // The templates a variant reads in `form`, in assembly order. For the bake
 // form, `variant.split` names the split whose lookup texture is baked.
 std::vector<std::string> templatesFor(const Variant& variant, ShaderForm form);

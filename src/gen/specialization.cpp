@@ -87,9 +87,7 @@ SpecializationConstant longSteps() {
 
 // Simplex noise's run main with the walk (both render forms).
 bool walksSimplexRuns(const Variant& variant, ShaderForm form) {
-  return (form == ShaderForm::shader || form == ShaderForm::gpuShader) &&
-         mainTemplate(variant, form) == "templates/simplex/render.comp" &&
-         simplexKernelEndsWithItsSimplices(variant);
+  return simplexRunTemplate(variant, form) == "templates/simplex/run_walk.glsl";
 }
 
 // The octave count of a shaped variant's sum (1 without a fractal).

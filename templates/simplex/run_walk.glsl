@@ -131,12 +131,11 @@ NgSlot ng_walk_corner(NgSimplexPoint start, NgWalk w, int m, float at, vec4 step
 layout(constant_id = 0) const bool NG_LONG_STEPS = false;
 
 // Each pixel on its own, as ng_simplex() finds it.
-void ng_pixel_by_pixel(uint first, vec4 rowOffset, ivec4 originCell,
-                       NgSimplexPoint start, inout vec4 q0, inout vec4 q1, inout vec4 q2,
-                       inout vec4 q3) {
+void ng_pixel_by_pixel(uint first, vec4 rowOffset, ivec4 originCell, inout vec4 q0,
+                       inout vec4 q1, inout vec4 q2, inout vec4 q3) {
   const vec4 k0 = vec4(0.0, 1.0, 2.0, 3.0);
   for (uint j = 0u; j < 16u; ++j) {
-    NgSimplexPoint s = j == 0u ? start : ng_pixel_point(first + j, rowOffset, originCell);
+    NgSimplexPoint s = ng_pixel_point(first + j, rowOffset, originCell);
     float v = ng_simplex_sum(s, ng_simplex_corners(s)).v;
     vec4 k = vec4(float(j));
     q0 += v * vec4(equal(k0, k));
@@ -152,7 +151,7 @@ void ng_simplex_run(uint first, vec4 rowOffset, ivec4 originCell,
                     NgSimplexPoint start, NgRowRates rates, vec4 step, float stepSquared,
                     inout vec4 q0, inout vec4 q1, inout vec4 q2, inout vec4 q3) {
   if (NG_LONG_STEPS) {
-    ng_pixel_by_pixel(first, rowOffset, originCell, start, q0, q1, q2, q3);
+    ng_pixel_by_pixel(first, rowOffset, originCell, q0, q1, q2, q3);
     return;
   }
   NgWalk w;
