@@ -95,7 +95,7 @@ namespace {
 // timestamp queries where it has them, else by the dispatches' wall time;
 // the last run's values give the checksum. A shader with specialization
 // constants builds its pipeline for the plane at the first render
-// (Renderer::kernelFor, in the warm-up), so the pipeline time is read after
+// (Renderer::pipelineFor, in the warm-up), so the pipeline time is read after
 // the runs.
 TimedRow rendererRow(Renderer renderer, const vk::Context& context, const BenchOptions& options,
                      Row row) {

@@ -25,6 +25,9 @@ inline constexpr int kEvalLocalSize = 64;
 // (templates/main/render.comp, which assumes 16): a workgroup covers
 // kLocalSizeX * kColumnsPerInvocation columns.
 inline constexpr int kColumnsPerInvocation = 16;
+// render.comp's runs where cells span 32 pixels or more (specialization
+// constant NG_WIDE_RUNS, gen/specialization.h): two runs' pixels.
+inline constexpr int kWideColumnsPerInvocation = 2 * kColumnsPerInvocation;
 // Neighbouring pixels of one row per invocation of the render shader shaped
 // for GPUs (templates/main/render_gpu.comp, NG_GPU_COLUMNS), chosen from
 // `noisegen stats` (docs/gpu-cost.md).

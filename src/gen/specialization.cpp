@@ -4,12 +4,15 @@
 #include <string>
 
 #include "gen/assembly.h"
+#include "gen/generate.h"
 #include "variant/registry.h"
 
 namespace noisegen {
 namespace {
 
 constexpr std::uint32_t kObliqueRowsId = 0;
+// render.comp's second constant (templates/main/render.comp).
+constexpr std::uint32_t kWideRunsId = 1;
 constexpr std::uint32_t kFineFromId = 1;
 constexpr std::uint32_t kSharedUntilId = 2;
 constexpr std::uint32_t kPairedUntilId = 3;
@@ -21,6 +24,14 @@ constexpr std::uint32_t kLongStepsId = 0;
 // crossing about a corner's cost), and locating each pixel on its own costs
 // less (docs/performance.md, "Simplex: a walk through the faces").
 constexpr float kSimplexLongStep = 0.5f;
+
+// Cells spanning at least this many pixels along x let render.comp's runs
+// of 32 pixels pay for themselves: each pass over a cell evaluates every
+// pixel of the run, so a run crossing more cells costs more passes of twice
+// the pixels (JIT instructions per 512x512 render, 16 -> 32 pixels per run,
+// docs/performance.md: 256 pixels per cell 5.34 -> 4.50, 64 5.72 -> 5.09,
+// 16 7.23 -> 7.45, 4 13.29 -> 16.88).
+constexpr float kWideRunPixelsPerCell = 32.0f;
 
 // Once an octave's cells span fewer than this many pixels, the pixel loop
 // pays for itself: each pixel sets its cell up, where a cell at a time
@@ -44,6 +55,20 @@ SpecializationConstant obliqueRows() {
   return {kObliqueRowsId, "NG_OBLIQUE_ROWS", "bool", 0,
           "false: rows along x only (stepX with zero y, z, w; an oblique row is written as NaN); "
           "true: any rows, pixel by pixel (slower)"};
+}
+
+SpecializationConstant wideRuns() {
+  return {kWideRunsId, "NG_WIDE_RUNS", "bool", 0,
+          "false: each invocation renders " + std::to_string(kColumnsPerInvocation) +
+              " neighbouring pixels of a row; true: " + std::to_string(kWideColumnsPerInvocation) +
+              ", so the dispatch needs ceil(width / " +
+              std::to_string(kLocalSizeX * kWideColumnsPerInvocation) +
+              ") workgroups along x (rows stay padded to " + std::to_string(kColumnsPerInvocation) +
+              "); the values are the same, and noisegen picks true for rows along x whose cells "
+              "span " +
+              std::to_string(static_cast<int>(kWideRunPixelsPerCell)) +
+              " pixels or more (|stepX.x| <= 1/" +
+              std::to_string(static_cast<int>(kWideRunPixelsPerCell)) + ")"};
 }
 
 SpecializationConstant fineFrom() {
@@ -122,7 +147,7 @@ bool scaledAlongX(const Shaping& s) {
 
 std::vector<SpecializationConstant> specializationConstants(const Variant& variant,
                                                             ShaderForm form) {
-  if (rendersRuns(variant, form, "templates/main/render.comp")) return {obliqueRows()};
+  if (rendersRuns(variant, form, "templates/main/render.comp")) return {obliqueRows(), wideRuns()};
   if (walksSimplexRuns(variant, form)) return {longSteps()};
   if (rendersRuns(variant, form, "templates/main/render_shaped_runs.comp")) {
     return {obliqueRows(), fineFrom(), sharedUntil(), pairedUntil()};
@@ -139,10 +164,13 @@ std::vector<std::uint32_t> specializationFor(const Variant& variant, ShaderForm 
   }
   bool oblique = false;
   for (int axis = 1; axis < variant.dim; ++axis) oblique = oblique || stepX[axis] != 0.0f;
+  const bool plainRuns = rendersRuns(variant, form, "templates/main/render.comp");
   std::vector<std::uint32_t> values;
   for (const SpecializationConstant& constant : specializationConstants(variant, form)) {
     if (constant.id == kObliqueRowsId) {
       values.push_back(oblique ? 1u : 0u);
+    } else if (plainRuns && constant.id == kWideRunsId) {
+      values.push_back(!oblique && std::fabs(stepX[0]) * kWideRunPixelsPerCell <= 1.0f ? 1u : 0u);
     } else if (constant.id == kFineFromId && !oblique && scaledAlongX(variant.shaping)) {
       std::uint32_t fine = firstOctaveFinerThan(variant.shaping, stepX[0], kFinePixelsPerCell);
       if (fine < static_cast<std::uint32_t>(octaveCount(variant.shaping)))
@@ -161,6 +189,13 @@ std::vector<std::uint32_t> specializationFor(const Variant& variant, ShaderForm 
     }
   }
   return values;
+}
+
+int columnsPerInvocationFor(const Variant& variant, ShaderForm form,
+                            std::span<const std::uint32_t> values, int columns) {
+  if (!rendersRuns(variant, form, "templates/main/render.comp")) return columns;
+  return values.size() > kWideRunsId && values[kWideRunsId] != 0 ? kWideColumnsPerInvocation
+                                                                 : columns;
 }
 
 }  // namespace noisegen

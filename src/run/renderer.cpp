@@ -62,7 +62,7 @@ Result<Renderer> Renderer::create(const vk::Context& context, const Variant& var
     lookups = std::move(*baked);
   }
   // A shader with specialization constants gets its pipelines per plane, on
-  // first use (kernelFor): none is built with values no plane may want.
+  // first use (pipelineFor): none is built with values no plane may want.
   const bool specialized = !specializationConstants(variant, shaderFormOf(resolved)).empty();
   auto out = assemble(context, *spirv, variant, std::move(lookups), !specialized);
   if (!out) return out.error();
@@ -130,19 +130,21 @@ Status Renderer::ensureBuffer(std::size_t values) {
   return okStatus();
 }
 
-Result<vk::ComputeKernel*> Renderer::kernelFor(const PlaneParams& params) {
-  if (!spirv_) return kernel_.get();
+Result<Renderer::Pipeline> Renderer::pipelineFor(const PlaneParams& params) {
+  if (!spirv_) return Pipeline{kernel_.get(), columnsPerInvocation_};
   const std::vector<std::uint32_t> values =
       specializationFor(spec_, ShaderForm::shader, std::span<const float, 4>(&params.stepX[0], 4));
   for (const Specialized& s : specialized_) {
-    if (s.values == values) return s.kernel.get();
+    if (s.values == values) return Pipeline{s.kernel.get(), s.columnsPerInvocation};
   }
   const auto start = Clock::now();
   auto kernel = makeKernel(*spirv_, values);
   if (!kernel) return kernel.error();
   timings_.pipelineMs += millisecondsSince(start);
-  specialized_.push_back(Specialized{values, std::move(*kernel)});
-  return specialized_.back().kernel.get();
+  const int columns =
+      columnsPerInvocationFor(spec_, ShaderForm::shader, values, columnsPerInvocation_);
+  specialized_.push_back(Specialized{values, std::move(*kernel), columns});
+  return Pipeline{specialized_.back().kernel.get(), columns};
 }
 
 Result<std::unique_ptr<vk::ComputeKernel>> Renderer::makeKernel(
@@ -172,8 +174,8 @@ Status Renderer::render(const PlaneParams& plane, int height, const BandSink& si
                                                static_cast<std::size_t>(channels_)
                                          : rowValues;
   NG_TRY(ensureBuffer(static_cast<std::size_t>(rowsPerBand) * stride));
-  auto kernel = kernelFor(plane);
-  if (!kernel) return kernel.error();
+  auto pipeline = pipelineFor(plane);
+  if (!pipeline) return pipeline.error();
   PlaneParams params = plane;
   for (int y = 0; y < height; y += rowsPerBand) {
     const int rows = std::min(rowsPerBand, height - y);
@@ -182,9 +184,9 @@ Status Renderer::render(const PlaneParams& plane, int height, const BandSink& si
     std::byte push[sizeof(PlaneParams)];
     std::memcpy(push, &params, sizeof params);
     const auto start = Clock::now();
-    auto timing =
-        dispatcher_->run(**kernel, groupsFor(params.width, kLocalSizeX * columnsPerInvocation_),
-                         groupsFor(params.rows, kLocalSizeY), push);
+    auto timing = dispatcher_->run(
+        *pipeline->kernel, groupsFor(params.width, kLocalSizeX * pipeline->columnsPerInvocation),
+        groupsFor(params.rows, kLocalSizeY), push);
     if (!timing) return timing.error();
     timings_.dispatchWallMs += millisecondsSince(start);
     timings_.gpuMs += timing->gpuNs * 1e-6;

@@ -77,10 +77,15 @@ class Renderer {
   static Result<Renderer> assemble(const vk::Context& context, const SpirvModule& spirv,
                                    const Variant& variant, std::unique_ptr<LookupTextures> lookups,
                                    bool buildKernel);
+  // A pipeline and the pixels of a row each of its invocations renders.
+  struct Pipeline {
+    vk::ComputeKernel* kernel = nullptr;
+    int columnsPerInvocation = 1;
+  };
   // The pipeline for a plane: kernel_, or for a shader with specialization
   // constants the one specialized for the plane's steps (gen/specialization.h),
   // built on first use.
-  Result<vk::ComputeKernel*> kernelFor(const PlaneParams& params);
+  Result<Pipeline> pipelineFor(const PlaneParams& params);
   // A pipeline of `spirv` with these constant values, its resources bound.
   Result<std::unique_ptr<vk::ComputeKernel>> makeKernel(
       const SpirvModule& spirv, std::span<const std::uint32_t> specialization) const;
@@ -98,6 +103,7 @@ class Renderer {
   struct Specialized {
     std::vector<std::uint32_t> values;
     std::unique_ptr<vk::ComputeKernel> kernel;
+    int columnsPerInvocation = 1;  // NG_WIDE_RUNS doubles render.comp's
   };
   std::optional<SpirvModule> spirv_;
   std::vector<Specialized> specialized_;

@@ -121,11 +121,18 @@ TEST_F(EmitTest, JsonMetadataDescribesBindings) {
   EXPECT_EQ(json["entry_point"], "main");
   EXPECT_EQ(json["local_size"], nlohmann::json::array({16, 16, 1}));
   EXPECT_EQ(json["columns_per_invocation"], 16);  // so a workgroup covers 256 columns
-  // render.comp's one specialization constant: the oblique-rows path.
-  ASSERT_EQ(json["specialization_constants"].size(), 1u);
+  // render.comp's specialization constants: the oblique-rows path, and runs
+  // of 32 pixels (which change the dispatch their content names).
+  ASSERT_EQ(json["specialization_constants"].size(), 2u);
   EXPECT_EQ(json["specialization_constants"][0]["id"], 0);
   EXPECT_EQ(json["specialization_constants"][0]["name"], "NG_OBLIQUE_ROWS");
   EXPECT_EQ(json["specialization_constants"][0]["default"], false);
+  EXPECT_EQ(json["specialization_constants"][1]["id"], 1);
+  EXPECT_EQ(json["specialization_constants"][1]["name"], "NG_WIDE_RUNS");
+  EXPECT_EQ(json["specialization_constants"][1]["default"], false);
+  EXPECT_NE(
+      json["specialization_constants"][1]["content"].get<std::string>().find("ceil(width / 512)"),
+      std::string::npos);
   EXPECT_NE(json["dispatch"].get<std::string>().find("ceil(width / 256)"), std::string::npos);
   EXPECT_NE(json["row_stride"].get<std::string>().find("multiple of 16"), std::string::npos);
   EXPECT_EQ(json["period"], 256);

@@ -1,8 +1,8 @@
-// render.comp computes runs of 16 pixels per invocation and hashes a lattice
-// cell once per run; these planes make the runs cross cells at every offset
-// (several cells per run, a cell per pixel, several pixels per cell), end
-// mid-run (widths that are not multiples of 16), and start inside a larger
-// image (regions), for every registry variant.
+// render.comp computes runs of 16 pixels per invocation (32 where cells span
+// 32 pixels or more) and hashes a lattice cell once per run; these planes make the runs cross cells
+// at every offset (several cells per run, a cell per pixel, several pixels per cell), end mid-run
+// (widths that are not multiples of 16), and start inside a larger image (regions), for every
+// registry variant.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,6 +41,10 @@ constexpr PlaneCase kPlanes[] = {
     {"2.7 pixels per cell, width 37", 37, 3, 0.37, 0, 0},
     {"0.6 pixels per cell, region", 21, 2, 1.7, 5, 2},
     {"64 pixels per cell, width 70, region", 70, 2, 1.0 / 64.0, 3, 1},
+    // Runs of 32 pixels (NG_WIDE_RUNS): the last one ends in its second
+    // half (345 = 10 * 32 + 25), or in its first (301 = 9 * 32 + 13).
+    {"32 pixels per cell, width 345", 345, 2, 1.0 / 32.0, 0, 0},
+    {"40 pixels per cell, width 301, region", 301, 2, 1.0 / 40.0, 7, 3},
 };
 
 // The largest |gpu - cpu| over every pixel of the plane.

@@ -184,19 +184,29 @@ TEST(Templates, EveryRegistryTemplateIsEmbedded) {
 }
 
 // The values the renderer gives a shader's specialization constants follow
-// the plane: NG_OBLIQUE_ROWS from the row's y, z, w steps, NG_FINE_FROM the
+// the plane: NG_OBLIQUE_ROWS from the row's y, z, w steps, NG_WIDE_RUNS
+// where cells span 32 pixels or more along x, NG_FINE_FROM the
 // first octave whose cells span fewer than 4 pixels along x (8 with
 // derivatives) if one spans fewer than 2, NG_SHARED_UNTIL the first whose
 // cells span less than one, NG_PAIRED_UNTIL the first whose cells span less
 // than two.
 TEST(Specialization, ValuesFollowThePlane) {
+  using Values = std::vector<std::uint32_t>;
   const auto along = [](float x) { return std::array<float, 4>{x, 0.0f, 0.0f, 0.0f}; };
   const Variant plain = *parseVariant("d3-corner-mod61-quintic-compute");
-  ASSERT_EQ(specializationConstants(plain, ShaderForm::shader).size(), 1u);
-  EXPECT_EQ(specializationFor(plain, ShaderForm::shader, along(1.0f / 64)),
-            std::vector<std::uint32_t>{0});
+  ASSERT_EQ(specializationConstants(plain, ShaderForm::shader).size(), 2u);
+  // NG_WIDE_RUNS where cells span 32 pixels or more along x, and only there
+  // does an invocation render 32 pixels.
+  EXPECT_EQ(specializationFor(plain, ShaderForm::shader, along(1.0f / 64)), (Values{0, 1}));
+  EXPECT_EQ(specializationFor(plain, ShaderForm::shader, along(-1.0f / 32)), (Values{0, 1}));
+  EXPECT_EQ(specializationFor(plain, ShaderForm::shader, along(1.0f / 31)), (Values{0, 0}));
   EXPECT_EQ(specializationFor(plain, ShaderForm::shader, std::array<float, 4>{0.1f, 0.01f, 0, 0}),
-            std::vector<std::uint32_t>{1});
+            (Values{1, 0}));
+  EXPECT_EQ(specializationFor(plain, ShaderForm::shader, std::array<float, 4>{0.01f, 0.01f, 0, 0}),
+            (Values{1, 0}));
+  EXPECT_EQ(columnsPerInvocationFor(plain, ShaderForm::shader, Values{0, 1}, 16), 32);
+  EXPECT_EQ(columnsPerInvocationFor(plain, ShaderForm::shader, Values{0, 0}, 16), 16);
+  EXPECT_EQ(columnsPerInvocationFor(plain, ShaderForm::shader, Values{1, 0}, 16), 16);
   EXPECT_TRUE(specializationConstants(plain, ShaderForm::library).empty());
 
   const Variant fbm = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o8-l2-g0.5");
@@ -208,7 +218,6 @@ TEST(Specialization, ValuesFollowThePlane) {
   EXPECT_EQ(constants[2].defaultValue, 0u);
   EXPECT_EQ(constants[3].name, "NG_PAIRED_UNTIL");
   EXPECT_EQ(constants[3].defaultValue, 0u);
-  using Values = std::vector<std::uint32_t>;
   // Octave k's cells span 64 / 2^k pixels: octave 4's four, 5's two, 6's
   // one, 7's half.
   EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 64)), (Values{0, 5, 7, 6}));
