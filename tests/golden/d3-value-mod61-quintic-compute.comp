@@ -475,9 +475,9 @@ void main() {
   if (!NG_OBLIQUE_ROWS) {
     // One pass per cell the run touches (one or two at 64 pixels per cell,
     // the same for every lane): the cell is set up once and all 16 (or 32)
-    // pixels are evaluated as four (eight) vec4s, those inside it kept. No loop carries a
-    // pixel's value, so no per-pixel select for each of the 16 (the loop
-    // below pays them).
+    // pixels are evaluated as four (eight) vec4s, those inside it kept. No
+    // loop carries a pixel's value, so no per-pixel select for each of the
+    // 16 (the loop below pays them).
     const vec4 k0 = vec4(0.0, 1.0, 2.0, 3.0);
     float column0 = float(first + ng_params.firstColumn);
     float ox = ng_params.originFrac.x, sx = ng_params.stepX.x, rx = rowOffset.x;
