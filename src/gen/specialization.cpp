@@ -34,18 +34,17 @@ constexpr float kSimplexLongStep = 0.5f;
 constexpr float kWideRunPixelsPerCell = 32.0f;
 
 // Once an octave's cells span fewer than this many pixels, the pixel loop
-// pays for itself: each pixel sets its cell up, where a cell at a time
-// evaluates all 16 pixels of the run per cell (docs/performance.md: 2 before
-// the fine passes were written out and the corner faces summed; 8 since, 6
-// octaves 27.34 -> 23.52 million instructions, with derivatives 71.20 ->
-// 52.29, 5 with derivatives 50.15 -> 44.15).
+// pays for itself: each pixel sets its cell up (an octave of two pixels or
+// more per cell one face per two pixels, ng_octave_pair_shared), where a
+// cell at a time evaluates all 16 pixels of the run per cell
+// (docs/performance.md: 2 before the fine passes were written out and the
+// corner faces summed; 8 since, 6 octaves 27.34 -> 23.52 million
+// instructions, with derivatives 71.20 -> 52.29, 5 with derivatives 50.15 ->
+// 44.15). Without derivatives an octave of 4 to 8 pixels per cell waited
+// for a finer one to open the loop until the faces' residues were stepped
+// (ninth session): joining it at once, 5 octaves 19.59 -> 17.99, 6 23.13 ->
+// 21.79, 8 34.07 -> 32.71.
 constexpr float kFinePixelsPerCell = 8.0f;
-// Once some octave renders a pixel at a time, the pixel loop is paid for, and
-// an octave of fewer than 4 pixels per cell costs less in it (sharing faces)
-// than a cell at a time; with derivatives, whose four channels make each
-// pass over the run's pixels dearer, one of fewer than 8 (docs/performance.md).
-constexpr float kJoinPixelsPerCell = 4.0f;
-constexpr float kJoinPixelsPerCellWithDerivatives = 8.0f;
 
 bool rendersRuns(const Variant& variant, ShaderForm form, std::string_view main) {
   return form == ShaderForm::shader && mainTemplate(variant, form) == main;
@@ -77,13 +76,10 @@ SpecializationConstant fineFrom() {
           "pixel at a time; any value gives the same output, 0 (the default) costs at most what "
           "one pixel per invocation does, and noisegen picks the first octave whose cells span "
           "fewer than " +
-              std::to_string(static_cast<int>(kJoinPixelsPerCell)) +
-              " pixels along x (|stepX.x| L^k > 1/" +
-              std::to_string(static_cast<int>(kJoinPixelsPerCell)) + "; " +
-              std::to_string(static_cast<int>(kJoinPixelsPerCellWithDerivatives)) +
-              " with derivatives) if one spans fewer than " +
               std::to_string(static_cast<int>(kFinePixelsPerCell)) +
-              ", else none (the octave count)"};
+              " pixels along x (|stepX.x| L^k > 1/" +
+              std::to_string(static_cast<int>(kFinePixelsPerCell)) +
+              "), or the octave count if none does"};
 }
 
 SpecializationConstant sharedUntil() {
@@ -172,12 +168,7 @@ std::vector<std::uint32_t> specializationFor(const Variant& variant, ShaderForm 
     } else if (plainRuns && constant.id == kWideRunsId) {
       values.push_back(!oblique && std::fabs(stepX[0]) * kWideRunPixelsPerCell <= 1.0f ? 1u : 0u);
     } else if (constant.id == kFineFromId && !oblique && scaledAlongX(variant.shaping)) {
-      std::uint32_t fine = firstOctaveFinerThan(variant.shaping, stepX[0], kFinePixelsPerCell);
-      if (fine < static_cast<std::uint32_t>(octaveCount(variant.shaping)))
-        fine = firstOctaveFinerThan(
-            variant.shaping, stepX[0],
-            variant.shaping.derivatives ? kJoinPixelsPerCellWithDerivatives : kJoinPixelsPerCell);
-      values.push_back(fine);
+      values.push_back(firstOctaveFinerThan(variant.shaping, stepX[0], kFinePixelsPerCell));
     } else if (constant.id == kSharedUntilId && !oblique && scaledAlongX(variant.shaping)) {
       values.push_back(firstOctaveFinerThan(variant.shaping, stepX[0], 1.0f));
     } else if (constant.id == kPairedUntilId && !oblique && scaledAlongX(variant.shaping)) {

@@ -34,11 +34,10 @@ std::vector<SpecializationConstant> specializationConstants(const Variant& varia
 // One value per constant for a plane whose pixels step by stepX along a row
 // (components past variant.dim ignored): NG_OBLIQUE_ROWS true when the rows
 // have y, z or w steps, NG_WIDE_RUNS true along x where cells span 32 pixels
-// or more, NG_FINE_FROM the first octave whose cells span
-// fewer than 4 pixels along x (8 with derivatives) if one spans fewer than 2
-// (else the octave count), NG_SHARED_UNTIL the first whose cells span less
-// than one, NG_PAIRED_UNTIL the first whose cells span less than two;
-// NG_LONG_STEPS true when |stepX| is over half a lattice unit.
+// or more, NG_FINE_FROM the first octave whose cells span fewer than 8
+// pixels along x (else the octave count), NG_SHARED_UNTIL the first whose
+// cells span less than one, NG_PAIRED_UNTIL the first whose cells span less
+// than two; NG_LONG_STEPS true when |stepX| is over half a lattice unit.
 std::vector<std::uint32_t> specializationFor(const Variant& variant, ShaderForm form,
                                              std::span<const float, 4> stepX);
 

@@ -205,7 +205,7 @@ void ng_octave_pass(int k, uint first, vec4 rowOffset, ivec4 originCell, bool al
       NgFace low = high;
       int side = sharesFace ? 1 : 0;
       do {
-        NgFace face = ng_face(reduced, side, fk, inner);
+        NgFace face = ng_face(ng_face_x(reduced, side), fk, inner);
         if (side == 0) low = face;
         high = face;
       } while (++side < 2);
@@ -263,6 +263,9 @@ void ng_refuse_oblique(bool refused, inout NgQuads q) {
 }
 
 #if NG_RUN_SCALED_X
+// Faces along the run step a mod61 chain's x residue (ng_octave_face_x).
+#define NG_RUN_STEPPED_RESIDUE (NG_RUN_RESIDUE_X && !NG_PERIODIC)
+
 // The reduced cell with x the octave cell cellX (reduced mod the period).
 ivec4 ng_octave_reduced_x(ivec4 reduced, int cellX) {
 #if NG_PERIODIC
@@ -283,6 +286,9 @@ struct NgOctave {
   vec4 frac;      // (0, the y, z, w fractions)
   NgInner inner;
   float frequency, shiftX, amplitude;
+#if NG_RUN_STEPPED_RESIDUE
+  float residueKey;  // the first cell's residue mod 61 less its key
+#endif
 };
 
 NgOctave ng_octave_setup(int k, uint first, vec4 rowOffset, ivec4 originCell, float amplitude,
@@ -302,12 +308,55 @@ NgOctave ng_octave_setup(int k, uint first, vec4 rowOffset, ivec4 originCell, fl
   o.frequency = frequency;
   o.shiftX = shift.x;
   o.amplitude = amplitude;
+#if NG_RUN_STEPPED_RESIDUE
+  o.residueKey = ng_reduce_exact(cell.x) - o.key;
+#endif
   return o;
 }
 
 // The octave's cell whose key is `key`, reduced.
 ivec4 ng_octave_cell_at(NgOctave o, float key) {
   return ng_octave_reduced_x(o.reduced, o.cellX + int(key - o.key));
+}
+
+// Face `side` of the octave's cell whose key is `key`. With a mod61 chain
+// and no period the residue of the cell's x steps with the key from the
+// run's first cell: key + residueKey is a whole float t congruent to the
+// cell's x, |t| < 2^23 while the octave's positions |L^k x| stay below 2^22
+// (beyond that a float holds no fraction of a cell), so one reduction
+// (floor(t / 61) to within one: t - 61 floor(...) lies in [-61, 122)) and a
+// second from t + 61 >= 0 give the residue exactly, in about 8
+// instructions where the cell's ng_reduce_exact takes 13 and the cell's
+// integer x 4 more (docs/performance.md). A face at side 1 adds 1: 61
+// hashes as 0.
+NgFaceX ng_octave_face_x(NgOctave o, float key, int side) {
+#if NG_RUN_STEPPED_RESIDUE
+  float t = key + o.residueKey;
+  t -= 61.0 * floor(t * NG_INV61);
+  t += 61.0;
+  return NgFaceX(t - 61.0 * floor(t * NG_INV61) + float(side));
+#else
+  return ng_face_x(ng_octave_cell_at(o, key), side);
+#endif
+}
+
+// Face `side` of the octave's cell whose key is `key`, set up.
+NgFace ng_octave_face(NgOctave o, float key, int side) {
+  return ng_face(ng_octave_face_x(o, key, side), o.frac, o.inner);
+}
+
+// ng_octave_face for a cell near the run's first one: a sharing octave's
+// (cells of a pixel or more; finer planes are refused), whose keys lie within
+// 18 of the first pixel's, so t + 61 is a whole float from 0 to 140 and one
+// reduction gives the residue.
+NgFace ng_octave_face_near(NgOctave o, float key, int side) {
+#if NG_RUN_STEPPED_RESIDUE
+  float t = key + o.residueKey + 61.0;
+  NgFaceX x = NgFaceX(t - 61.0 * floor(t * NG_INV61) + float(side));
+#else
+  NgFaceX x = ng_octave_face_x(o, key, side);
+#endif
+  return ng_face(x, o.frac, o.inner);
 }
 
 // An octave whose cells span a few pixels or more, a cell at a time: each
@@ -334,9 +383,9 @@ void ng_octave_cells(NgOctave o, NgQuads xs, inout NgQuads sum, inout NgQuads dx
   float lastKey = max(key.a.x, key.d.w);
   NgQuads n = ng_quads_zero();
   NgQuads sx = n, sy = n, sz = n, sw = n;
-  NgFace low = ng_face(ng_octave_cell_at(o, cellKey), 0, o.frac, o.inner);
+  NgFace low = ng_octave_face(o, cellKey, 0);
   do {
-    NgFace high = ng_face(ng_octave_cell_at(o, cellKey), 1, o.frac, o.inner);
+    NgFace high = ng_octave_face(o, cellKey, 1);
     NgRow row = ng_row_of(low, high);
     ng_cell_pass4(row, cellKey, key.a, fx.a, u.a, du.a, n.a, sx.a, sy.a, sz.a, sw.a);
     ng_cell_pass4(row, cellKey, key.b, fx.b, u.b, du.b, n.b, sx.b, sy.b, sz.b, sw.b);
@@ -361,8 +410,7 @@ void ng_octave_cells(NgOctave o, NgQuads xs, inout NgQuads sum, inout NgQuads dx
 void ng_octave_pixel(NgOctave o, float x, inout float v, inout vec4 g) {
   float key;
   float fx = ng_octave_x(x, o.frequency, o.shiftX, key);
-  ivec4 cell = ng_octave_cell_at(o, key);
-  NgRow row = ng_row_of(ng_face(cell, 0, o.frac, o.inner), ng_face(cell, 1, o.frac, o.inner));
+  NgRow row = ng_row_of(ng_octave_face(o, key, 0), ng_octave_face(o, key, 1));
   vec4 slope;
   float term = ng_octave_term(row, fx, slope);
   v += o.amplitude * term;
@@ -395,7 +443,7 @@ NgShared ng_shared_start(NgOctave o, float x, float direction) {
   ng_octave_x(x, o.frequency, o.shiftX, key);
   NgShared s;
   s.key = key - direction;
-  s.ahead = ng_face(ng_octave_cell_at(o, key), direction > 0.0 ? 0 : 1, o.frac, o.inner);
+  s.ahead = ng_octave_face_near(o, key, direction > 0.0 ? 0 : 1);
   s.behind = s.ahead;
   return s;
 }
@@ -427,8 +475,7 @@ void ng_octave_pixel_shared(NgOctave o, float x, float direction, inout NgShared
   float cellKey = moved ? s.key + direction : s.key;
   fx += key - cellKey;
   NgFace behind = ng_face_pick(moved, s.behind, s.ahead);
-  NgFace ahead =
-      ng_face(ng_octave_cell_at(o, cellKey), direction > 0.0 ? 1 : 0, o.frac, o.inner);
+  NgFace ahead = ng_octave_face_near(o, cellKey, direction > 0.0 ? 1 : 0);
   s.key = cellKey;
   s.behind = behind;
   s.ahead = ahead;
@@ -440,12 +487,11 @@ void ng_octave_pixel_shared(NgOctave o, float x, float direction, inout NgShared
 NgShared ng_paired_start(NgOctave o, float x, float direction) {
   float key;
   ng_octave_x(x, o.frequency, o.shiftX, key);
-  ivec4 cell = ng_octave_cell_at(o, key);
   bool forward = direction > 0.0;
   NgShared s;
   s.key = key;
-  s.behind = ng_face(cell, forward ? 0 : 1, o.frac, o.inner);
-  s.ahead = ng_face(cell, forward ? 1 : 0, o.frac, o.inner);
+  s.behind = ng_octave_face_near(o, key, forward ? 0 : 1);
+  s.ahead = ng_octave_face_near(o, key, forward ? 1 : 0);
   return s;
 }
 
@@ -464,7 +510,7 @@ void ng_octave_pair_shared(NgOctave o, float x0, float x1, float direction, inou
   float cellKey = moved ? s.key + direction : s.key;
   bool forward = direction > 0.0;
   NgFace behind = ng_face_pick(moved, s.behind, s.ahead);
-  NgFace ahead = ng_face(ng_octave_cell_at(o, cellKey), forward ? 1 : 0, o.frac, o.inner);
+  NgFace ahead = ng_octave_face_near(o, cellKey, forward ? 1 : 0);
   bool firstMoved = key0 != s.key;
   ng_add_shared_term(o, forward, ng_face_pick(firstMoved, s.behind, behind),
                      ng_face_pick(firstMoved, s.ahead, ahead),
@@ -500,10 +546,23 @@ void ng_octave_pair_shared(NgOctave o, float x0, float x1, float direction, inou
 // 11 in 4 s more or worse (docs/performance.md).
 #define NG_UNROLLED_FINE_OCTAVES 4
 
-// One pass of the fine octaves' pixel loop: pixels first + pair and the one
-// after, every fine octave's term added to their sums, which then return at
-// the back of the shift registers.
-#define NG_FINE_PASS(pair)                                                                   \
+// Fine octave k's terms at pixels x0 and x1 added to their sums v0, v1 and
+// gradients g0, g1.
+#define NG_FINE_OCTAVE(k)                                                                    \
+  if (k < NG_PAIRED_UNTIL) {                                                                \
+    ng_octave_pair_shared(fine[k], x0, x1, direction, sharing[k], v0, g0, v1, g1);          \
+  } else if (k < NG_SHARED_UNTIL) {                                                         \
+    ng_octave_pixel_shared(fine[k], x0, direction, sharing[k], v0, g0);                     \
+    ng_octave_pixel_shared(fine[k], x1, direction, sharing[k], v1, g1);                     \
+  } else {                                                                                  \
+    ng_octave_pixel(fine[k], x0, v0, g0);                                                   \
+    ng_octave_pixel(fine[k], x1, v1, g1);                                                   \
+  }
+
+// A pass of the fine octaves' pixel loop: pixels first + pair and the one
+// after, the terms of `OCTAVES` (every fine octave, or one) added to their
+// sums, which then return at the back of the shift registers.
+#define NG_FINE_PASS(pair, OCTAVES)                                                          \
   {                                                                                         \
     float x0 = ng_position(first + pair, rowOffset).x;                                      \
     float x1 = ng_position(first + pair + 1u, rowOffset).x;                                 \
@@ -511,21 +570,14 @@ void ng_octave_pair_shared(NgOctave o, float x0, float x1, float direction, inou
     float v1 = sum.a.y;                                                                     \
     vec4 g0 = vec4(dx.a.x, dy.a.x, dz.a.x, dw.a.x);                                         \
     vec4 g1 = vec4(dx.a.y, dy.a.y, dz.a.y, dw.a.y);                                         \
-    [[unroll]] for (int k = NG_FINE_FROM; k < NG_RUN_OCTAVES; ++k) {                        \
-      if (k < NG_PAIRED_UNTIL) {                                                            \
-        ng_octave_pair_shared(fine[k], x0, x1, direction, sharing[k], v0, g0, v1, g1);      \
-      } else if (k < NG_SHARED_UNTIL) {                                                     \
-        ng_octave_pixel_shared(fine[k], x0, direction, sharing[k], v0, g0);                 \
-        ng_octave_pixel_shared(fine[k], x1, direction, sharing[k], v1, g1);                 \
-      } else {                                                                              \
-        ng_octave_pixel(fine[k], x0, v0, g0);                                               \
-        ng_octave_pixel(fine[k], x1, v1, g1);                                               \
-      }                                                                                     \
-    }                                                                                       \
+    OCTAVES                                                                                 \
     ng_push(sum, v0);                                                                       \
     ng_push(sum, v1);                                                                       \
     NG_PUSH_GRADIENTS                                                                       \
   }
+
+#define NG_EVERY_FINE_OCTAVE \
+  [[unroll]] for (int k = NG_FINE_FROM; k < NG_RUN_OCTAVES; ++k) NG_FINE_OCTAVE(k)
 
 #if NG_DERIVATIVES
 #define NG_PUSH_GRADIENTS                                                                    \
@@ -652,11 +704,11 @@ void main() {
       // (NG_UNROLLED_FINE_OCTAVES). The choice is made per pipeline, once
       // NG_FINE_FROM is known: the other loop is dead code.
       if (NG_RUN_OCTAVES - NG_FINE_FROM <= NG_UNROLLED_FINE_OCTAVES) {
-        [[unroll]] for (uint pair = 0u; pair < 16u; pair += 2u) NG_FINE_PASS(pair)
+        [[unroll]] for (uint pair = 0u; pair < 16u; pair += 2u) NG_FINE_PASS(pair, NG_EVERY_FINE_OCTAVE)
       } else {
         uint pair = 0u;
         do {
-          NG_FINE_PASS(pair)
+          NG_FINE_PASS(pair, NG_EVERY_FINE_OCTAVE)
           pair += 2u;
         } while (pair < 16u);
       }

@@ -87,8 +87,44 @@ struct NgInner {
   NG_INNER_VEC lo, hi;
 };
 
-#if NG_RUN_NESTED
-NG_INNER_T ng_inner_of(ivec4 cell, ivec4 c) {
+#if NG_RUN_NESTED && defined(NG_HASH_MOD61)
+// mod61's levels read each coordinate as its residue mod 61 (a whole float,
+// 0 to 61: the residue plus an inner hash stays below 122, as
+// ng_square_mod_exact needs), so a cell's residues are reduced once and a
+// corner adds its offsets; a periodic corner is below the period, at most
+// 61 for mod61, and is its own residue.
+struct NgResidues {
+  vec4 base;
+};
+
+NgResidues ng_residues(ivec4 cell) {
+#if NG_PERIODIC
+  return NgResidues(vec4(0.0));
+#else
+  return NgResidues(vec4(ng_reduce_exact(cell.x), ng_reduce_exact(cell.y),
+                         ng_reduce_exact(cell.z), ng_reduce_exact(cell.w)));
+#endif
+}
+
+NG_INNER_T ng_inner_of(ivec4 cell, NgResidues r, ivec4 c) {
+#if NG_PERIODIC
+  vec4 q = vec4(ng_periodic_corner(cell, c));
+#else
+  vec4 q = r.base + vec4(c);
+#endif
+  NG_INNER_T v = ng_run_seed();
+  v = ng_square_mod_exact(q.w + v);
+  v = ng_square_mod_exact(q.z + v);
+  return ng_square_mod_exact(q.y + v);
+}
+#elif NG_RUN_NESTED
+struct NgResidues {
+  int unused;
+};
+
+NgResidues ng_residues(ivec4 cell) { return NgResidues(0); }
+
+NG_INNER_T ng_inner_of(ivec4 cell, NgResidues r, ivec4 c) {
   ivec4 q = ng_periodic_corner(cell, c);
   NG_INNER_T v = ng_run_seed();
   v = ng_run_nest(q.w, v);
@@ -104,53 +140,98 @@ NgInner ng_inner(ivec4 cell) {
   r.lo = NG_INNER_VEC(0);
   r.hi = NG_INNER_VEC(0);
 #if NG_RUN_NESTED
-  r.lo.x = ng_inner_of(cell, ivec4(0, 0, 0, 0));
+  NgResidues residues = ng_residues(cell);
+  r.lo.x = ng_inner_of(cell, residues, ivec4(0, 0, 0, 0));
 #if NG_DIM >= 2
-  r.lo.y = ng_inner_of(cell, ivec4(0, 1, 0, 0));
+  r.lo.y = ng_inner_of(cell, residues, ivec4(0, 1, 0, 0));
 #endif
 #if NG_DIM >= 3
-  r.lo.z = ng_inner_of(cell, ivec4(0, 0, 1, 0));
-  r.lo.w = ng_inner_of(cell, ivec4(0, 1, 1, 0));
+  r.lo.z = ng_inner_of(cell, residues, ivec4(0, 0, 1, 0));
+  r.lo.w = ng_inner_of(cell, residues, ivec4(0, 1, 1, 0));
 #endif
 #if NG_DIM >= 4
-  r.hi.x = ng_inner_of(cell, ivec4(0, 0, 0, 1));
-  r.hi.y = ng_inner_of(cell, ivec4(0, 1, 0, 1));
-  r.hi.z = ng_inner_of(cell, ivec4(0, 0, 1, 1));
-  r.hi.w = ng_inner_of(cell, ivec4(0, 1, 1, 1));
+  r.hi.x = ng_inner_of(cell, residues, ivec4(0, 0, 0, 1));
+  r.hi.y = ng_inner_of(cell, residues, ivec4(0, 1, 0, 1));
+  r.hi.z = ng_inner_of(cell, residues, ivec4(0, 0, 1, 1));
+  r.hi.w = ng_inner_of(cell, residues, ivec4(0, 1, 1, 1));
 #endif
 #endif
   return r;
 }
 
+// A face's x as its corners' hashes take it. A mod61 chain's last level
+// reads the x coordinate only as its residue mod 61 (ng_reduce_exact): a
+// whole float from 0 to 61 (61 hashes as 0; the residue plus an inner hash
+// stays below 122, as ng_square_mod_top needs). The run path steps residues
+// along x (ng_octave_face_x in templates/main/render_shaped_runs.comp)
+// instead of reducing every face's cell: ng_reduce_exact costs about 13
+// instructions a face on lavapipe. Other hashes take the reduced cell and the
+// face's side.
+#if NG_RUN_NESTED && defined(NG_HASH_MOD61)
+#define NG_RUN_RESIDUE_X 1
+struct NgFaceX {
+  float residue;
+};
+#else
+#define NG_RUN_RESIDUE_X 0
+struct NgFaceX {
+  ivec4 cell;
+  int side;
+};
+#endif
+
+// Face `side` of a reduced cell.
+NgFaceX ng_face_x(ivec4 cell, int side) {
+#if NG_RUN_RESIDUE_X
+  int x = ng_periodic_corner(cell, ivec4(side, 0, 0, 0)).x;
+#if NG_PERIODIC
+  // The periodic corner is below the period, which is at most 61 for mod61.
+  return NgFaceX(float(x));
+#else
+  return NgFaceX(ng_reduce_exact(x));
+#endif
+#else
+  return NgFaceX(cell, side);
+#endif
+}
+
+#if !NG_RUN_RESIDUE_X
+// Corner c = (0, y, z, w) of a face: the lattice point, reduced.
+ivec4 ng_face_corner_of(NgFaceX x, ivec4 c) {
+  return ng_periodic_corner(x.cell, ivec4(x.side, c.yzw));
+}
+#endif
+
 #if defined(NG_GRADIENT_CORNER)
 // The first NG_DIM digits of corner c's hash (ng_grad_vector_of_top's t):
 // axis i is -1 where bit NG_DIM - 1 - i is set. A mod61 chain's last level
-// gives them directly (ng_square_mod_top).
-uint ng_corner_top(ivec4 cell, ivec4 c, NG_INNER_T inner) {
-  ivec4 q = ng_periodic_corner(cell, c);
-#if NG_RUN_NESTED && defined(NG_HASH_MOD61)
-  return ng_square_mod_top(ng_reduce_exact(q.x) + inner, uint(NG_DIM));
+// gives them directly (ng_square_mod_top). c is (0, y, z, w).
+uint ng_corner_top(NgFaceX x, ivec4 c, NG_INNER_T inner) {
+#if NG_RUN_RESIDUE_X
+  return ng_square_mod_top(x.residue + inner, uint(NG_DIM));
 #elif NG_RUN_NESTED
-  return ng_hash_top(ng_run_nest(q.x, inner), uint(NG_DIM));
+  return ng_hash_top(ng_run_nest(ng_face_corner_of(x, c).x, inner), uint(NG_DIM));
 #else
-  return ng_hash_top(ng_hash(q), uint(NG_DIM));
+  return ng_hash_top(ng_hash(ng_face_corner_of(x, c)), uint(NG_DIM));
 #endif
 }
 #endif
 
-// Corner c of a reduced cell (f relative to the cell's origin); `inner` its
-// y, z, w corner's inner hash.
-NgFace ng_face_corner(ivec4 cell, ivec4 c, vec4 f, NG_INNER_T inner) {
+// Corner c = (0, y, z, w) of a face (f relative to the cell's origin: the
+// face's side does not enter its terms, ng_face's split); `inner` its y, z, w
+// corner's inner hash.
+NgFace ng_face_corner(NgFaceX x, ivec4 c, vec4 f, NG_INNER_T inner) {
 #if defined(NG_GRADIENT_CORNER)
   // The corner gradient reads only the hash's first digits.
-  vec4 g = ng_grad_vector_of_top(ng_corner_top(cell, c, inner));
+  vec4 g = ng_grad_vector_of_top(ng_corner_top(x, c, inner));
 #else
-  ivec4 q = ng_periodic_corner(cell, c);
-#if NG_RUN_NESTED
+#if NG_RUN_RESIDUE_X
   // Through int: see hash/mod61.glsl (its chain gives whole floats).
-  uint h = uint(int(ng_run_nest(q.x, inner)));
+  uint h = uint(int(ng_square_mod_exact(x.residue + inner)));
+#elif NG_RUN_NESTED
+  uint h = ng_run_nest(ng_face_corner_of(x, c).x, inner);
 #else
-  uint h = ng_hash(q);
+  uint h = ng_hash(ng_face_corner_of(x, c));
 #endif
   vec4 g = ng_grad_vector(h);
 #endif
@@ -199,10 +280,10 @@ float ng_signed(float w, uint t, int axis) {
   return uintBitsToFloat(floatBitsToUint(w) ^ ((t << (31u - bit)) & 0x80000000u));
 }
 
-// Corner c = (side, y, z, w)'s share of a face: its weight times g.x, and
+// Corner c = (0, y, z, w)'s share of a face: its weight times g.x, and
 // times g . (f - c) over y, z, w; u the fades of f.
-vec2 ng_face_share(ivec4 cell, ivec4 c, vec4 f, vec4 u, NG_INNER_T inner) {
-  uint t = ng_corner_top(cell, c, inner);
+vec2 ng_face_share(NgFaceX x, ivec4 c, vec4 f, vec4 u, NG_INNER_T inner) {
+  uint t = ng_corner_top(x, c, inner);
   vec4 d = f - vec4(c);
   // c is a constant at every call: the weights' selects fold away.
   vec4 weight = mix(vec4(1.0) - u, u, equal(c, ivec4(1)));
@@ -220,7 +301,7 @@ vec2 ng_face_share(ivec4 cell, ivec4 c, vec4 f, vec4 u, NG_INNER_T inner) {
   return share;
 }
 
-NgFace ng_face(ivec4 cell, int side, vec4 f, NgInner inner) {
+NgFace ng_face(NgFaceX x, vec4 f, NgInner inner) {
   // Fades past NG_DIM stay 0: weight 1 - 0 on those axes.
   vec4 u = vec4(0.0);
 #if NG_DIM >= 2
@@ -233,45 +314,45 @@ NgFace ng_face(ivec4 cell, int side, vec4 f, NgInner inner) {
   u.w = ng_fade(f.w);
 #endif
   NgFace r;
-  r.v = ng_face_share(cell, ivec4(side, 0, 0, 0), f, u, inner.lo.x);
+  r.v = ng_face_share(x, ivec4(0, 0, 0, 0), f, u, inner.lo.x);
 #if NG_DIM >= 2
-  r.v += ng_face_share(cell, ivec4(side, 1, 0, 0), f, u, inner.lo.y);
+  r.v += ng_face_share(x, ivec4(0, 1, 0, 0), f, u, inner.lo.y);
 #endif
 #if NG_DIM >= 3
-  r.v += ng_face_share(cell, ivec4(side, 0, 1, 0), f, u, inner.lo.z);
-  r.v += ng_face_share(cell, ivec4(side, 1, 1, 0), f, u, inner.lo.w);
+  r.v += ng_face_share(x, ivec4(0, 0, 1, 0), f, u, inner.lo.z);
+  r.v += ng_face_share(x, ivec4(0, 1, 1, 0), f, u, inner.lo.w);
 #endif
 #if NG_DIM >= 4
-  r.v += ng_face_share(cell, ivec4(side, 0, 0, 1), f, u, inner.hi.x);
-  r.v += ng_face_share(cell, ivec4(side, 1, 0, 1), f, u, inner.hi.y);
-  r.v += ng_face_share(cell, ivec4(side, 0, 1, 1), f, u, inner.hi.z);
-  r.v += ng_face_share(cell, ivec4(side, 1, 1, 1), f, u, inner.hi.w);
+  r.v += ng_face_share(x, ivec4(0, 0, 0, 1), f, u, inner.hi.x);
+  r.v += ng_face_share(x, ivec4(0, 1, 0, 1), f, u, inner.hi.y);
+  r.v += ng_face_share(x, ivec4(0, 0, 1, 1), f, u, inner.hi.z);
+  r.v += ng_face_share(x, ivec4(0, 1, 1, 1), f, u, inner.hi.w);
 #endif
   return r;
 }
 #else
-// Face `side` of a reduced cell: blended over y, then z, then w, as
-// noise/noise<N>.glsl blends.
-NgFace ng_face(ivec4 cell, int side, vec4 f, NgInner inner) {
+// A face: its corners blended over y, then z, then w, as noise/noise<N>.glsl
+// blends.
+NgFace ng_face(NgFaceX x, vec4 f, NgInner inner) {
 #if NG_DIM == 1
-  return ng_face_corner(cell, ivec4(side, 0, 0, 0), f, inner.lo.x);
+  return ng_face_corner(x, ivec4(0, 0, 0, 0), f, inner.lo.x);
 #else
   float v = ng_fade(f.y);
   float dv = ng_fade_derivative(f.y);
-  NgFace r = ng_face_blend(ng_face_corner(cell, ivec4(side, 0, 0, 0), f, inner.lo.x),
-                           ng_face_corner(cell, ivec4(side, 1, 0, 0), f, inner.lo.y), v, dv, 1);
+  NgFace r = ng_face_blend(ng_face_corner(x, ivec4(0, 0, 0, 0), f, inner.lo.x),
+                           ng_face_corner(x, ivec4(0, 1, 0, 0), f, inner.lo.y), v, dv, 1);
 #if NG_DIM >= 3
   float w = ng_fade(f.z);
   float dw = ng_fade_derivative(f.z);
-  NgFace z1 = ng_face_blend(ng_face_corner(cell, ivec4(side, 0, 1, 0), f, inner.lo.z),
-                            ng_face_corner(cell, ivec4(side, 1, 1, 0), f, inner.lo.w), v, dv, 1);
+  NgFace z1 = ng_face_blend(ng_face_corner(x, ivec4(0, 0, 1, 0), f, inner.lo.z),
+                            ng_face_corner(x, ivec4(0, 1, 1, 0), f, inner.lo.w), v, dv, 1);
   r = ng_face_blend(r, z1, w, dw, 2);
 #endif
 #if NG_DIM == 4
-  NgFace w10 = ng_face_blend(ng_face_corner(cell, ivec4(side, 0, 0, 1), f, inner.hi.x),
-                             ng_face_corner(cell, ivec4(side, 1, 0, 1), f, inner.hi.y), v, dv, 1);
-  NgFace w11 = ng_face_blend(ng_face_corner(cell, ivec4(side, 0, 1, 1), f, inner.hi.z),
-                             ng_face_corner(cell, ivec4(side, 1, 1, 1), f, inner.hi.w), v, dv, 1);
+  NgFace w10 = ng_face_blend(ng_face_corner(x, ivec4(0, 0, 0, 1), f, inner.hi.x),
+                             ng_face_corner(x, ivec4(0, 1, 0, 1), f, inner.hi.y), v, dv, 1);
+  NgFace w11 = ng_face_blend(ng_face_corner(x, ivec4(0, 0, 1, 1), f, inner.hi.z),
+                             ng_face_corner(x, ivec4(0, 1, 1, 1), f, inner.hi.w), v, dv, 1);
   r = ng_face_blend(r, ng_face_blend(w10, w11, w, dw, 2), ng_fade(f.w), ng_fade_derivative(f.w),
                     3);
 #endif

@@ -704,8 +704,44 @@ struct NgInner {
   NG_INNER_VEC lo, hi;
 };
 
-#if NG_RUN_NESTED
-NG_INNER_T ng_inner_of(ivec4 cell, ivec4 c) {
+#if NG_RUN_NESTED && defined(NG_HASH_MOD61)
+// mod61's levels read each coordinate as its residue mod 61 (a whole float,
+// 0 to 61: the residue plus an inner hash stays below 122, as
+// ng_square_mod_exact needs), so a cell's residues are reduced once and a
+// corner adds its offsets; a periodic corner is below the period, at most
+// 61 for mod61, and is its own residue.
+struct NgResidues {
+  vec4 base;
+};
+
+NgResidues ng_residues(ivec4 cell) {
+#if NG_PERIODIC
+  return NgResidues(vec4(0.0));
+#else
+  return NgResidues(vec4(ng_reduce_exact(cell.x), ng_reduce_exact(cell.y),
+                         ng_reduce_exact(cell.z), ng_reduce_exact(cell.w)));
+#endif
+}
+
+NG_INNER_T ng_inner_of(ivec4 cell, NgResidues r, ivec4 c) {
+#if NG_PERIODIC
+  vec4 q = vec4(ng_periodic_corner(cell, c));
+#else
+  vec4 q = r.base + vec4(c);
+#endif
+  NG_INNER_T v = ng_run_seed();
+  v = ng_square_mod_exact(q.w + v);
+  v = ng_square_mod_exact(q.z + v);
+  return ng_square_mod_exact(q.y + v);
+}
+#elif NG_RUN_NESTED
+struct NgResidues {
+  int unused;
+};
+
+NgResidues ng_residues(ivec4 cell) { return NgResidues(0); }
+
+NG_INNER_T ng_inner_of(ivec4 cell, NgResidues r, ivec4 c) {
   ivec4 q = ng_periodic_corner(cell, c);
   NG_INNER_T v = ng_run_seed();
   v = ng_run_nest(q.w, v);
@@ -721,53 +757,98 @@ NgInner ng_inner(ivec4 cell) {
   r.lo = NG_INNER_VEC(0);
   r.hi = NG_INNER_VEC(0);
 #if NG_RUN_NESTED
-  r.lo.x = ng_inner_of(cell, ivec4(0, 0, 0, 0));
+  NgResidues residues = ng_residues(cell);
+  r.lo.x = ng_inner_of(cell, residues, ivec4(0, 0, 0, 0));
 #if NG_DIM >= 2
-  r.lo.y = ng_inner_of(cell, ivec4(0, 1, 0, 0));
+  r.lo.y = ng_inner_of(cell, residues, ivec4(0, 1, 0, 0));
 #endif
 #if NG_DIM >= 3
-  r.lo.z = ng_inner_of(cell, ivec4(0, 0, 1, 0));
-  r.lo.w = ng_inner_of(cell, ivec4(0, 1, 1, 0));
+  r.lo.z = ng_inner_of(cell, residues, ivec4(0, 0, 1, 0));
+  r.lo.w = ng_inner_of(cell, residues, ivec4(0, 1, 1, 0));
 #endif
 #if NG_DIM >= 4
-  r.hi.x = ng_inner_of(cell, ivec4(0, 0, 0, 1));
-  r.hi.y = ng_inner_of(cell, ivec4(0, 1, 0, 1));
-  r.hi.z = ng_inner_of(cell, ivec4(0, 0, 1, 1));
-  r.hi.w = ng_inner_of(cell, ivec4(0, 1, 1, 1));
+  r.hi.x = ng_inner_of(cell, residues, ivec4(0, 0, 0, 1));
+  r.hi.y = ng_inner_of(cell, residues, ivec4(0, 1, 0, 1));
+  r.hi.z = ng_inner_of(cell, residues, ivec4(0, 0, 1, 1));
+  r.hi.w = ng_inner_of(cell, residues, ivec4(0, 1, 1, 1));
 #endif
 #endif
   return r;
 }
 
+// A face's x as its corners' hashes take it. A mod61 chain's last level
+// reads the x coordinate only as its residue mod 61 (ng_reduce_exact): a
+// whole float from 0 to 61 (61 hashes as 0; the residue plus an inner hash
+// stays below 122, as ng_square_mod_top needs). The run path steps residues
+// along x (ng_octave_face_x in templates/main/render_shaped_runs.comp)
+// instead of reducing every face's cell: ng_reduce_exact costs about 13
+// instructions a face on lavapipe. Other hashes take the reduced cell and the
+// face's side.
+#if NG_RUN_NESTED && defined(NG_HASH_MOD61)
+#define NG_RUN_RESIDUE_X 1
+struct NgFaceX {
+  float residue;
+};
+#else
+#define NG_RUN_RESIDUE_X 0
+struct NgFaceX {
+  ivec4 cell;
+  int side;
+};
+#endif
+
+// Face `side` of a reduced cell.
+NgFaceX ng_face_x(ivec4 cell, int side) {
+#if NG_RUN_RESIDUE_X
+  int x = ng_periodic_corner(cell, ivec4(side, 0, 0, 0)).x;
+#if NG_PERIODIC
+  // The periodic corner is below the period, which is at most 61 for mod61.
+  return NgFaceX(float(x));
+#else
+  return NgFaceX(ng_reduce_exact(x));
+#endif
+#else
+  return NgFaceX(cell, side);
+#endif
+}
+
+#if !NG_RUN_RESIDUE_X
+// Corner c = (0, y, z, w) of a face: the lattice point, reduced.
+ivec4 ng_face_corner_of(NgFaceX x, ivec4 c) {
+  return ng_periodic_corner(x.cell, ivec4(x.side, c.yzw));
+}
+#endif
+
 #if defined(NG_GRADIENT_CORNER)
 // The first NG_DIM digits of corner c's hash (ng_grad_vector_of_top's t):
 // axis i is -1 where bit NG_DIM - 1 - i is set. A mod61 chain's last level
-// gives them directly (ng_square_mod_top).
-uint ng_corner_top(ivec4 cell, ivec4 c, NG_INNER_T inner) {
-  ivec4 q = ng_periodic_corner(cell, c);
-#if NG_RUN_NESTED && defined(NG_HASH_MOD61)
-  return ng_square_mod_top(ng_reduce_exact(q.x) + inner, uint(NG_DIM));
+// gives them directly (ng_square_mod_top). c is (0, y, z, w).
+uint ng_corner_top(NgFaceX x, ivec4 c, NG_INNER_T inner) {
+#if NG_RUN_RESIDUE_X
+  return ng_square_mod_top(x.residue + inner, uint(NG_DIM));
 #elif NG_RUN_NESTED
-  return ng_hash_top(ng_run_nest(q.x, inner), uint(NG_DIM));
+  return ng_hash_top(ng_run_nest(ng_face_corner_of(x, c).x, inner), uint(NG_DIM));
 #else
-  return ng_hash_top(ng_hash(q), uint(NG_DIM));
+  return ng_hash_top(ng_hash(ng_face_corner_of(x, c)), uint(NG_DIM));
 #endif
 }
 #endif
 
-// Corner c of a reduced cell (f relative to the cell's origin); `inner` its
-// y, z, w corner's inner hash.
-NgFace ng_face_corner(ivec4 cell, ivec4 c, vec4 f, NG_INNER_T inner) {
+// Corner c = (0, y, z, w) of a face (f relative to the cell's origin: the
+// face's side does not enter its terms, ng_face's split); `inner` its y, z, w
+// corner's inner hash.
+NgFace ng_face_corner(NgFaceX x, ivec4 c, vec4 f, NG_INNER_T inner) {
 #if defined(NG_GRADIENT_CORNER)
   // The corner gradient reads only the hash's first digits.
-  vec4 g = ng_grad_vector_of_top(ng_corner_top(cell, c, inner));
+  vec4 g = ng_grad_vector_of_top(ng_corner_top(x, c, inner));
 #else
-  ivec4 q = ng_periodic_corner(cell, c);
-#if NG_RUN_NESTED
+#if NG_RUN_RESIDUE_X
   // Through int: see hash/mod61.glsl (its chain gives whole floats).
-  uint h = uint(int(ng_run_nest(q.x, inner)));
+  uint h = uint(int(ng_square_mod_exact(x.residue + inner)));
+#elif NG_RUN_NESTED
+  uint h = ng_run_nest(ng_face_corner_of(x, c).x, inner);
 #else
-  uint h = ng_hash(q);
+  uint h = ng_hash(ng_face_corner_of(x, c));
 #endif
   vec4 g = ng_grad_vector(h);
 #endif
@@ -816,10 +897,10 @@ float ng_signed(float w, uint t, int axis) {
   return uintBitsToFloat(floatBitsToUint(w) ^ ((t << (31u - bit)) & 0x80000000u));
 }
 
-// Corner c = (side, y, z, w)'s share of a face: its weight times g.x, and
+// Corner c = (0, y, z, w)'s share of a face: its weight times g.x, and
 // times g . (f - c) over y, z, w; u the fades of f.
-vec2 ng_face_share(ivec4 cell, ivec4 c, vec4 f, vec4 u, NG_INNER_T inner) {
-  uint t = ng_corner_top(cell, c, inner);
+vec2 ng_face_share(NgFaceX x, ivec4 c, vec4 f, vec4 u, NG_INNER_T inner) {
+  uint t = ng_corner_top(x, c, inner);
   vec4 d = f - vec4(c);
   // c is a constant at every call: the weights' selects fold away.
   vec4 weight = mix(vec4(1.0) - u, u, equal(c, ivec4(1)));
@@ -837,7 +918,7 @@ vec2 ng_face_share(ivec4 cell, ivec4 c, vec4 f, vec4 u, NG_INNER_T inner) {
   return share;
 }
 
-NgFace ng_face(ivec4 cell, int side, vec4 f, NgInner inner) {
+NgFace ng_face(NgFaceX x, vec4 f, NgInner inner) {
   // Fades past NG_DIM stay 0: weight 1 - 0 on those axes.
   vec4 u = vec4(0.0);
 #if NG_DIM >= 2
@@ -850,45 +931,45 @@ NgFace ng_face(ivec4 cell, int side, vec4 f, NgInner inner) {
   u.w = ng_fade(f.w);
 #endif
   NgFace r;
-  r.v = ng_face_share(cell, ivec4(side, 0, 0, 0), f, u, inner.lo.x);
+  r.v = ng_face_share(x, ivec4(0, 0, 0, 0), f, u, inner.lo.x);
 #if NG_DIM >= 2
-  r.v += ng_face_share(cell, ivec4(side, 1, 0, 0), f, u, inner.lo.y);
+  r.v += ng_face_share(x, ivec4(0, 1, 0, 0), f, u, inner.lo.y);
 #endif
 #if NG_DIM >= 3
-  r.v += ng_face_share(cell, ivec4(side, 0, 1, 0), f, u, inner.lo.z);
-  r.v += ng_face_share(cell, ivec4(side, 1, 1, 0), f, u, inner.lo.w);
+  r.v += ng_face_share(x, ivec4(0, 0, 1, 0), f, u, inner.lo.z);
+  r.v += ng_face_share(x, ivec4(0, 1, 1, 0), f, u, inner.lo.w);
 #endif
 #if NG_DIM >= 4
-  r.v += ng_face_share(cell, ivec4(side, 0, 0, 1), f, u, inner.hi.x);
-  r.v += ng_face_share(cell, ivec4(side, 1, 0, 1), f, u, inner.hi.y);
-  r.v += ng_face_share(cell, ivec4(side, 0, 1, 1), f, u, inner.hi.z);
-  r.v += ng_face_share(cell, ivec4(side, 1, 1, 1), f, u, inner.hi.w);
+  r.v += ng_face_share(x, ivec4(0, 0, 0, 1), f, u, inner.hi.x);
+  r.v += ng_face_share(x, ivec4(0, 1, 0, 1), f, u, inner.hi.y);
+  r.v += ng_face_share(x, ivec4(0, 0, 1, 1), f, u, inner.hi.z);
+  r.v += ng_face_share(x, ivec4(0, 1, 1, 1), f, u, inner.hi.w);
 #endif
   return r;
 }
 #else
-// Face `side` of a reduced cell: blended over y, then z, then w, as
-// noise/noise<N>.glsl blends.
-NgFace ng_face(ivec4 cell, int side, vec4 f, NgInner inner) {
+// A face: its corners blended over y, then z, then w, as noise/noise<N>.glsl
+// blends.
+NgFace ng_face(NgFaceX x, vec4 f, NgInner inner) {
 #if NG_DIM == 1
-  return ng_face_corner(cell, ivec4(side, 0, 0, 0), f, inner.lo.x);
+  return ng_face_corner(x, ivec4(0, 0, 0, 0), f, inner.lo.x);
 #else
   float v = ng_fade(f.y);
   float dv = ng_fade_derivative(f.y);
-  NgFace r = ng_face_blend(ng_face_corner(cell, ivec4(side, 0, 0, 0), f, inner.lo.x),
-                           ng_face_corner(cell, ivec4(side, 1, 0, 0), f, inner.lo.y), v, dv, 1);
+  NgFace r = ng_face_blend(ng_face_corner(x, ivec4(0, 0, 0, 0), f, inner.lo.x),
+                           ng_face_corner(x, ivec4(0, 1, 0, 0), f, inner.lo.y), v, dv, 1);
 #if NG_DIM >= 3
   float w = ng_fade(f.z);
   float dw = ng_fade_derivative(f.z);
-  NgFace z1 = ng_face_blend(ng_face_corner(cell, ivec4(side, 0, 1, 0), f, inner.lo.z),
-                            ng_face_corner(cell, ivec4(side, 1, 1, 0), f, inner.lo.w), v, dv, 1);
+  NgFace z1 = ng_face_blend(ng_face_corner(x, ivec4(0, 0, 1, 0), f, inner.lo.z),
+                            ng_face_corner(x, ivec4(0, 1, 1, 0), f, inner.lo.w), v, dv, 1);
   r = ng_face_blend(r, z1, w, dw, 2);
 #endif
 #if NG_DIM == 4
-  NgFace w10 = ng_face_blend(ng_face_corner(cell, ivec4(side, 0, 0, 1), f, inner.hi.x),
-                             ng_face_corner(cell, ivec4(side, 1, 0, 1), f, inner.hi.y), v, dv, 1);
-  NgFace w11 = ng_face_blend(ng_face_corner(cell, ivec4(side, 0, 1, 1), f, inner.hi.z),
-                             ng_face_corner(cell, ivec4(side, 1, 1, 1), f, inner.hi.w), v, dv, 1);
+  NgFace w10 = ng_face_blend(ng_face_corner(x, ivec4(0, 0, 0, 1), f, inner.hi.x),
+                             ng_face_corner(x, ivec4(0, 1, 0, 1), f, inner.hi.y), v, dv, 1);
+  NgFace w11 = ng_face_blend(ng_face_corner(x, ivec4(0, 0, 1, 1), f, inner.hi.z),
+                             ng_face_corner(x, ivec4(0, 1, 1, 1), f, inner.hi.w), v, dv, 1);
   r = ng_face_blend(r, ng_face_blend(w10, w11, w, dw, 2), ng_fade(f.w), ng_fade_derivative(f.w),
                     3);
 #endif
@@ -1428,7 +1509,7 @@ void ng_octave_pass(int k, uint first, vec4 rowOffset, ivec4 originCell, bool al
       NgFace low = high;
       int side = sharesFace ? 1 : 0;
       do {
-        NgFace face = ng_face(reduced, side, fk, inner);
+        NgFace face = ng_face(ng_face_x(reduced, side), fk, inner);
         if (side == 0) low = face;
         high = face;
       } while (++side < 2);
@@ -1486,6 +1567,9 @@ void ng_refuse_oblique(bool refused, inout NgQuads q) {
 }
 
 #if NG_RUN_SCALED_X
+// Faces along the run step a mod61 chain's x residue (ng_octave_face_x).
+#define NG_RUN_STEPPED_RESIDUE (NG_RUN_RESIDUE_X && !NG_PERIODIC)
+
 // The reduced cell with x the octave cell cellX (reduced mod the period).
 ivec4 ng_octave_reduced_x(ivec4 reduced, int cellX) {
 #if NG_PERIODIC
@@ -1506,6 +1590,9 @@ struct NgOctave {
   vec4 frac;      // (0, the y, z, w fractions)
   NgInner inner;
   float frequency, shiftX, amplitude;
+#if NG_RUN_STEPPED_RESIDUE
+  float residueKey;  // the first cell's residue mod 61 less its key
+#endif
 };
 
 NgOctave ng_octave_setup(int k, uint first, vec4 rowOffset, ivec4 originCell, float amplitude,
@@ -1525,12 +1612,55 @@ NgOctave ng_octave_setup(int k, uint first, vec4 rowOffset, ivec4 originCell, fl
   o.frequency = frequency;
   o.shiftX = shift.x;
   o.amplitude = amplitude;
+#if NG_RUN_STEPPED_RESIDUE
+  o.residueKey = ng_reduce_exact(cell.x) - o.key;
+#endif
   return o;
 }
 
 // The octave's cell whose key is `key`, reduced.
 ivec4 ng_octave_cell_at(NgOctave o, float key) {
   return ng_octave_reduced_x(o.reduced, o.cellX + int(key - o.key));
+}
+
+// Face `side` of the octave's cell whose key is `key`. With a mod61 chain
+// and no period the residue of the cell's x steps with the key from the
+// run's first cell: key + residueKey is a whole float t congruent to the
+// cell's x, |t| < 2^23 while the octave's positions |L^k x| stay below 2^22
+// (beyond that a float holds no fraction of a cell), so one reduction
+// (floor(t / 61) to within one: t - 61 floor(...) lies in [-61, 122)) and a
+// second from t + 61 >= 0 give the residue exactly, in about 8
+// instructions where the cell's ng_reduce_exact takes 13 and the cell's
+// integer x 4 more (docs/performance.md). A face at side 1 adds 1: 61
+// hashes as 0.
+NgFaceX ng_octave_face_x(NgOctave o, float key, int side) {
+#if NG_RUN_STEPPED_RESIDUE
+  float t = key + o.residueKey;
+  t -= 61.0 * floor(t * NG_INV61);
+  t += 61.0;
+  return NgFaceX(t - 61.0 * floor(t * NG_INV61) + float(side));
+#else
+  return ng_face_x(ng_octave_cell_at(o, key), side);
+#endif
+}
+
+// Face `side` of the octave's cell whose key is `key`, set up.
+NgFace ng_octave_face(NgOctave o, float key, int side) {
+  return ng_face(ng_octave_face_x(o, key, side), o.frac, o.inner);
+}
+
+// ng_octave_face for a cell near the run's first one: a sharing octave's
+// (cells of a pixel or more; finer planes are refused), whose keys lie within
+// 18 of the first pixel's, so t + 61 is a whole float from 0 to 140 and one
+// reduction gives the residue.
+NgFace ng_octave_face_near(NgOctave o, float key, int side) {
+#if NG_RUN_STEPPED_RESIDUE
+  float t = key + o.residueKey + 61.0;
+  NgFaceX x = NgFaceX(t - 61.0 * floor(t * NG_INV61) + float(side));
+#else
+  NgFaceX x = ng_octave_face_x(o, key, side);
+#endif
+  return ng_face(x, o.frac, o.inner);
 }
 
 // An octave whose cells span a few pixels or more, a cell at a time: each
@@ -1557,9 +1687,9 @@ void ng_octave_cells(NgOctave o, NgQuads xs, inout NgQuads sum, inout NgQuads dx
   float lastKey = max(key.a.x, key.d.w);
   NgQuads n = ng_quads_zero();
   NgQuads sx = n, sy = n, sz = n, sw = n;
-  NgFace low = ng_face(ng_octave_cell_at(o, cellKey), 0, o.frac, o.inner);
+  NgFace low = ng_octave_face(o, cellKey, 0);
   do {
-    NgFace high = ng_face(ng_octave_cell_at(o, cellKey), 1, o.frac, o.inner);
+    NgFace high = ng_octave_face(o, cellKey, 1);
     NgRow row = ng_row_of(low, high);
     ng_cell_pass4(row, cellKey, key.a, fx.a, u.a, du.a, n.a, sx.a, sy.a, sz.a, sw.a);
     ng_cell_pass4(row, cellKey, key.b, fx.b, u.b, du.b, n.b, sx.b, sy.b, sz.b, sw.b);
@@ -1584,8 +1714,7 @@ void ng_octave_cells(NgOctave o, NgQuads xs, inout NgQuads sum, inout NgQuads dx
 void ng_octave_pixel(NgOctave o, float x, inout float v, inout vec4 g) {
   float key;
   float fx = ng_octave_x(x, o.frequency, o.shiftX, key);
-  ivec4 cell = ng_octave_cell_at(o, key);
-  NgRow row = ng_row_of(ng_face(cell, 0, o.frac, o.inner), ng_face(cell, 1, o.frac, o.inner));
+  NgRow row = ng_row_of(ng_octave_face(o, key, 0), ng_octave_face(o, key, 1));
   vec4 slope;
   float term = ng_octave_term(row, fx, slope);
   v += o.amplitude * term;
@@ -1618,7 +1747,7 @@ NgShared ng_shared_start(NgOctave o, float x, float direction) {
   ng_octave_x(x, o.frequency, o.shiftX, key);
   NgShared s;
   s.key = key - direction;
-  s.ahead = ng_face(ng_octave_cell_at(o, key), direction > 0.0 ? 0 : 1, o.frac, o.inner);
+  s.ahead = ng_octave_face_near(o, key, direction > 0.0 ? 0 : 1);
   s.behind = s.ahead;
   return s;
 }
@@ -1650,8 +1779,7 @@ void ng_octave_pixel_shared(NgOctave o, float x, float direction, inout NgShared
   float cellKey = moved ? s.key + direction : s.key;
   fx += key - cellKey;
   NgFace behind = ng_face_pick(moved, s.behind, s.ahead);
-  NgFace ahead =
-      ng_face(ng_octave_cell_at(o, cellKey), direction > 0.0 ? 1 : 0, o.frac, o.inner);
+  NgFace ahead = ng_octave_face_near(o, cellKey, direction > 0.0 ? 1 : 0);
   s.key = cellKey;
   s.behind = behind;
   s.ahead = ahead;
@@ -1663,12 +1791,11 @@ void ng_octave_pixel_shared(NgOctave o, float x, float direction, inout NgShared
 NgShared ng_paired_start(NgOctave o, float x, float direction) {
   float key;
   ng_octave_x(x, o.frequency, o.shiftX, key);
-  ivec4 cell = ng_octave_cell_at(o, key);
   bool forward = direction > 0.0;
   NgShared s;
   s.key = key;
-  s.behind = ng_face(cell, forward ? 0 : 1, o.frac, o.inner);
-  s.ahead = ng_face(cell, forward ? 1 : 0, o.frac, o.inner);
+  s.behind = ng_octave_face_near(o, key, forward ? 0 : 1);
+  s.ahead = ng_octave_face_near(o, key, forward ? 1 : 0);
   return s;
 }
 
@@ -1687,7 +1814,7 @@ void ng_octave_pair_shared(NgOctave o, float x0, float x1, float direction, inou
   float cellKey = moved ? s.key + direction : s.key;
   bool forward = direction > 0.0;
   NgFace behind = ng_face_pick(moved, s.behind, s.ahead);
-  NgFace ahead = ng_face(ng_octave_cell_at(o, cellKey), forward ? 1 : 0, o.frac, o.inner);
+  NgFace ahead = ng_octave_face_near(o, cellKey, forward ? 1 : 0);
   bool firstMoved = key0 != s.key;
   ng_add_shared_term(o, forward, ng_face_pick(firstMoved, s.behind, behind),
                      ng_face_pick(firstMoved, s.ahead, ahead),
@@ -1723,10 +1850,23 @@ void ng_octave_pair_shared(NgOctave o, float x0, float x1, float direction, inou
 // 11 in 4 s more or worse (docs/performance.md).
 #define NG_UNROLLED_FINE_OCTAVES 4
 
-// One pass of the fine octaves' pixel loop: pixels first + pair and the one
-// after, every fine octave's term added to their sums, which then return at
-// the back of the shift registers.
-#define NG_FINE_PASS(pair)                                                                   \
+// Fine octave k's terms at pixels x0 and x1 added to their sums v0, v1 and
+// gradients g0, g1.
+#define NG_FINE_OCTAVE(k)                                                                    \
+  if (k < NG_PAIRED_UNTIL) {                                                                \
+    ng_octave_pair_shared(fine[k], x0, x1, direction, sharing[k], v0, g0, v1, g1);          \
+  } else if (k < NG_SHARED_UNTIL) {                                                         \
+    ng_octave_pixel_shared(fine[k], x0, direction, sharing[k], v0, g0);                     \
+    ng_octave_pixel_shared(fine[k], x1, direction, sharing[k], v1, g1);                     \
+  } else {                                                                                  \
+    ng_octave_pixel(fine[k], x0, v0, g0);                                                   \
+    ng_octave_pixel(fine[k], x1, v1, g1);                                                   \
+  }
+
+// A pass of the fine octaves' pixel loop: pixels first + pair and the one
+// after, the terms of `OCTAVES` (every fine octave, or one) added to their
+// sums, which then return at the back of the shift registers.
+#define NG_FINE_PASS(pair, OCTAVES)                                                          \
   {                                                                                         \
     float x0 = ng_position(first + pair, rowOffset).x;                                      \
     float x1 = ng_position(first + pair + 1u, rowOffset).x;                                 \
@@ -1734,21 +1874,14 @@ void ng_octave_pair_shared(NgOctave o, float x0, float x1, float direction, inou
     float v1 = sum.a.y;                                                                     \
     vec4 g0 = vec4(dx.a.x, dy.a.x, dz.a.x, dw.a.x);                                         \
     vec4 g1 = vec4(dx.a.y, dy.a.y, dz.a.y, dw.a.y);                                         \
-    [[unroll]] for (int k = NG_FINE_FROM; k < NG_RUN_OCTAVES; ++k) {                        \
-      if (k < NG_PAIRED_UNTIL) {                                                            \
-        ng_octave_pair_shared(fine[k], x0, x1, direction, sharing[k], v0, g0, v1, g1);      \
-      } else if (k < NG_SHARED_UNTIL) {                                                     \
-        ng_octave_pixel_shared(fine[k], x0, direction, sharing[k], v0, g0);                 \
-        ng_octave_pixel_shared(fine[k], x1, direction, sharing[k], v1, g1);                 \
-      } else {                                                                              \
-        ng_octave_pixel(fine[k], x0, v0, g0);                                               \
-        ng_octave_pixel(fine[k], x1, v1, g1);                                               \
-      }                                                                                     \
-    }                                                                                       \
+    OCTAVES                                                                                 \
     ng_push(sum, v0);                                                                       \
     ng_push(sum, v1);                                                                       \
     NG_PUSH_GRADIENTS                                                                       \
   }
+
+#define NG_EVERY_FINE_OCTAVE \
+  [[unroll]] for (int k = NG_FINE_FROM; k < NG_RUN_OCTAVES; ++k) NG_FINE_OCTAVE(k)
 
 #if NG_DERIVATIVES
 #define NG_PUSH_GRADIENTS                                                                    \
@@ -1875,11 +2008,11 @@ void main() {
       // (NG_UNROLLED_FINE_OCTAVES). The choice is made per pipeline, once
       // NG_FINE_FROM is known: the other loop is dead code.
       if (NG_RUN_OCTAVES - NG_FINE_FROM <= NG_UNROLLED_FINE_OCTAVES) {
-        [[unroll]] for (uint pair = 0u; pair < 16u; pair += 2u) NG_FINE_PASS(pair)
+        [[unroll]] for (uint pair = 0u; pair < 16u; pair += 2u) NG_FINE_PASS(pair, NG_EVERY_FINE_OCTAVE)
       } else {
         uint pair = 0u;
         do {
-          NG_FINE_PASS(pair)
+          NG_FINE_PASS(pair, NG_EVERY_FINE_OCTAVE)
           pair += 2u;
         } while (pair < 16u);
       }

@@ -185,11 +185,10 @@ TEST(Templates, EveryRegistryTemplateIsEmbedded) {
 
 // The values the renderer gives a shader's specialization constants follow
 // the plane: NG_OBLIQUE_ROWS from the row's y, z, w steps, NG_WIDE_RUNS
-// where cells span 32 pixels or more along x, NG_FINE_FROM the
-// first octave whose cells span fewer than 4 pixels along x (8 with
-// derivatives) if one spans fewer than 2, NG_SHARED_UNTIL the first whose
-// cells span less than one, NG_PAIRED_UNTIL the first whose cells span less
-// than two.
+// where cells span 32 pixels or more along x, NG_FINE_FROM the first octave
+// whose cells span fewer than 8 pixels along x, NG_SHARED_UNTIL the first
+// whose cells span less than one, NG_PAIRED_UNTIL the first whose cells span
+// less than two.
 TEST(Specialization, ValuesFollowThePlane) {
   using Values = std::vector<std::uint32_t>;
   const auto along = [](float x) { return std::array<float, 4>{x, 0.0f, 0.0f, 0.0f}; };
@@ -218,18 +217,21 @@ TEST(Specialization, ValuesFollowThePlane) {
   EXPECT_EQ(constants[2].defaultValue, 0u);
   EXPECT_EQ(constants[3].name, "NG_PAIRED_UNTIL");
   EXPECT_EQ(constants[3].defaultValue, 0u);
-  // Octave k's cells span 64 / 2^k pixels: octave 4's four, 5's two, 6's
-  // one, 7's half.
-  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 64)), (Values{0, 5, 7, 6}));
-  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(-1.0f / 16)), (Values{0, 3, 5, 4}));
-  // With derivatives octave 4 joins the pixel loop too.
+  // Octave k's cells span 64 / 2^k pixels: octave 4's four (fewer than 8:
+  // the pixel loop from there, paired), 5's two, 6's one, 7's half.
+  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 64)), (Values{0, 4, 7, 6}));
+  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(-1.0f / 16)), (Values{0, 2, 5, 4}));
+  // 32 pixels per cell: octave 2's 8 stay a cell at a time.
+  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 32)), (Values{0, 3, 6, 5}));
+  // Derivatives choose the same.
   const Variant slopes = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o8-l2-g0.5-deriv");
   EXPECT_EQ(specializationFor(slopes, ShaderForm::shader, along(1.0f / 64)), (Values{0, 4, 7, 6}));
-  // Six octaves at 1/64: octave 4 spans fewer than 8 pixels, so the pixel
-  // loop is taken, and octave 5 (two pixels) joins it, paired.
   const Variant six = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o6-l2-g0.5");
-  EXPECT_EQ(specializationFor(six, ShaderForm::shader, along(1.0f / 64)), (Values{0, 5, 6, 6}));
-  // Five with derivatives: octave 4 (four pixels) joins it.
+  EXPECT_EQ(specializationFor(six, ShaderForm::shader, along(1.0f / 64)), (Values{0, 4, 6, 6}));
+  // Four octaves at 1/64: octave 3's cells span 8 pixels, so there is no
+  // pixel loop.
+  const Variant four = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o4-l2-g0.5");
+  EXPECT_EQ(specializationFor(four, ShaderForm::shader, along(1.0f / 64)), (Values{0, 4, 4, 4}));
   const Variant five = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o5-l2-g0.5-deriv");
   EXPECT_EQ(specializationFor(five, ShaderForm::shader, along(1.0f / 64)), (Values{0, 4, 5, 5}));
   EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 1024)), (Values{0, 8, 8, 8}));
