@@ -28,6 +28,11 @@ inline constexpr int kColumnsPerInvocation = 16;
 // render.comp's runs where cells span 32 pixels or more (specialization
 // constant NG_WIDE_RUNS, gen/specialization.h): two runs' pixels.
 inline constexpr int kWideColumnsPerInvocation = 2 * kColumnsPerInvocation;
+// Shaped noise in runs (templates/main/render_shaped_runs.comp) writes its
+// pixel loop out while at most this many octaves render a pixel at a time:
+// unrolled, 5 such octaves compiled in about 0.25 s more than the loop on
+// this project's machine, 11 in 4 s more or worse (docs/performance.md).
+inline constexpr int kUnrolledFineOctaves = 4;
 // Neighbouring pixels of one row per invocation of the render shader shaped
 // for GPUs (templates/main/render_gpu.comp, NG_GPU_COLUMNS), chosen from
 // `noisegen stats` (docs/gpu-cost.md).

@@ -4,6 +4,7 @@
 #include <charconv>
 
 #include "gen/assembly.h"
+#include "gen/generate.h"
 #include "ref/shaped.h"
 #include "variant/registry.h"
 
@@ -58,8 +59,10 @@ std::string shapingPreamble(const Variant& variant, const GlslOptions& options) 
   }
   // The runs form (gen/assembly.h shapedRuns()) hashes a nested chain's inner
   // levels once per octave and run (templates/shaping/runs.glsl).
-  if (options.form == ShaderForm::shader && shapedRuns(variant))
+  if (options.form == ShaderForm::shader && shapedRuns(variant)) {
     define("NG_RUN_NESTED", info(variant.hash).nested ? "1" : "0");
+    define("NG_UNROLLED_FINE_OCTAVES", std::to_string(kUnrolledFineOctaves));
+  }
   define("NG_PATTERN", s.pattern != Pattern::none ? "1" : "0");
   if (s.pattern != Pattern::none) {
     define("NG_PATTERN_" + macroName(patternName(s.pattern)), "1");

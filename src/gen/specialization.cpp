@@ -42,9 +42,16 @@ constexpr float kWideRunPixelsPerCell = 32.0f;
 // instructions, with derivatives 71.20 -> 52.29, 5 with derivatives 50.15 ->
 // 44.15). Without derivatives an octave of 4 to 8 pixels per cell waited
 // for a finer one to open the loop until the faces' residues were stepped
-// (ninth session): joining it at once, 5 octaves 19.59 -> 17.99, 6 23.13 ->
+// (eighth session): joining it at once, 5 octaves 19.59 -> 17.99, 6 23.13 ->
 // 21.79, 8 34.07 -> 32.71.
 constexpr float kFinePixelsPerCell = 8.0f;
+// Unless, without derivatives, that puts more octaves in the pixel loop than
+// it writes out (kUnrolledFineOctaves) and starting it at an octave under 4
+// pixels per cell does not: the written-out loop costs less (JIT
+// instructions, 9 octaves at the defaults 42.92 -> 40.09 million, 8 at 1/32
+// of a lattice unit per pixel 42.57 -> 39.22; with derivatives 9 octaves
+// 91.47 against 91.91, so they keep the pixel loop from 8).
+constexpr float kFinePixelsPerCellUnrolled = 4.0f;
 
 bool rendersRuns(const Variant& variant, ShaderForm form, std::string_view main) {
   return form == ShaderForm::shader && mainTemplate(variant, form) == main;
@@ -139,6 +146,18 @@ bool scaledAlongX(const Shaping& s) {
   return l > 0 && (l & (l - 1)) == 0;
 }
 
+// NG_FINE_FROM for a plane along x: the first octave whose cells span fewer
+// than kFinePixelsPerCell pixels, or kFinePixelsPerCellUnrolled's (above).
+std::uint32_t fineFromFor(const Shaping& s, float stepAlongX) {
+  const std::uint32_t fine = firstOctaveFinerThan(s, stepAlongX, kFinePixelsPerCell);
+  const auto fineOctaves = [&](std::uint32_t from) {
+    return octaveCount(s) - static_cast<int>(from);
+  };
+  if (s.derivatives || fineOctaves(fine) <= kUnrolledFineOctaves) return fine;
+  const std::uint32_t later = firstOctaveFinerThan(s, stepAlongX, kFinePixelsPerCellUnrolled);
+  return fineOctaves(later) <= kUnrolledFineOctaves ? later : fine;
+}
+
 }  // namespace
 
 std::vector<SpecializationConstant> specializationConstants(const Variant& variant,
@@ -168,7 +187,7 @@ std::vector<std::uint32_t> specializationFor(const Variant& variant, ShaderForm 
     } else if (plainRuns && constant.id == kWideRunsId) {
       values.push_back(!oblique && std::fabs(stepX[0]) * kWideRunPixelsPerCell <= 1.0f ? 1u : 0u);
     } else if (constant.id == kFineFromId && !oblique && scaledAlongX(variant.shaping)) {
-      values.push_back(firstOctaveFinerThan(variant.shaping, stepX[0], kFinePixelsPerCell));
+      values.push_back(fineFromFor(variant.shaping, stepX[0]));
     } else if (constant.id == kSharedUntilId && !oblique && scaledAlongX(variant.shaping)) {
       values.push_back(firstOctaveFinerThan(variant.shaping, stepX[0], 1.0f));
     } else if (constant.id == kPairedUntilId && !oblique && scaledAlongX(variant.shaping)) {

@@ -28,6 +28,7 @@
 #define NG_CELL_MODULUS ivec4(61, 61, 61, 0)
 #define NG_OCTAVE_SHIFT vec4(0.6179199, 0.7548828, 0.5698242, 0.38183594)
 #define NG_RUN_NESTED 1
+#define NG_UNROLLED_FINE_OCTAVES 4
 #define NG_PATTERN 0
 #define NG_LOCAL_SIZE_X 16
 #define NG_LOCAL_SIZE_Y 16
@@ -1340,6 +1341,7 @@ void ng_store_run16(uint quad, vec4 q0, vec4 q1, vec4 q2, vec4 q3) {
 // whole runs of 16 pixels, so row j starts at float
 // j * NG_CHANNELS * ((width + 15) & ~15); every store is a vec4.
 // Needs: NG_LOCAL_SIZE_X, NG_LOCAL_SIZE_Y, NG_COLUMNS_PER_INVOCATION,
+// NG_UNROLLED_FINE_OCTAVES,
 // NG_CHANNELS, NG_RUN_OCTAVES, NG_RUN_NORM, ng_in_dimensions(),
 // ng_octave_frac(), ng_octave_cell(), ng_octave_cell_of(), ng_next_power(),
 // ng_periodic(), ng_inner(), ng_face(), ng_row_of(), ng_octave_term(),
@@ -1844,11 +1846,9 @@ void ng_octave_pair_shared(NgOctave o, float x0, float x1, float direction, inou
     frequency *= NG_RUN_LACUNARITY;                                                         \
   }
 
-// The unrolled form of the fine octaves' pixel loop (below) while at most
-// this many octaves render a pixel at a time: unrolled, 5 fine octaves
-// compiled in about 0.25 s more than the loop on this project's machine,
-// 11 in 4 s more or worse (docs/performance.md).
-#define NG_UNROLLED_FINE_OCTAVES 4
+// The fine octaves' pixel loop (below) is written out while at most
+// NG_UNROLLED_FINE_OCTAVES octaves render a pixel at a time (the generator's
+// kUnrolledFineOctaves, which the renderer's NG_FINE_FROM takes into account).
 
 // Fine octave k's terms at pixels x0 and x1 added to their sums v0, v1 and
 // gradients g0, g1.

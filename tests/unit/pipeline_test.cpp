@@ -221,9 +221,19 @@ TEST(Specialization, ValuesFollowThePlane) {
   // the pixel loop from there, paired), 5's two, 6's one, 7's half.
   EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 64)), (Values{0, 4, 7, 6}));
   EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(-1.0f / 16)), (Values{0, 2, 5, 4}));
-  // 32 pixels per cell: octave 2's 8 stay a cell at a time.
-  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 32)), (Values{0, 3, 6, 5}));
-  // Derivatives choose the same.
+  // 32 pixels per cell: octave 3's 4 would make five fine octaves, more than
+  // the pixel loop writes out, so it starts at octave 4 (two pixels), paired.
+  EXPECT_EQ(specializationFor(fbm, ShaderForm::shader, along(1.0f / 32)), (Values{0, 4, 6, 5}));
+  // Nine octaves at 1/64 likewise; with derivatives octave 4 joins them.
+  const Variant nine = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o9-l2-g0.5");
+  EXPECT_EQ(specializationFor(nine, ShaderForm::shader, along(1.0f / 64)), (Values{0, 5, 7, 6}));
+  const Variant nineSlopes = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o9-l2-g0.5-deriv");
+  EXPECT_EQ(specializationFor(nineSlopes, ShaderForm::shader, along(1.0f / 64)),
+            (Values{0, 4, 7, 6}));
+  // Twelve: too many to write out from either octave, so from octave 4.
+  const Variant twelve = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o12-l2-g0.5");
+  EXPECT_EQ(specializationFor(twelve, ShaderForm::shader, along(1.0f / 64)), (Values{0, 4, 7, 6}));
+  // Derivatives choose the same at 8 octaves.
   const Variant slopes = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o8-l2-g0.5-deriv");
   EXPECT_EQ(specializationFor(slopes, ShaderForm::shader, along(1.0f / 64)), (Values{0, 4, 7, 6}));
   const Variant six = *parseVariant("d3-corner-mod61-quintic-compute-fbm-o6-l2-g0.5");
