@@ -1573,6 +1573,11 @@ ivec4 ng_octave_cell_at(NgOctave o, float key) {
   return ng_octave_reduced_x(o.reduced, o.cellX + int(key - o.key));
 }
 
+#if NG_RUN_STEPPED_RESIDUE
+// t mod 61 for a whole float 0 <= t < 2^21 (hash/mod61.glsl's quotient).
+float ng_residue_of_whole(float t) { return t - 61.0 * floor(t * NG_INV61); }
+#endif
+
 // Face `side` of the octave's cell whose key is `key`. With a mod61 chain
 // and no period the residue of the cell's x steps with the key from the
 // run's first cell: key + residueKey is a whole float t congruent to the
@@ -1587,8 +1592,7 @@ NgFaceX ng_octave_face_x(NgOctave o, float key, int side) {
 #if NG_RUN_STEPPED_RESIDUE
   float t = key + o.residueKey;
   t -= 61.0 * floor(t * NG_INV61);
-  t += 61.0;
-  return NgFaceX(t - 61.0 * floor(t * NG_INV61) + float(side));
+  return NgFaceX(ng_residue_of_whole(t + 61.0) + float(side));
 #else
   return ng_face_x(ng_octave_cell_at(o, key), side);
 #endif
@@ -1605,8 +1609,7 @@ NgFace ng_octave_face(NgOctave o, float key, int side) {
 // reduction gives the residue.
 NgFace ng_octave_face_near(NgOctave o, float key, int side) {
 #if NG_RUN_STEPPED_RESIDUE
-  float t = key + o.residueKey + 61.0;
-  NgFaceX x = NgFaceX(t - 61.0 * floor(t * NG_INV61) + float(side));
+  NgFaceX x = NgFaceX(ng_residue_of_whole(key + o.residueKey + 61.0) + float(side));
 #else
   NgFaceX x = ng_octave_face_x(o, key, side);
 #endif
@@ -1798,23 +1801,10 @@ void ng_octave_pair_shared(NgOctave o, float x0, float x1, float direction, inou
 // NG_UNROLLED_FINE_OCTAVES octaves render a pixel at a time (the generator's
 // kUnrolledFineOctaves, which the renderer's NG_FINE_FROM takes into account).
 
-// Fine octave k's terms at pixels x0 and x1 added to their sums v0, v1 and
-// gradients g0, g1.
-#define NG_FINE_OCTAVE(k)                                                                    \
-  if (k < NG_PAIRED_UNTIL) {                                                                \
-    ng_octave_pair_shared(fine[k], x0, x1, direction, sharing[k], v0, g0, v1, g1);          \
-  } else if (k < NG_SHARED_UNTIL) {                                                         \
-    ng_octave_pixel_shared(fine[k], x0, direction, sharing[k], v0, g0);                     \
-    ng_octave_pixel_shared(fine[k], x1, direction, sharing[k], v1, g1);                     \
-  } else {                                                                                  \
-    ng_octave_pixel(fine[k], x0, v0, g0);                                                   \
-    ng_octave_pixel(fine[k], x1, v1, g1);                                                   \
-  }
-
-// A pass of the fine octaves' pixel loop: pixels first + pair and the one
-// after, the terms of `OCTAVES` (every fine octave, or one) added to their
-// sums, which then return at the back of the shift registers.
-#define NG_FINE_PASS(pair, OCTAVES)                                                          \
+// One pass of the fine octaves' pixel loop: pixels first + pair and the one
+// after, every fine octave's term added to their sums, which then return at
+// the back of the shift registers.
+#define NG_FINE_PASS(pair)                                                                   \
   {                                                                                         \
     float x0 = ng_position(first + pair, rowOffset).x;                                      \
     float x1 = ng_position(first + pair + 1u, rowOffset).x;                                 \
@@ -1822,14 +1812,21 @@ void ng_octave_pair_shared(NgOctave o, float x0, float x1, float direction, inou
     float v1 = sum.a.y;                                                                     \
     vec4 g0 = vec4(dx.a.x, dy.a.x, dz.a.x, dw.a.x);                                         \
     vec4 g1 = vec4(dx.a.y, dy.a.y, dz.a.y, dw.a.y);                                         \
-    OCTAVES                                                                                 \
+    [[unroll]] for (int k = NG_FINE_FROM; k < NG_RUN_OCTAVES; ++k) {                        \
+      if (k < NG_PAIRED_UNTIL) {                                                            \
+        ng_octave_pair_shared(fine[k], x0, x1, direction, sharing[k], v0, g0, v1, g1);      \
+      } else if (k < NG_SHARED_UNTIL) {                                                     \
+        ng_octave_pixel_shared(fine[k], x0, direction, sharing[k], v0, g0);                 \
+        ng_octave_pixel_shared(fine[k], x1, direction, sharing[k], v1, g1);                 \
+      } else {                                                                              \
+        ng_octave_pixel(fine[k], x0, v0, g0);                                               \
+        ng_octave_pixel(fine[k], x1, v1, g1);                                               \
+      }                                                                                     \
+    }                                                                                       \
     ng_push(sum, v0);                                                                       \
     ng_push(sum, v1);                                                                       \
     NG_PUSH_GRADIENTS                                                                       \
   }
-
-#define NG_EVERY_FINE_OCTAVE \
-  [[unroll]] for (int k = NG_FINE_FROM; k < NG_RUN_OCTAVES; ++k) NG_FINE_OCTAVE(k)
 
 #if NG_DERIVATIVES
 #define NG_PUSH_GRADIENTS                                                                    \
@@ -1956,11 +1953,11 @@ void main() {
       // (NG_UNROLLED_FINE_OCTAVES). The choice is made per pipeline, once
       // NG_FINE_FROM is known: the other loop is dead code.
       if (NG_RUN_OCTAVES - NG_FINE_FROM <= NG_UNROLLED_FINE_OCTAVES) {
-        [[unroll]] for (uint pair = 0u; pair < 16u; pair += 2u) NG_FINE_PASS(pair, NG_EVERY_FINE_OCTAVE)
+        [[unroll]] for (uint pair = 0u; pair < 16u; pair += 2u) NG_FINE_PASS(pair)
       } else {
         uint pair = 0u;
         do {
-          NG_FINE_PASS(pair, NG_EVERY_FINE_OCTAVE)
+          NG_FINE_PASS(pair)
           pair += 2u;
         } while (pair < 16u);
       }
