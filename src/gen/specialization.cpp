@@ -86,7 +86,12 @@ SpecializationConstant fineFrom() {
               std::to_string(static_cast<int>(kFinePixelsPerCell)) +
               " pixels along x (|stepX.x| L^k > 1/" +
               std::to_string(static_cast<int>(kFinePixelsPerCell)) +
-              "), or the octave count if none does"};
+              "), or the octave count if none does; without derivatives, where that puts more "
+              "than " +
+              std::to_string(kUnrolledFineOctaves) +
+              " octaves in the pixel loop and the first octave under " +
+              std::to_string(static_cast<int>(kFinePixelsPerCellUnrolled)) +
+              " pixels would not, that one"};
 }
 
 SpecializationConstant sharedUntil() {

@@ -35,9 +35,11 @@ std::vector<SpecializationConstant> specializationConstants(const Variant& varia
 // (components past variant.dim ignored): NG_OBLIQUE_ROWS true when the rows
 // have y, z or w steps, NG_WIDE_RUNS true along x where cells span 32 pixels
 // or more, NG_FINE_FROM the first octave whose cells span fewer than 8
-// pixels along x (else the octave count), NG_SHARED_UNTIL the first whose
-// cells span less than one, NG_PAIRED_UNTIL the first whose cells span less
-// than two; NG_LONG_STEPS true when |stepX| is over half a lattice unit.
+// pixels along x (else the octave count; without derivatives the first under
+// 4 where only that keeps the pixel loop to kUnrolledFineOctaves octaves),
+// NG_SHARED_UNTIL the first whose cells span less than one, NG_PAIRED_UNTIL
+// the first whose cells span less than two; NG_LONG_STEPS true when |stepX|
+// is over half a lattice unit.
 std::vector<std::uint32_t> specializationFor(const Variant& variant, ShaderForm form,
                                              std::span<const float, 4> stepX);
 

@@ -186,9 +186,10 @@ TEST(Templates, EveryRegistryTemplateIsEmbedded) {
 // The values the renderer gives a shader's specialization constants follow
 // the plane: NG_OBLIQUE_ROWS from the row's y, z, w steps, NG_WIDE_RUNS
 // where cells span 32 pixels or more along x, NG_FINE_FROM the first octave
-// whose cells span fewer than 8 pixels along x, NG_SHARED_UNTIL the first
-// whose cells span less than one, NG_PAIRED_UNTIL the first whose cells span
-// less than two.
+// whose cells span fewer than 8 pixels along x (or under 4, without
+// derivatives, where only that keeps the pixel loop written out),
+// NG_SHARED_UNTIL the first whose cells span less than one, NG_PAIRED_UNTIL
+// the first whose cells span less than two.
 TEST(Specialization, ValuesFollowThePlane) {
   using Values = std::vector<std::uint32_t>;
   const auto along = [](float x) { return std::array<float, 4>{x, 0.0f, 0.0f, 0.0f}; };
